@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(dcabot VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(DCABOT_WERROR "Treat warnings as errors" OFF)
+option(DCABOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DCABOT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DCABOT_BUILD_BENCH "Build the Google Benchmark targets" ON)
+
+include(cmake/Warnings.cmake)
+include(cmake/Dependencies.cmake)
+include(cmake/Testing.cmake)
+
+# One library per folder; the arrows point one way:
+# common <- dca <- config <- robot <- p3dx; render <- sim <- analysis <- experiment <- cli
+set(DCABOT_MODULES common dca config robot robot/devices/p3dx render sim analysis experiment cli)
+foreach(module IN LISTS DCABOT_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+if(DCABOT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DCABOT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,12 @@
+# The dcabot executable: main.cpp plus one cmd_*.cpp per subcommand, each
+# registering itself (see command.hpp). Commands only parse and call libraries.
+file(GLOB DCABOT_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(dcabot main.cpp ${DCABOT_CLI_COMMANDS})
+target_include_directories(dcabot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dcabot PRIVATE CLI11::CLI11 fmt::fmt)
+foreach(lib dca config robot render sim analysis experiment p3dx)
+  if(TARGET dcabot_${lib})
+    target_link_libraries(dcabot PRIVATE dcabot_${lib})
+  endif()
+endforeach()
+dcabot_set_warnings(dcabot)

@@ -1,0 +1,18 @@
+# Every dependency comes from a Debian 12 package (scripts/install-deps.sh).
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+# Debian's BulletConfig.cmake has a relative include path; pkg-config is exact.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+if(DCABOT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(DCABOT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

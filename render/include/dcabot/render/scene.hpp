@@ -1,0 +1,66 @@
+#pragma once
+// What the renderer draws: plain geometry in the world frame (metres, z up).
+// The renderer knows nothing of scenarios or physics; sim builds this.
+#include <cstdint>
+#include <vector>
+
+namespace dcabot::render {
+
+struct Colour {
+  float r{0}, g{0}, b{0};   ///< 0..1
+};
+
+/// Box with centre (cx, cy, cz), full sizes, rotated by yaw about z.
+struct Box {
+  double cx_m{0}, cy_m{0}, cz_m{0};
+  double size_x_m{0}, size_y_m{0}, size_z_m{0};
+  double yaw_rad{0};
+  Colour colour{};
+};
+
+/// Vertical cylinder standing on z = 0.
+struct Cylinder {
+  double cx_m{0}, cy_m{0};
+  double radius_m{0};
+  double height_m{0};
+  Colour colour{};
+};
+
+struct Light {
+  double x_m{0}, y_m{0}, z_m{3};
+  float ambient{0.35f};
+  float diffuse{0.65f};
+};
+
+struct Scene {
+  double floor_min_x_m{-1}, floor_min_y_m{-1}, floor_max_x_m{4}, floor_max_y_m{4};
+  Colour floor_colour{0.35f, 0.35f, 0.35f};
+  std::vector<Box> boxes;
+  std::vector<Cylinder> cylinders;
+  Light light{};
+};
+
+/// Pinhole camera: square pixels, vertical FOV follows from the aspect ratio.
+struct CameraModel {
+  int width_px{320};
+  int height_px{240};
+  double hfov_deg{48.0};
+  double near_m{0.05};
+  double far_m{20.0};
+};
+
+/// Camera pose: position, yaw about z (0 looks along +x), pitch (negative looks down).
+struct CameraPose {
+  double x_m{0}, y_m{0}, z_m{0.3};
+  double yaw_rad{0};
+  double pitch_rad{0};
+};
+
+/// RGB8, row-major, top row first.
+struct Image {
+  int width_px{0};
+  int height_px{0};
+  std::vector<std::uint8_t> rgb;
+};
+
+}  // namespace dcabot::render
