@@ -1,0 +1,56 @@
+#pragma once
+// Output files are written whole or not at all: to a temporary name beside the
+// target, flushed, then renamed, so an interrupted run leaves only whole files.
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+namespace dcabot {
+
+inline void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+  namespace fs = std::filesystem;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  const fs::path temp = path.string() + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + temp.string());
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) throw std::runtime_error("write failed: " + temp.string());
+  }
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + temp.string() + ": " + ec.message());
+}
+
+inline std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Shortest text that reads back as the same double ("0.1", "600", "1e-05").
+inline std::string format_double(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return {buffer, result.ptr};
+}
+
+/// Fixed decimals, for CSV columns people read ("0.125000" -> "0.125").
+inline std::string format_fixed(double value, int decimals) {
+  char buffer[64];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  std::string out(buffer, result.ptr);
+  if (out == "-0" || out.find_first_not_of("-0.") == std::string::npos) {
+    if (out.front() == '-') out.erase(0, 1);  // no negative zero in CSVs
+  }
+  return out;
+}
+
+}  // namespace dcabot

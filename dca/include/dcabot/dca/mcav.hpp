@@ -1,0 +1,29 @@
+#pragma once
+// MCAV per antigen type: mature presentations / all presentations.
+#include <cstdint>
+#include <map>
+
+#include "dcabot/dca/dca.hpp"
+
+namespace dcabot::dca {
+
+struct McavEntry {
+  std::uint64_t presentations{0};
+  std::uint64_t mature{0};
+  double mcav() const;       ///< mature / presentations; 0 when none
+};
+
+/// Ordered by antigen type, so iteration (and every CSV built from it) is sorted.
+class McavTable {
+ public:
+  void add(AntigenType antigen, int context);
+  void add(const Presentation& p) { add(p.antigen, p.context); }
+  const std::map<AntigenType, McavEntry>& entries() const { return entries_; }
+  /// Anomalous when MCAV > threshold (the paper: 0.6; equal counts as normal).
+  bool anomalous(AntigenType antigen, double threshold) const;
+
+ private:
+  std::map<AntigenType, McavEntry> entries_;
+};
+
+}  // namespace dcabot::dca

@@ -1,0 +1,49 @@
+#pragma once
+// Offscreen rendering of a Scene through a pinhole camera. The GL context is
+// behind GlContext so an EGL-surfaceless backend can replace OSMesa.
+#include <memory>
+#include <optional>
+
+#include "dcabot/render/scene.hpp"
+
+namespace dcabot::render {
+
+/// An offscreen GL context with a colour buffer of the given size.
+class GlContext {
+ public:
+  virtual ~GlContext() = default;
+  virtual void make_current() = 0;
+  /// Reads the colour buffer as RGB8, top row first.
+  virtual Image read_rgb() = 0;
+  virtual int width_px() const = 0;
+  virtual int height_px() const = 0;
+};
+
+/// OSMesa (llvmpipe) context. The first call sets LP_NUM_THREADS to `threads`
+/// unless the environment already sets it (0: rasterise in the calling thread).
+std::unique_ptr<GlContext> make_osmesa_context(int width_px, int height_px, int threads = 0);
+
+/// Pixel (column, row from the top, continuous) where a world point projects,
+/// or nothing if it is behind the camera or outside the image.
+struct Pixel {
+  double u{0}, v{0};
+};
+std::optional<Pixel> project(const CameraModel& model, const CameraPose& pose, double x_m,
+                             double y_m, double z_m);
+
+class Renderer {
+ public:
+  Renderer(const Scene& scene, const CameraModel& model,
+           std::unique_ptr<GlContext> context = nullptr);  ///< nullptr: OSMesa
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  Image render(const CameraPose& pose);
+  const CameraModel& model() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace dcabot::render
