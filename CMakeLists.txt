@@ -20,7 +20,7 @@ include(cmake/Testing.cmake)
 
 # One library per folder; the arrows point one way:
 # common <- dca <- config <- robot <- p3dx; render <- sim <- analysis <- experiment <- cli
-set(DCABOT_MODULES common dca config robot robot/devices/p3dx render sim analysis experiment cli)
+set(DCABOT_MODULES common dca config robot robot/devices/p3dx render sim serve analysis experiment cluster cli)
 foreach(module IN LISTS DCABOT_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
