@@ -1,0 +1,21 @@
+#include "dcabot/dca/mcav.hpp"
+
+namespace dcabot::dca {
+
+double McavEntry::mcav() const {
+  return presentations == 0 ? 0.0
+                            : static_cast<double>(mature) / static_cast<double>(presentations);
+}
+
+void McavTable::add(AntigenType antigen, int context) {
+  McavEntry& entry = entries_[antigen];
+  ++entry.presentations;
+  if (context == 1) ++entry.mature;
+}
+
+bool McavTable::anomalous(AntigenType antigen, double threshold) const {
+  const auto it = entries_.find(antigen);
+  return it != entries_.end() && it->second.mcav() > threshold;
+}
+
+}  // namespace dcabot::dca
