@@ -7,7 +7,7 @@
 namespace dcabot::render {
 
 struct Colour {
-  float r{0}, g{0}, b{0};   ///< 0..1
+  float r{0}, g{0}, b{0};  ///< 0..1
 };
 
 /// Box with centre (cx, cy, cz), full sizes, rotated by yaw about z.
@@ -38,6 +38,8 @@ struct Scene {
   std::vector<Box> boxes;
   std::vector<Cylinder> cylinders;
   Light light{};
+  /// Colour where nothing is drawn (0..1): a pale grey-blue that no HSV test reads as pink.
+  Colour background_colour{0.62f, 0.66f, 0.72f};
 };
 
 /// Pinhole camera: square pixels, vertical FOV follows from the aspect ratio.

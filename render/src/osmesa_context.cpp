@@ -1,0 +1,100 @@
+// OSMesa (llvmpipe) behind GlContext. OSMesa keeps process-wide state (its
+// screen and a list of buffers), so creating, binding and destroying contexts
+// is serialised; drawing in each thread's own current context runs in parallel.
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dcabot/render/renderer.hpp"
+
+namespace dcabot::render {
+namespace {
+
+std::mutex& osmesa_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// llvmpipe reads LP_NUM_THREADS when its screen is created with the first context.
+void set_render_threads_once(int threads) {
+  static std::once_flag once;
+  std::call_once(once, [threads] {
+    setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), /*overwrite=*/0);
+  });
+}
+
+class OsMesaContext final : public GlContext {
+ public:
+  OsMesaContext(int width_px, int height_px)
+      : width_px_(width_px),
+        height_px_(height_px),
+        buffer_(static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 4) {
+    std::lock_guard lock(osmesa_mutex());
+    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (context_ == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
+  }
+
+  ~OsMesaContext() override {
+    std::lock_guard lock(osmesa_mutex());
+    if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context_);
+  }
+
+  OsMesaContext(const OsMesaContext&) = delete;
+  OsMesaContext& operator=(const OsMesaContext&) = delete;
+
+  void make_current() override {
+    std::lock_guard lock(osmesa_mutex());
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_px_, height_px_)) {
+      throw std::runtime_error("OSMesaMakeCurrent failed");
+    }
+  }
+
+  // OSMesa's buffer holds the bottom row first (GL's convention); flip it.
+  Image read_rgb() override {
+    glFinish();
+    Image image{width_px_, height_px_, {}};
+    image.rgb.resize(static_cast<std::size_t>(width_px_) * static_cast<std::size_t>(height_px_) *
+                     3);
+    const auto w = static_cast<std::size_t>(width_px_);
+    for (int row = 0; row < height_px_; ++row) {
+      const std::uint8_t* src =
+          buffer_.data() + static_cast<std::size_t>(height_px_ - 1 - row) * w * 4;
+      std::uint8_t* dst = image.rgb.data() + static_cast<std::size_t>(row) * w * 3;
+      for (std::size_t col = 0; col < w; ++col) {
+        dst[3 * col + 0] = src[4 * col + 0];
+        dst[3 * col + 1] = src[4 * col + 1];
+        dst[3 * col + 2] = src[4 * col + 2];
+      }
+    }
+    return image;
+  }
+
+  int width_px() const override { return width_px_; }
+  int height_px() const override { return height_px_; }
+
+ private:
+  int width_px_;
+  int height_px_;
+  std::vector<std::uint8_t> buffer_;  ///< RGBA8, bottom row first
+  OSMesaContext context_{nullptr};
+};
+
+}  // namespace
+
+std::unique_ptr<GlContext> make_osmesa_context(int width_px, int height_px, int threads) {
+  if (width_px <= 0 || height_px <= 0) {
+    throw std::invalid_argument("camera image size must be positive, got " +
+                                std::to_string(width_px) + "x" + std::to_string(height_px));
+  }
+  set_render_threads_once(threads);
+  return std::make_unique<OsMesaContext>(width_px, height_px);
+}
+
+}  // namespace dcabot::render
