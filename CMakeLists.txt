@@ -21,6 +21,13 @@ include(cmake/Testing.cmake)
 # One library per folder; the arrows point one way:
 # common <- dca <- config <- robot <- p3dx; render <- sim <- analysis <- experiment <- cli
 set(DCABOT_MODULES common dca config robot robot/devices/p3dx render sim serve analysis experiment cluster cli)
+# tests/<name>/ folders for modules whose folder name differs, and end-to-end tests
+set(DCABOT_TEST_FOLDERS p3dx e2e)
+# Developers may build a subset while other folders are mid-change.
+set(DCABOT_ONLY "" CACHE STRING "Build only these modules (;-list, empty: all)")
+if(DCABOT_ONLY)
+  set(DCABOT_MODULES ${DCABOT_ONLY})
+endif()
 foreach(module IN LISTS DCABOT_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})

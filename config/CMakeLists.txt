@@ -6,3 +6,4 @@ target_include_directories(dcabot_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dcabot_config PUBLIC dcabot::common dcabot::dca PRIVATE yaml-cpp fmt::fmt)
 dcabot_set_warnings(dcabot_config)
+target_compile_definitions(dcabot_config PRIVATE DCABOT_DATA_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,10 @@
 # tests/<module>/ mirrors each module; each folder adds its own executable.
-foreach(module IN LISTS DCABOT_MODULES ITEMS p3dx e2e)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
+set(test_folders ${DCABOT_MODULES})
+if(NOT DCABOT_ONLY)
+  list(APPEND test_folders ${DCABOT_TEST_FOLDERS})
+endif()
+foreach(folder IN LISTS test_folders)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
   endif()
 endforeach()

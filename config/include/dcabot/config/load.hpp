@@ -33,4 +33,9 @@ std::string to_yaml(const Config& config);
 /// Checks a scenario's geometry (overlaps, start pose); throws InputError naming objects.
 void validate_scenario(const ScenarioSpec& scenario, const std::string& name);
 
+/// Throws InputError unless the robot (as a circle it sweeps turning in place)
+/// at `pose` is inside the arena and clear of every wall and obstacle.
+void check_pose(const ScenarioSpec& scenario, const Pose2& pose, const std::string& name,
+                const std::string& what, double robot_radius_m = 0.25);
+
 }  // namespace dcabot::config
