@@ -10,7 +10,7 @@ namespace dcabot::dca {
 struct McavEntry {
   std::uint64_t presentations{0};
   std::uint64_t mature{0};
-  double mcav() const;       ///< mature / presentations; 0 when none
+  double mcav() const;  ///< mature / presentations; 0 when none
 };
 
 /// Ordered by antigen type, so iteration (and every CSV built from it) is sorted.

@@ -13,9 +13,9 @@ enum class Assignment { random, round_robin };  ///< how antigen copies reach ce
 using WeightRow = std::array<double, 3>;
 
 struct Weights {
-  WeightRow csm{2.0, 1.0, 2.0};       ///< costimulation (migration) output
-  WeightRow semi{0.0, 0.0, 3.0};      ///< semi-mature (IL-10) output
-  WeightRow mature{2.0, 1.0, -3.0};   ///< mature (IL-12) output
+  WeightRow csm{2.0, 1.0, 2.0};      ///< costimulation (migration) output
+  WeightRow semi{0.0, 0.0, 3.0};     ///< semi-mature (IL-10) output
+  WeightRow mature{2.0, 1.0, -3.0};  ///< mature (IL-12) output
 };
 
 /// The deterministic DCA (Greensmith & Aickelin 2008) has two outputs:
@@ -27,14 +27,18 @@ struct DdcaWeights {
 
 struct Params {
   Variant variant{Variant::classic};
-  int cells{100};                     ///< population size
+  int cells{100};  ///< population size
   Weights weights{};
   DdcaWeights ddca{};
-  double migration_median{30.0};      ///< median migration threshold (CSM units)
-  double migration_spread{0.5};       ///< thresholds uniform in median*(1 -+ spread)
-  std::vector<double> thresholds{};   ///< if non-empty: one fixed threshold per cell
+  double migration_median{30.0};     ///< median migration threshold (CSM units)
+  double migration_spread{0.5};      ///< thresholds uniform in median*(1 -+ spread)
+  std::vector<double> thresholds{};  ///< if non-empty: one fixed threshold per cell
   Assignment assignment{Assignment::random};
-  bool flush_at_end{false};           ///< cells still holding antigen present at end
+  bool flush_at_end{false};  ///< cells still holding antigen present at end
 };
+
+/// Throws std::invalid_argument naming the YAML key path and the reason, e.g.
+/// `dca.cells: expected a positive integer, got -3`. The Dca constructor calls it.
+void validate_params(const Params& params);
 
 }  // namespace dcabot::dca

@@ -1,0 +1,34 @@
+#pragma once
+// The DCA alone on a recorded stream (`dcabot dca`): what the paper did to
+// verify its implementation. The CLI only reads files and calls these.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dcabot/dca/dca.hpp"
+#include "dcabot/dca/mcav.hpp"
+#include "dcabot/dca/stream.hpp"
+
+namespace dcabot::dca {
+
+struct ReplayResult {
+  std::vector<Presentation> presentations;  ///< in the order presented
+  McavTable mcav;                           ///< per antigen type
+  std::uint64_t cycles{0};                  ///< rows replayed
+  std::uint64_t copies{0};                  ///< antigen copies that entered the tissue
+};
+
+/// One Dca::cycle per row (origin = row index), then Dca::finish at the last
+/// row's time. Throws std::invalid_argument for invalid params.
+ReplayResult replay(const Params& params, std::uint64_t seed, const std::vector<StreamRow>& rows);
+
+/// `t_s,cell,antigen,context` with one line per presentation, in order.
+std::string presentations_csv(const std::vector<Presentation>& presentations);
+
+/// `antigen,presentations,mature,mcav`, sorted by antigen.
+std::string mcav_csv(const McavTable& table);
+
+/// Antigen types whose MCAV is strictly greater than `threshold`.
+std::uint64_t count_anomalous(const McavTable& table, double threshold);
+
+}  // namespace dcabot::dca
