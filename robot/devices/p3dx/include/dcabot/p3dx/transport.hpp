@@ -1,0 +1,77 @@
+#pragma once
+// A tiny byte-stream interface with read timeouts, and its POSIX backends:
+// serial (termios, 8N1), TCP client, TCP listener, and socketpairs for tests.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace dcabot::p3dx {
+
+/// The link failed or was closed by the other end.
+class LinkError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class ByteStream {
+ public:
+  virtual ~ByteStream() = default;
+  /// Writes everything or throws LinkError.
+  virtual void write(std::span<const std::uint8_t> bytes) = 0;
+  /// Waits up to timeout_s for bytes; returns how many were read (0 on timeout).
+  /// Throws LinkError when the other end has closed.
+  virtual std::size_t read(std::span<std::uint8_t> out, double timeout_s) = 0;
+  /// Change the line rate (serial only; a no-op elsewhere).
+  virtual void set_baud(int /*baud*/) {}
+};
+
+/// Owns a file descriptor (socket, pipe or tty).
+class FdStream : public ByteStream {
+ public:
+  FdStream(int fd, bool is_tty);
+  ~FdStream() override;
+  FdStream(const FdStream&) = delete;
+  FdStream& operator=(const FdStream&) = delete;
+  void write(std::span<const std::uint8_t> bytes) override;
+  std::size_t read(std::span<std::uint8_t> out, double timeout_s) override;
+  void set_baud(int baud) override;
+  int fd() const { return fd_; }
+
+ private:
+  int fd_;
+  bool is_tty_;
+};
+
+/// A serial port at `baud` 8N1, raw mode, no flow control. Throws LinkError.
+std::unique_ptr<ByteStream> open_serial(const std::string& path, int baud);
+/// A TCP connection to host:port. Throws LinkError.
+std::unique_ptr<ByteStream> connect_tcp(const std::string& host, int port, double timeout_s);
+/// `tcp://host:port` or a device path.
+std::unique_ptr<ByteStream> open_link(const std::string& port, int baud);
+/// Splits `tcp://host:port`; nullopt if `port` is not of that form.
+std::optional<std::pair<std::string, int>> parse_tcp_url(const std::string& port);
+/// Two connected ends (AF_UNIX socketpair), for tests.
+std::pair<std::unique_ptr<FdStream>, std::unique_ptr<FdStream>> stream_pair();
+
+/// Listening TCP socket on host:port (port 0 = pick a free one).
+class TcpListener {
+ public:
+  TcpListener(const std::string& host, int port);
+  ~TcpListener();
+  TcpListener(const TcpListener&) = delete;
+  TcpListener& operator=(const TcpListener&) = delete;
+  int port() const { return port_; }
+  /// Waits up to timeout_s for a connection.
+  std::unique_ptr<FdStream> accept(double timeout_s);
+
+ private:
+  int fd_{-1};
+  int port_{0};
+};
+
+}  // namespace dcabot::p3dx

@@ -1,0 +1,2 @@
+file(GLOB DCABOT_P3DX_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+dcabot_add_test(dcabot_p3dx_tests SOURCES ${DCABOT_P3DX_TEST_SOURCES} LIBS dcabot::p3dx)
