@@ -2,9 +2,11 @@
 // crop of its lit surface: the vision's single training image for histogram
 // back-projection.
 //   dcabot_make_training_image [OUT.png] [crop_px]   (default scenarios/pink_training.png 64)
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <stdexcept>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -21,9 +23,8 @@ using dcabot::render::Cylinder;
 using dcabot::render::Image;
 using dcabot::render::Scene;
 
-// The pen's light (scenario default) above the middle of a 3 m pen, the
-// cylinder where cylinder B stands, and the camera 0.3 m in front of it at
-// the robot's camera height, so the shading matches what the robot sees.
+// The pen's light (scenario default) above the middle of a 3 m pen and the
+// cylinder where cylinder B stands, so the shading matches what the robot sees.
 Scene training_scene() {
   Scene scene;
   scene.floor_min_x_m = 0;
@@ -45,6 +46,17 @@ cv::Mat centre_crop_bgr(const Image& image, int crop_px) {
   return bgr;
 }
 
+// At the robot's camera height, 0.3 m from the axis on the side that faces the
+// light (the other side gets the ambient part only), looking at the axis.
+CameraPose facing_lit_side(const Scene& scene, const Cylinder& cyl) {
+  const double dx = scene.light.x_m - cyl.cx_m, dy = scene.light.y_m - cyl.cy_m;
+  const double along_m = std::hypot(dx, dy);
+  if (along_m < 1e-9) throw std::runtime_error("light straight above the cylinder");
+  constexpr double kDistance_m = 0.30;
+  return CameraPose{cyl.cx_m + kDistance_m * dx / along_m, cyl.cy_m + kDistance_m * dy / along_m,
+                    0.30, std::atan2(-dy, -dx), 0.0};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,11 +70,9 @@ int main(int argc, char** argv) {
     }
     const Scene scene = training_scene();
     const Cylinder& cyl = scene.cylinders.front();
-    // Looking along +y at the cylinder's side from 0.3 m (axis to camera): its
-    // 0.2 m diameter spans most of the 320 columns.
-    const CameraPose pose{cyl.cx_m, cyl.cy_m - 0.30, 0.30, 1.5707963267948966, 0.0};
     dcabot::render::Renderer renderer(scene, model);
-    const cv::Mat crop = centre_crop_bgr(renderer.render(pose), crop_px);
+    // The 0.2 m diameter spans most of the 320 columns; the crop is all cylinder.
+    const cv::Mat crop = centre_crop_bgr(renderer.render(facing_lit_side(scene, cyl)), crop_px);
     if (!cv::imwrite(out, crop)) {
       std::fprintf(stderr, "cannot write %s\n", out.c_str());
       return 1;
