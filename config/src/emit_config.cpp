@@ -50,7 +50,8 @@ void emit_scenario(YAML::Emitter& out, const ScenarioSpec& s) {
     const auto& w = s.walls[i];
     out << YAML::Flow << YAML::BeginMap;
     kv(out, "name", w.name);
-    num(out, "x0_m", w.x0_m), num(out, "y0_m", w.y0_m), num(out, "x1_m", w.x1_m), num(out, "y1_m", w.y1_m);
+    num(out, "x0_m", w.x0_m), num(out, "y0_m", w.y0_m), num(out, "x1_m", w.x1_m),
+        num(out, "y1_m", w.y1_m);
     num(out, "thickness_m", w.thickness_m), num(out, "height_m", w.height_m);
     colour(out, "colour", w.colour);
     out << YAML::EndMap;
@@ -70,7 +71,8 @@ void emit_scenario(YAML::Emitter& out, const ScenarioSpec& s) {
     out << YAML::Flow << YAML::BeginMap;
     kv(out, "name", b.name);
     num(out, "x_m", b.x_m), num(out, "y_m", b.y_m), num(out, "size_x_m", b.size_x_m);
-    num(out, "size_y_m", b.size_y_m), num(out, "height_m", b.height_m), num(out, "yaw_deg", b.yaw_deg);
+    num(out, "size_y_m", b.size_y_m), num(out, "height_m", b.height_m),
+        num(out, "yaw_deg", b.yaw_deg);
     colour(out, "colour", b.colour);
     kv(out, "anomalous", b.anomalous);
     out << YAML::EndMap;
@@ -81,7 +83,8 @@ void emit_scenario(YAML::Emitter& out, const ScenarioSpec& s) {
   num(out, "x_m", s.light.x_m), num(out, "y_m", s.light.y_m), num(out, "z_m", s.light.z_m);
   num(out, "ambient", s.light.ambient), num(out, "diffuse", s.light.diffuse);
   out << YAML::EndMap << YAML::Key << "start" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  num(out, "x_m", s.start.x_m), num(out, "y_m", s.start.y_m), num(out, "heading_deg", s.start.heading_deg);
+  num(out, "x_m", s.start.x_m), num(out, "y_m", s.start.y_m),
+      num(out, "heading_deg", s.start.heading_deg);
   out << YAML::EndMap << YAML::EndMap;
 }
 
@@ -116,9 +119,8 @@ std::string to_yaml(const Config& c) {
   detail::emit_sensors(out, c.sensors);
   detail::emit_rest(out, c);
   out << YAML::EndMap;
-  std::string text = "# dcabot resolved configuration: every default filled in.\n";
-  if (!c.scenario.source_file.empty()) text += "# scenario read from " + c.scenario.source_file + "\n";
-  return text + out.c_str() + "\n";
+  return std::string("# dcabot resolved configuration: every default filled in.\n") + out.c_str() +
+         "\n";
 }
 
 }  // namespace dcabot::config

@@ -33,7 +33,8 @@ void emit_robot(YAML::Emitter& out, const RobotSpec& r) {
   const BodySpec& b = r.body;
   begin(out, "body");
   num(out, "length_m", b.length_m), num(out, "width_m", b.width_m), num(out, "front_m", b.front_m);
-  num(out, "height_m", b.height_m), num(out, "radius_m", b.radius_m), num(out, "mass_kg", b.mass_kg);
+  num(out, "height_m", b.height_m), num(out, "radius_m", b.radius_m),
+      num(out, "mass_kg", b.mass_kg);
   num(out, "wheel_base_m", b.wheel_base_m), num(out, "wheel_diameter_m", b.wheel_diameter_m);
   num(out, "ticks_per_rev", b.ticks_per_rev);
   out << YAML::EndMap;
@@ -55,7 +56,8 @@ void emit_robot(YAML::Emitter& out, const RobotSpec& r) {
   num(out, "fov_half_deg", r.signals.fov_half_deg);
   out << YAML::Key << "lut" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (const auto& p : r.signals.lut)
-    out << YAML::Flow << YAML::BeginSeq << format_double(p.distance_mm) << format_double(p.strength) << YAML::EndSeq;
+    out << YAML::Flow << YAML::BeginSeq << format_double(p.distance_mm) << format_double(p.strength)
+        << YAML::EndSeq;
   out << YAML::EndSeq;
   out << YAML::Key << "danger_sonars" << YAML::Value << YAML::Flow << r.signals.danger_sonars;
   out << YAML::EndMap;
@@ -88,25 +90,30 @@ void emit_sensors(YAML::Emitter& out, const SensorsSpec& s) {
   out << YAML::EndSeq << YAML::EndMap;
   const CameraSpec& c = s.camera;
   begin(out, "camera");
-  kv(out, "width_px", c.width_px), kv(out, "height_px", c.height_px), num(out, "hfov_deg", c.hfov_deg);
-  num(out, "rate_hz", c.rate_hz), num(out, "mount_x_m", c.mount_x_m), num(out, "mount_z_m", c.mount_z_m);
+  kv(out, "width_px", c.width_px), kv(out, "height_px", c.height_px),
+      num(out, "hfov_deg", c.hfov_deg);
+  num(out, "rate_hz", c.rate_hz), num(out, "mount_x_m", c.mount_x_m),
+      num(out, "mount_z_m", c.mount_z_m);
   num(out, "tilt_deg", c.tilt_deg);
   out << YAML::EndMap;
   begin(out, "encoders");
-  num(out, "scale_error_sigma", s.encoders.scale_error_sigma), num(out, "slip_sigma", s.encoders.slip_sigma);
+  num(out, "scale_error_sigma", s.encoders.scale_error_sigma),
+      num(out, "slip_sigma", s.encoders.slip_sigma);
   out << YAML::EndMap << YAML::EndMap;
 }
 
 void emit_rest(YAML::Emitter& out, const Config& c) {
   begin(out, "sim");
-  num(out, "physics_rate_hz", c.sim.physics_rate_hz), kv(out, "render_threads", c.sim.render_threads);
+  num(out, "physics_rate_hz", c.sim.physics_rate_hz),
+      kv(out, "render_threads", c.sim.render_threads);
   out << YAML::EndMap;
   const dca::Params& d = c.dca;
   begin(out, "dca");
   kv(out, "variant", d.variant == dca::Variant::deterministic ? "deterministic" : "classic");
   kv(out, "cells", d.cells);
   begin(out, "weights");
-  row(out, "csm", d.weights.csm), row(out, "semi", d.weights.semi), row(out, "mature", d.weights.mature);
+  row(out, "csm", d.weights.csm), row(out, "semi", d.weights.semi),
+      row(out, "mature", d.weights.mature);
   out << YAML::EndMap;
   begin(out, "ddca");
   num(out, "safe_weight", d.ddca.safe_weight);
@@ -123,13 +130,16 @@ void emit_rest(YAML::Emitter& out, const Config& c) {
   const AnalysisSpec& a = c.analysis;
   begin(out, "analysis");
   num(out, "mcav_threshold", a.mcav_threshold), num(out, "report_period_s", a.report_period_s);
-  num(out, "truth_fov_half_deg", a.truth_fov_half_deg), num(out, "truth_range_mm", a.truth_range_mm);
-  num(out, "truth_grid_mm", a.truth_grid_mm), num(out, "truth_heading_step_deg", a.truth_heading_step_deg);
+  num(out, "truth_fov_half_deg", a.truth_fov_half_deg),
+      num(out, "truth_range_mm", a.truth_range_mm);
+  num(out, "truth_grid_mm", a.truth_grid_mm),
+      num(out, "truth_heading_step_deg", a.truth_heading_step_deg);
   out << YAML::EndMap;
   const P3dxSpec& p = c.p3dx;
   begin(out, "p3dx");
   kv(out, "port", p.port), kv(out, "baud", p.baud), kv(out, "max_baud", p.max_baud);
-  kv(out, "laser_port", p.laser_port), kv(out, "laser_baud", p.laser_baud), kv(out, "camera", p.camera);
+  kv(out, "laser_port", p.laser_port), kv(out, "laser_baud", p.laser_baud),
+      kv(out, "camera", p.camera);
   out << YAML::EndMap;
 }
 

@@ -15,7 +15,7 @@ struct Vec2 {
 struct Footprint {
   enum class Kind { circle, rect } kind{Kind::circle};
   Vec2 centre{};
-  double radius_m{0};              ///< circle
+  double radius_m{0};               ///< circle
   double half_x_m{0}, half_y_m{0};  ///< rect, in its own frame
   double yaw_rad{0};                ///< rect
   std::string name;
@@ -52,8 +52,10 @@ inline bool rects_overlap(const Footprint& a, const Footprint& b) {
     for (double angle : {f->yaw_rad, f->yaw_rad + M_PI / 2}) {
       const double ax = std::cos(angle), ay = std::sin(angle);
       double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
-      for (const auto& p : ca) amin = std::min(amin, p.x * ax + p.y * ay), amax = std::max(amax, p.x * ax + p.y * ay);
-      for (const auto& p : cb) bmin = std::min(bmin, p.x * ax + p.y * ay), bmax = std::max(bmax, p.x * ax + p.y * ay);
+      for (const auto& p : ca)
+        amin = std::min(amin, p.x * ax + p.y * ay), amax = std::max(amax, p.x * ax + p.y * ay);
+      for (const auto& p : cb)
+        bmin = std::min(bmin, p.x * ax + p.y * ay), bmax = std::max(bmax, p.x * ax + p.y * ay);
       if (amax <= bmin + 1e-12 || bmax <= amin + 1e-12) return false;
     }
   }
@@ -63,7 +65,8 @@ inline bool rects_overlap(const Footprint& a, const Footprint& b) {
 inline bool overlap(const Footprint& a, const Footprint& b) {
   using K = Footprint::Kind;
   if (a.kind == K::circle && b.kind == K::circle)
-    return std::hypot(a.centre.x - b.centre.x, a.centre.y - b.centre.y) < a.radius_m + b.radius_m - 1e-12;
+    return std::hypot(a.centre.x - b.centre.x, a.centre.y - b.centre.y) <
+           a.radius_m + b.radius_m - 1e-12;
   if (a.kind == K::circle) return circle_rect_distance(a.centre, b) < a.radius_m - 1e-12;
   if (b.kind == K::circle) return circle_rect_distance(b.centre, a) < b.radius_m - 1e-12;
   return rects_overlap(a, b);

@@ -92,7 +92,8 @@ void read_signals(MapReader r, SignalSpec& s) {
       r.fail(lut, "lut", "expected a list of at least two [distance_mm, strength] pairs");
     for (std::size_t i = 0; i < lut.size(); ++i) {
       std::vector<double> pair;
-      r.numbers_of(lut[i], fmt::format("lut[{}]", i), pair, non_negative("a [distance_mm, strength] number"), 2, 2);
+      r.numbers_of(lut[i], fmt::format("lut[{}]", i), pair,
+                   non_negative("a [distance_mm, strength] number"), 2, 2);
       if (!s.lut.empty() && pair[0] <= s.lut.back().distance_mm)
         r.fail(lut[i], fmt::format("lut[{}]", i), "distances must increase strictly");
       s.lut.push_back({pair[0], pair[1]});

@@ -100,7 +100,8 @@ ScenarioSpec read_scenario(MapReader& r) {
   if (r.has("pen")) s.pen = read_pen(r.map("pen"));
   if (s.pen) s.walls = pen_walls(*s.pen);
   r.list("walls", [&](MapReader& e, std::size_t) { read_wall(e, s.walls.emplace_back()); });
-  r.list("cylinders", [&](MapReader& e, std::size_t) { read_cylinder(e, s.cylinders.emplace_back()); });
+  r.list("cylinders",
+         [&](MapReader& e, std::size_t) { read_cylinder(e, s.cylinders.emplace_back()); });
   r.list("boxes", [&](MapReader& e, std::size_t) { read_box(e, s.boxes.emplace_back()); });
   read_colour(r, "floor_colour", s.floor_colour);
   MapReader light = r.map("light");
@@ -114,7 +115,8 @@ ScenarioSpec read_scenario(MapReader& r) {
   if (!r.has("start")) r.fail_here("missing key 'start' (the robot's start pose)");
   start.number("x_m", s.start.x_m);
   start.number("y_m", s.start.y_m);
-  start.number("heading_deg", s.start.heading_deg, within(-360, 360, "an angle in -360..360 degrees"));
+  start.number("heading_deg", s.start.heading_deg,
+               within(-360, 360, "an angle in -360..360 degrees"));
   start.finish();
   if (s.walls.empty()) r.fail_here("a scenario needs a 'pen' or at least one wall");
   set_bounds(s);

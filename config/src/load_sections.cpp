@@ -36,7 +36,8 @@ void read_sonar(MapReader r, SonarSpec& s) {
   r.number("noise_sigma_m", s.noise_sigma_m, non_negative());
   if (r.has("transducers")) {
     s.transducers.clear();
-    r.list("transducers", [&](MapReader& e, std::size_t) { read_transducer(e, s.transducers.emplace_back()); });
+    r.list("transducers",
+           [&](MapReader& e, std::size_t) { read_transducer(e, s.transducers.emplace_back()); });
     if (s.transducers.empty()) r.fail_here("transducers: expected at least one transducer");
   } else {
     r.raw("transducers");
@@ -108,17 +109,20 @@ void read_dca(MapReader r, dca::Params& p) {
   r.boolean("flush_at_end", p.flush_at_end);
   r.finish();
   if (!p.thresholds.empty() && p.thresholds.size() != static_cast<std::size_t>(p.cells))
-    r.fail(r.raw("thresholds"), "thresholds",
-           fmt::format("expected one threshold per cell ({}), got {}", p.cells, p.thresholds.size()));
+    r.fail(
+        r.raw("thresholds"), "thresholds",
+        fmt::format("expected one threshold per cell ({}), got {}", p.cells, p.thresholds.size()));
 }
 
 void read_analysis(MapReader r, AnalysisSpec& a) {
   r.number("mcav_threshold", a.mcav_threshold, within(0, 1, "a fraction 0..1"));
   r.number("report_period_s", a.report_period_s, positive());
-  r.number("truth_fov_half_deg", a.truth_fov_half_deg, within(0.1, 180, "a half-angle of 0.1..180 degrees"));
+  r.number("truth_fov_half_deg", a.truth_fov_half_deg,
+           within(0.1, 180, "a half-angle of 0.1..180 degrees"));
   r.number("truth_range_mm", a.truth_range_mm, positive());
   r.number("truth_grid_mm", a.truth_grid_mm, positive());
-  r.number("truth_heading_step_deg", a.truth_heading_step_deg, within(0.01, 30, "an angle of 0.01..30 degrees"));
+  r.number("truth_heading_step_deg", a.truth_heading_step_deg,
+           within(0.01, 30, "an angle of 0.01..30 degrees"));
   r.finish();
 }
 
@@ -141,14 +145,16 @@ void read_p3dx(MapReader r, P3dxSpec& p) {
 void check_consistency(MapReader& root, const Config& c) {
   const double steps = c.sim.physics_rate_hz / c.robot.controller.rate_hz;
   if (std::abs(steps - std::round(steps)) > 1e-9)
-    root.fail_here(fmt::format("sim.physics_rate_hz ({}) must be a whole multiple of "
-                               "robot.controller.rate_hz ({})",
-                               c.sim.physics_rate_hz, c.robot.controller.rate_hz));
+    root.fail_here(
+        fmt::format("sim.physics_rate_hz ({}) must be a whole multiple of "
+                    "robot.controller.rate_hz ({})",
+                    c.sim.physics_rate_hz, c.robot.controller.rate_hz));
   for (std::size_t i = 0; i < c.robot.signals.danger_sonars.size(); ++i)
     if (c.robot.signals.danger_sonars[i] >= static_cast<int>(c.sensors.sonar.transducers.size()))
-      root.fail_here(fmt::format("robot.signals.danger_sonars[{}]: transducer {} does not exist ({} "
-                                 "transducers)",
-                                 i, c.robot.signals.danger_sonars[i], c.sensors.sonar.transducers.size()));
+      root.fail_here(
+          fmt::format("robot.signals.danger_sonars[{}]: transducer {} does not exist ({} "
+                      "transducers)",
+                      i, c.robot.signals.danger_sonars[i], c.sensors.sonar.transducers.size()));
 }
 
 }  // namespace dcabot::config::detail

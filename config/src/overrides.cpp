@@ -37,8 +37,8 @@ YAML::Node parse_yaml(std::string_view text, const std::string& name) {
       throw InputError(located(name, 1, 1, "", "expected a mapping of keys at the top level"));
     return root;
   } catch (const YAML::ParserException& e) {
-    throw InputError(located(name, e.mark.line + 1, e.mark.column + 1, "",
-                             "invalid YAML: " + e.msg));
+    throw InputError(
+        located(name, e.mark.line + 1, e.mark.column + 1, "", "invalid YAML: " + e.msg));
   }
 }
 

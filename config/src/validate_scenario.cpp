@@ -17,10 +17,21 @@ using detail::Footprint;
 std::vector<Footprint> obstacle_footprints(const ScenarioSpec& s) {
   std::vector<Footprint> out;
   for (const auto& c : s.cylinders)
-    out.push_back({Footprint::Kind::circle, {c.x_m, c.y_m}, c.radius_m, 0, 0, 0, "cylinder '" + c.name + "'"});
+    out.push_back({Footprint::Kind::circle,
+                   {c.x_m, c.y_m},
+                   c.radius_m,
+                   0,
+                   0,
+                   0,
+                   "cylinder '" + c.name + "'"});
   for (const auto& b : s.boxes)
-    out.push_back({Footprint::Kind::rect, {b.x_m, b.y_m}, 0, b.size_x_m / 2, b.size_y_m / 2,
-                   b.yaw_deg * std::numbers::pi / 180, "box '" + b.name + "'"});
+    out.push_back({Footprint::Kind::rect,
+                   {b.x_m, b.y_m},
+                   0,
+                   b.size_x_m / 2,
+                   b.size_y_m / 2,
+                   b.yaw_deg * std::numbers::pi / 180,
+                   "box '" + b.name + "'"});
   return out;
 }
 
@@ -28,8 +39,12 @@ std::vector<Footprint> wall_footprints(const ScenarioSpec& s) {
   std::vector<Footprint> out;
   for (const auto& w : s.walls) {
     const double length = std::hypot(w.x1_m - w.x0_m, w.y1_m - w.y0_m);
-    out.push_back({Footprint::Kind::rect, {(w.x0_m + w.x1_m) / 2, (w.y0_m + w.y1_m) / 2}, 0,
-                   length / 2, w.thickness_m / 2, std::atan2(w.y1_m - w.y0_m, w.x1_m - w.x0_m),
+    out.push_back({Footprint::Kind::rect,
+                   {(w.x0_m + w.x1_m) / 2, (w.y0_m + w.y1_m) / 2},
+                   0,
+                   length / 2,
+                   w.thickness_m / 2,
+                   std::atan2(w.y1_m - w.y0_m, w.x1_m - w.x0_m),
                    "wall '" + w.name + "'"});
   }
   return out;
@@ -67,12 +82,15 @@ void validate_scenario(const ScenarioSpec& s, const std::string& name) {
     double hx = 0, hy = 0;
     extent(obstacles[i], hx, hy);
     const auto& c = obstacles[i].centre;
-    if (c.x - hx < s.min_x_m || c.x + hx > s.max_x_m || c.y - hy < s.min_y_m || c.y + hy > s.max_y_m)
-      throw InputError(fmt::format("{}: {} lies (partly) outside the arena [{}, {}] x [{}, {}] m", name,
-                                   obstacles[i].name, s.min_x_m, s.max_x_m, s.min_y_m, s.max_y_m));
+    if (c.x - hx < s.min_x_m || c.x + hx > s.max_x_m || c.y - hy < s.min_y_m ||
+        c.y + hy > s.max_y_m)
+      throw InputError(fmt::format("{}: {} lies (partly) outside the arena [{}, {}] x [{}, {}] m",
+                                   name, obstacles[i].name, s.min_x_m, s.max_x_m, s.min_y_m,
+                                   s.max_y_m));
     for (std::size_t j = i + 1; j < obstacles.size(); ++j)
       if (detail::overlap(obstacles[i], obstacles[j]))
-        throw InputError(fmt::format("{}: {} overlaps {}", name, obstacles[i].name, obstacles[j].name));
+        throw InputError(
+            fmt::format("{}: {} overlaps {}", name, obstacles[i].name, obstacles[j].name));
     for (const auto& w : walls)
       if (detail::overlap(obstacles[i], w))
         throw InputError(fmt::format("{}: {} overlaps {}", name, obstacles[i].name, w.name));
@@ -86,8 +104,9 @@ void check_pose(const ScenarioSpec& s, const Pose2& pose, const std::string& nam
   if (pose.x_m - robot_radius_m < s.min_x_m || pose.x_m + robot_radius_m > s.max_x_m ||
       pose.y_m - robot_radius_m < s.min_y_m || pose.y_m + robot_radius_m > s.max_y_m)
     throw InputError(fmt::format(
-        "{}: {} ({}, {}) puts the robot (radius {} m) outside the arena [{}, {}] x [{}, {}] m", name,
-        what, pose.x_m, pose.y_m, robot_radius_m, s.min_x_m, s.max_x_m, s.min_y_m, s.max_y_m));
+        "{}: {} ({}, {}) puts the robot (radius {} m) outside the arena [{}, {}] x [{}, {}] m",
+        name, what, pose.x_m, pose.y_m, robot_radius_m, s.min_x_m, s.max_x_m, s.min_y_m,
+        s.max_y_m));
   for (const auto& group : {obstacle_footprints(s), wall_footprints(s)})
     for (const auto& f : group)
       if (detail::overlap(robot, f))

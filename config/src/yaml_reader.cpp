@@ -1,9 +1,9 @@
 #include "yaml_reader.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fmt/format.h>
 #include <utility>
 
 #include "dcabot/common/error.hpp"
@@ -56,7 +56,7 @@ Range within(double min, double max, const char* what) { return {min, max, false
 
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
-  if (node.IsScalar()) return "\"" + node.Scalar() + "\"";
+  if (node.IsScalar()) return node.Scalar().empty() ? "an empty string" : node.Scalar();
   if (node.IsSequence()) return "a list";
   return "a mapping";
 }
@@ -89,19 +89,21 @@ void MapReader::fail(const YAML::Node& at, const std::string& key, const std::st
 void MapReader::fail_here(const std::string& what) const { fail(node_, "", what); }
 
 bool MapReader::has(const char* key) const {
-  return node_.IsMap() && std::as_const(node_)[key].IsDefined() && !std::as_const(node_)[key].IsNull();
+  return node_.IsMap() && std::as_const(node_)[key].IsDefined() &&
+         !std::as_const(node_)[key].IsNull();
 }
 
 YAML::Node MapReader::raw(const char* key) {
   read_.insert(key);
-  if (!node_.IsMap()) return YAML::Node();
+  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
   YAML::Node value = std::as_const(node_)[key];
-  return value.IsDefined() && !value.IsNull() ? value : YAML::Node();
+  return value.IsDefined() && !value.IsNull() ? value : YAML::Node(YAML::NodeType::Undefined);
 }
 
 YAML::Node MapReader::scalar(const char* key, const char* what) {
   YAML::Node value = raw(key);
-  if (value && !value.IsScalar()) fail(value, key, fmt::format("expected {}, got {}", what, describe(value)));
+  if (value && !value.IsScalar())
+    fail(value, key, fmt::format("expected {}, got {}", what, describe(value)));
   return value;
 }
 
@@ -166,20 +168,23 @@ void MapReader::numbers(const char* key, std::vector<double>& out, const Range& 
   if (value) numbers_of(value, key, out, range, min_size, max_size);
 }
 
-void MapReader::numbers_of(const YAML::Node& value, const std::string& key, std::vector<double>& out,
-                           const Range& range, std::size_t min_size, std::size_t max_size) const {
+void MapReader::numbers_of(const YAML::Node& value, const std::string& key,
+                           std::vector<double>& out, const Range& range, std::size_t min_size,
+                           std::size_t max_size) const {
   const std::string count = min_size == max_size ? std::to_string(min_size)
                             : max_size == std::numeric_limits<std::size_t>::max()
                                 ? fmt::format("at least {}", min_size)
                                 : fmt::format("{} to {}", min_size, max_size);
   if (!value.IsSequence() || value.size() < min_size || value.size() > max_size)
-    fail(value, key, fmt::format("expected a list of {} ({}), got {}", range.what, count, describe(value)));
+    fail(value, key,
+         fmt::format("expected a list of {} ({}), got {}", range.what, count, describe(value)));
   std::vector<double> parsed;
   for (std::size_t i = 0; i < value.size(); ++i) {
     const YAML::Node item = value[i];
     double v = 0;
     if (!item.IsScalar() || !parse_double(item.Scalar(), v) || !in_range(v, range))
-      fail(item, fmt::format("{}[{}]", key, i), fmt::format("expected {}, got {}", range.what, describe(item)));
+      fail(item, fmt::format("{}[{}]", key, i),
+           fmt::format("expected {}, got {}", range.what, describe(item)));
     parsed.push_back(v);
   }
   out = std::move(parsed);
@@ -218,7 +223,8 @@ void MapReader::choice_impl(const char* key, int& chosen,
 MapReader MapReader::map(const char* key) {
   YAML::Node value = raw(key);
   MapReader child(value, source_, key_path(key));
-  if (!value && node_.IsMap() && std::as_const(node_)[key].IsDefined()) child.node_ = std::as_const(node_)[key];
+  if (!value && node_.IsMap() && std::as_const(node_)[key].IsDefined())
+    child.node_ = std::as_const(node_)[key];
   return child;
 }
 

@@ -18,8 +18,8 @@ namespace dcabot::config::detail {
 
 /// Where values come from: the file, and which key paths --set replaced.
 struct Source {
-  std::string file;                   ///< as the user named it
-  std::set<std::string> overridden;   ///< key paths given on the command line
+  std::string file;                  ///< as the user named it
+  std::set<std::string> overridden;  ///< key paths given on the command line
 };
 
 /// An inclusive or exclusive numeric range; `what` is the phrase used in errors.

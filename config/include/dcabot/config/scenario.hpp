@@ -23,17 +23,17 @@ struct Pose2 {
 /// A vertical cylinder standing on the floor.
 struct CylinderSpec {
   std::string name;
-  double x_m{0}, y_m{0};   ///< centre on the floor
+  double x_m{0}, y_m{0};  ///< centre on the floor
   double radius_m{0.1};
   double height_m{0.25};
   Rgb colour{1.0, 0.41, 0.71};
-  bool anomalous{false};   ///< the theoretical model's "dangerous" object
+  bool anomalous{false};  ///< the theoretical model's "dangerous" object
 };
 
 /// An axis-aligned-then-rotated box standing on the floor.
 struct BoxSpec {
   std::string name;
-  double x_m{0}, y_m{0};          ///< centre on the floor
+  double x_m{0}, y_m{0};  ///< centre on the floor
   double size_x_m{0.2}, size_y_m{0.2};
   double height_m{0.3};
   double yaw_deg{0};
@@ -67,9 +67,9 @@ struct LightSpec {
 
 struct ScenarioSpec {
   std::string name;
-  std::string source_file;             ///< absolute path it was read from
-  std::optional<PenSpec> pen;          ///< as given; its walls are also in `walls`
-  std::vector<WallSpec> walls;         ///< every wall, the pen's first
+  std::string source_file;      ///< absolute path it was read from
+  std::optional<PenSpec> pen;   ///< as given; its walls are also in `walls`
+  std::vector<WallSpec> walls;  ///< every wall, the pen's first
   std::vector<CylinderSpec> cylinders;
   std::vector<BoxSpec> boxes;
   Rgb floor_colour{0.35, 0.35, 0.35};
