@@ -1,0 +1,31 @@
+#pragma once
+// The robot's camera (Canon VC-C4 on the top plate) rendered by dcabot_render
+// from a render::Scene built out of the scenario.
+#include "dcabot/config/scenario.hpp"
+#include "dcabot/config/spec.hpp"
+#include "dcabot/render/renderer.hpp"
+#include "dcabot/robot/device.hpp"
+
+namespace dcabot::sim {
+
+/// Walls and boxes as boxes, cylinders, the floor (padded past the arena) and the light.
+render::Scene scene_from_scenario(const config::ScenarioSpec& scenario);
+
+/// Where the camera is when the robot stands at `pose` (pen frame).
+render::CameraPose camera_pose(const config::CameraSpec& spec, const config::Pose2& pose);
+render::CameraModel camera_model(const config::CameraSpec& spec);
+
+class SimCamera {
+ public:
+  /// `render_threads` goes to llvmpipe as LP_NUM_THREADS (SimSpec.render_threads).
+  SimCamera(const config::ScenarioSpec& scenario, const config::CameraSpec& spec,
+            int render_threads);
+  robot::CameraImage capture(const config::Pose2& pose, double stamp_s);
+  const config::CameraSpec& spec() const { return spec_; }
+
+ private:
+  config::CameraSpec spec_;
+  render::Renderer renderer_;
+};
+
+}  // namespace dcabot::sim

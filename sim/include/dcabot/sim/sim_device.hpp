@@ -1,0 +1,60 @@
+#pragma once
+// The simulated P3-DX as a robot::Device, in lockstep with simulated time.
+// read() first advances the world by one control period (1 / controller
+// rate_hz) applying the last written command, then returns the frame stamped
+// with the new time: the first read() returns t = period, never t = 0.
+// Encoders come every frame; laser and camera when due at their rates (scan k
+// at t = k / rate); sonar echoes fired since the previous frame, each stamped.
+// What the recorder needs (true pose, collisions, time) is outside Device.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "dcabot/common/rng.hpp"
+#include "dcabot/config/spec.hpp"
+#include "dcabot/robot/device.hpp"
+#include "dcabot/sim/sensors.hpp"
+#include "dcabot/sim/world.hpp"
+
+namespace dcabot::sim {
+
+class SimCamera;
+
+struct SimOptions {
+  bool camera{true};  ///< false: no OpenGL context, frames carry no image
+};
+
+class SimDevice : public robot::Device {
+ public:
+  SimDevice(const config::Config& config, std::uint64_t world_seed, SimOptions options = {});
+  ~SimDevice() override;
+
+  robot::SensorFrame read() override;
+  void write(const robot::DriveCommand& command) override;
+  void stop() override;
+
+  config::Pose2 true_pose() const { return world_.pose(); }
+  double time_s() const { return world_.time_s(); }
+  int collision_count() const { return world_.collision_count(); }
+  const std::vector<Contact>& collisions() const { return world_.collisions(); }
+  const World& world() const { return world_; }
+  const Encoders& encoders() const { return encoders_; }
+
+ private:
+  void physics_step(robot::SensorFrame& frame);
+  void sample_due_sensors(robot::SensorFrame& frame);
+
+  config::SensorsSpec sensors_;
+  config::BodySpec body_;
+  std::int64_t steps_per_control_{10};
+  World world_;
+  SonarRing sonar_;
+  Encoders encoders_;
+  std::optional<Rng> laser_noise_, sonar_noise_;
+  std::unique_ptr<SimCamera> camera_;
+  robot::DriveCommand command_{};
+  std::int64_t laser_count_{0}, camera_count_{0}, sonar_count_{0};
+};
+
+}  // namespace dcabot::sim

@@ -1,0 +1,70 @@
+// Scene building and the camera pose on the robot.
+#include "dcabot/sim/camera.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace dcabot::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+render::Colour colour(const config::Rgb& c) {
+  return {static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b)};
+}
+
+}  // namespace
+
+render::Scene scene_from_scenario(const config::ScenarioSpec& scenario) {
+  render::Scene scene;
+  const double pad_m = 2.0;  // floor beyond the walls, as in the physics world
+  scene.floor_min_x_m = scenario.min_x_m - pad_m;
+  scene.floor_min_y_m = scenario.min_y_m - pad_m;
+  scene.floor_max_x_m = scenario.max_x_m + pad_m;
+  scene.floor_max_y_m = scenario.max_y_m + pad_m;
+  scene.floor_colour = colour(scenario.floor_colour);
+  for (const auto& w : scenario.walls) {
+    const double dx = w.x1_m - w.x0_m, dy = w.y1_m - w.y0_m;
+    scene.boxes.push_back({(w.x0_m + w.x1_m) / 2, (w.y0_m + w.y1_m) / 2, w.height_m / 2,
+                           std::hypot(dx, dy), w.thickness_m, w.height_m, std::atan2(dy, dx),
+                           colour(w.colour)});
+  }
+  for (const auto& b : scenario.boxes) {
+    scene.boxes.push_back({b.x_m, b.y_m, b.height_m / 2, b.size_x_m, b.size_y_m, b.height_m,
+                           b.yaw_deg * kDegToRad, colour(b.colour)});
+  }
+  for (const auto& c : scenario.cylinders) {
+    scene.cylinders.push_back({c.x_m, c.y_m, c.radius_m, c.height_m, colour(c.colour)});
+  }
+  const auto& l = scenario.light;
+  scene.light = {l.x_m, l.y_m, l.z_m, static_cast<float>(l.ambient), static_cast<float>(l.diffuse)};
+  return scene;
+}
+
+render::CameraPose camera_pose(const config::CameraSpec& spec, const config::Pose2& pose) {
+  const double yaw_rad = pose.heading_deg * kDegToRad;
+  return {pose.x_m + spec.mount_x_m * std::cos(yaw_rad),
+          pose.y_m + spec.mount_x_m * std::sin(yaw_rad), spec.mount_z_m, yaw_rad,
+          spec.tilt_deg * kDegToRad};
+}
+
+render::CameraModel camera_model(const config::CameraSpec& spec) {
+  render::CameraModel model;
+  model.width_px = spec.width_px;
+  model.height_px = spec.height_px;
+  model.hfov_deg = spec.hfov_deg;
+  return model;
+}
+
+SimCamera::SimCamera(const config::ScenarioSpec& scenario, const config::CameraSpec& spec,
+                     int render_threads)
+    : spec_(spec),
+      renderer_(scene_from_scenario(scenario), camera_model(spec),
+                render::make_osmesa_context(spec.width_px, spec.height_px, render_threads)) {}
+
+robot::CameraImage SimCamera::capture(const config::Pose2& pose, double stamp_s) {
+  render::Image image = renderer_.render(camera_pose(spec_, pose));
+  return {stamp_s, image.width_px, image.height_px, std::move(image.rgb)};
+}
+
+}  // namespace dcabot::sim

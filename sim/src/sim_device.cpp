@@ -1,0 +1,92 @@
+// The lockstep device: physics steps, sensor schedules and noise streams.
+#include "dcabot/sim/sim_device.hpp"
+
+#include <cmath>
+#include "dcabot/common/error.hpp"
+
+#include "dcabot/sim/camera.hpp"
+
+namespace dcabot::sim {
+namespace {
+
+constexpr double kDueSlackS = 1e-9;  ///< sensor due times are compared in floating point
+
+std::optional<Rng> noise_stream(const config::SensorsSpec& s, std::uint64_t seed,
+                                const char* purpose) {
+  if (!s.noise) return std::nullopt;
+  return Rng(derive_seed(seed, purpose));
+}
+
+}  // namespace
+
+SimDevice::SimDevice(const config::Config& config, std::uint64_t world_seed, SimOptions options)
+    : sensors_(config.sensors),
+      body_(config.robot.body),
+      world_(config.scenario, config.robot.body, config.sim.physics_rate_hz, config.scenario.start),
+      sonar_(config.sensors.sonar),
+      encoders_(config.robot.body, config.sensors.encoders,
+                noise_stream(config.sensors, world_seed, "encoders")),
+      laser_noise_(noise_stream(config.sensors, world_seed, "laser")),
+      sonar_noise_(noise_stream(config.sensors, world_seed, "sonar")) {
+  const double steps = config.sim.physics_rate_hz / config.robot.controller.rate_hz;
+  steps_per_control_ = std::llround(steps);
+  if (steps_per_control_ < 1 || std::abs(steps - double(steps_per_control_)) > 1e-6) {
+    throw InputError("sim.physics_rate_hz must be a whole multiple of robot.controller.rate_hz");
+  }
+  if (options.camera) {
+    camera_ = std::make_unique<SimCamera>(config.scenario, config.sensors.camera,
+                                          config.sim.render_threads);
+  }
+}
+
+SimDevice::~SimDevice() = default;
+
+void SimDevice::write(const robot::DriveCommand& command) { command_ = command; }
+void SimDevice::stop() { command_ = {}; }
+
+robot::SensorFrame SimDevice::read() {
+  robot::SensorFrame frame;
+  for (std::int64_t i = 0; i < steps_per_control_; ++i) physics_step(frame);
+  frame.stamp_s = world_.time_s();
+  frame.encoders = encoders_.reading(frame.stamp_s);
+  return frame;
+}
+
+void SimDevice::physics_step(robot::SensorFrame& frame) {
+  const double half_base_m = body_.wheel_base_m / 2;
+  const double left_mps = command_.v_mps - command_.omega_radps * half_base_m;
+  const double right_mps = command_.v_mps + command_.omega_radps * half_base_m;
+  world_.set_wheel_speeds(left_mps, right_mps);
+  world_.step();
+  encoders_.advance(left_mps * world_.step_s(), right_mps * world_.step_s());
+  const bool driving = left_mps != 0.0 || right_mps != 0.0;
+  frame.stalled = frame.stalled || (driving && world_.in_contact());
+  sample_due_sensors(frame);
+}
+
+void SimDevice::sample_due_sensors(robot::SensorFrame& frame) {
+  const double t_s = world_.time_s();
+  const auto due = [t_s](std::int64_t next, double period_s) {
+    return t_s + kDueSlackS >= double(next) * period_s;
+  };
+  if (due(laser_count_ + 1, 1.0 / sensors_.laser.rate_hz)) {
+    ++laser_count_;
+    frame.laser = scan_laser(world_, sensors_.laser, t_s, laser_noise_ ? &*laser_noise_ : nullptr);
+  }
+  // Front (0..n/2-1) and rear (n/2..n-1) arrays each fire one transducer per period, in order.
+  const int per_array = sonar_.count() / 2;
+  while (per_array > 0 && due(sonar_count_ + 1, sensors_.sonar.fire_period_s)) {
+    const int slot = static_cast<int>(sonar_count_ % per_array);
+    ++sonar_count_;
+    for (int index : {slot, slot + per_array}) {
+      const double range_m = sonar_.fire(world_, index, sonar_noise_ ? &*sonar_noise_ : nullptr);
+      frame.sonar.push_back({t_s, index, range_m});
+    }
+  }
+  if (camera_ && due(camera_count_ + 1, 1.0 / sensors_.camera.rate_hz)) {
+    ++camera_count_;
+    frame.camera = camera_->capture(world_.pose(), t_s);
+  }
+}
+
+}  // namespace dcabot::sim

@@ -1,0 +1,125 @@
+// Stepping the world, ray casts and contact bookkeeping.
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
+
+#include <cmath>
+
+#include "world_state.hpp"
+
+namespace dcabot::sim {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr btScalar kTouchM = btScalar(0.001);  ///< contact points closer than this touch
+
+btVector3 bt(const Eigen::Vector3d& v) {
+  return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())};
+}
+
+double yaw_of(const btRigidBody& body) {
+  const btQuaternion q = body.getWorldTransform().getRotation();
+  // Rotation is about z only (angular factor 0, 0, 1).
+  return 2.0 * std::atan2(double(q.z()), double(q.w()));
+}
+
+}  // namespace
+
+void World::set_wheel_speeds(double left_mps, double right_mps) {
+  state_->left_mps = left_mps;
+  state_->right_mps = right_mps;
+}
+
+void World::step() {
+  State& s = *state_;
+  const double v = (s.right_mps + s.left_mps) / 2;
+  const double omega = (s.right_mps - s.left_mps) / s.body.wheel_base_m;
+  // Move along the chord of this step's arc (direction heading + half the turn,
+  // length scaled by sinc): the integrated points then lie exactly on the arc.
+  const double half_turn = omega * s.step_s / 2;
+  const double chord = std::abs(half_turn) > 1e-9 ? std::sin(half_turn) / half_turn : 1.0;
+  const double heading = yaw_of(*s.robot) + half_turn;
+  s.robot->setLinearVelocity(btVector3(btScalar(v * chord * std::cos(heading)),
+                                       btScalar(v * chord * std::sin(heading)), 0));
+  s.robot->setAngularVelocity(btVector3(0, 0, btScalar(omega)));
+  s.world.stepSimulation(btScalar(s.step_s), 0);  // 0 substeps: exactly one fixed step
+  ++s.steps;
+  s.record_contacts();
+}
+
+void World::State::record_contacts() {
+  std::set<int> now;
+  const int manifolds = dispatcher.getNumManifolds();
+  for (int i = 0; i < manifolds; ++i) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+    const btCollisionObject* other = m->getBody0() == robot.get() ? m->getBody1() : m->getBody0();
+    if (other == robot.get() || (m->getBody0() != robot.get() && m->getBody1() != robot.get())) {
+      continue;
+    }
+    for (int p = 0; p < m->getNumContacts(); ++p) {
+      if (m->getContactPoint(p).getDistance() < kTouchM) now.insert(other->getUserIndex());
+    }
+  }
+  for (int index : now) {
+    if (!touching.contains(index)) {
+      contacts.push_back({double(steps) * step_s, names.at(std::size_t(index))});
+    }
+  }
+  touching = std::move(now);
+}
+
+double World::step_s() const { return state_->step_s; }
+double World::time_s() const { return double(state_->steps) * state_->step_s; }
+std::int64_t World::steps() const { return state_->steps; }
+
+config::Pose2 World::pose() const {
+  const btVector3 p = state_->robot->getWorldTransform().getOrigin();
+  return {double(p.x()), double(p.y()), yaw_of(*state_->robot) * kRadToDeg};
+}
+
+Eigen::Vector3d World::to_world(const Eigen::Vector3d& robot_point) const {
+  const btVector3 p = state_->robot->getWorldTransform().getOrigin();
+  const double yaw = yaw_of(*state_->robot);
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return {double(p.x()) + c * robot_point.x() - s * robot_point.y(),
+          double(p.y()) + s * robot_point.x() + c * robot_point.y(), robot_point.z()};
+}
+
+std::optional<double> World::cast_ray(const Eigen::Vector3d& from_world,
+                                      const Eigen::Vector3d& dir_world, double max_m) const {
+  const btVector3 from = bt(from_world);
+  const btVector3 to = bt(from_world + dir_world * max_m);
+  btCollisionWorld::ClosestRayResultCallback hit(from, to);
+  hit.m_collisionFilterGroup = kRobotGroup;  // the obstacles' mask accepts "robot" queries
+  hit.m_collisionFilterMask = kObstacleGroup;
+  hit.m_flags = btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;  // exact, not subsimplex
+  state_->world.rayTest(from, to, hit);
+  if (!hit.hasHit()) return std::nullopt;
+  return double(hit.m_closestHitFraction) * max_m;
+}
+
+int World::collision_count() const { return static_cast<int>(state_->contacts.size()); }
+const std::vector<Contact>& World::collisions() const { return state_->contacts; }
+bool World::in_contact() const { return !state_->touching.empty(); }
+
+std::vector<std::string> World::overlapping() const {
+  struct Collect : btCollisionWorld::ContactResultCallback {
+    const State* s{nullptr};
+    std::set<int> hits;
+    btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      const btCollisionObject* other = a->getCollisionObject() == s->robot.get()
+                                           ? b->getCollisionObject()
+                                           : a->getCollisionObject();
+      if (point.getDistance() < 0) hits.insert(other->getUserIndex());
+      return 0;
+    }
+  } collect;
+  collect.s = state_.get();
+  collect.m_collisionFilterGroup = kRobotGroup;
+  collect.m_collisionFilterMask = kObstacleGroup;
+  state_->world.contactTest(state_->robot.get(), collect);
+  std::vector<std::string> out;
+  for (int index : collect.hits) out.push_back(state_->names.at(std::size_t(index)));
+  return out;
+}
+
+}  // namespace dcabot::sim

@@ -1,0 +1,112 @@
+// Building the world: static obstacles from the scenario and the robot body.
+#include <cmath>
+#include <numbers>
+
+#include "world_state.hpp"
+
+namespace dcabot::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kGroundClearanceM = 0.02;  ///< body floats above the floor: no floor friction
+constexpr double kMarginM = 0.002;          ///< small margin: rims barely rounded
+
+btTransform at(double x_m, double y_m, double z_m, double yaw_rad = 0.0) {
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(btVector3(btScalar(x_m), btScalar(y_m), btScalar(z_m)));
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(yaw_rad)));
+  return t;
+}
+
+std::unique_ptr<btCollisionShape> box(double sx_m, double sy_m, double sz_m) {
+  auto shape = std::make_unique<btBoxShape>(
+      btVector3(btScalar(sx_m / 2), btScalar(sy_m / 2), btScalar(sz_m / 2)));
+  shape->setMargin(btScalar(kMarginM));
+  return shape;
+}
+
+void add_scenario(World::State& s, const config::ScenarioSpec& scenario) {
+  const double pad_m = 2.0;  // the floor reaches past the walls
+  const double fx = scenario.max_x_m - scenario.min_x_m + 2 * pad_m;
+  const double fy = scenario.max_y_m - scenario.min_y_m + 2 * pad_m;
+  s.add_static(box(fx, fy, 0.1),
+               at((scenario.min_x_m + scenario.max_x_m) / 2,
+                  (scenario.min_y_m + scenario.max_y_m) / 2, -0.05),
+               "floor", kFloorGroup);
+  for (const auto& w : scenario.walls) {
+    const double dx = w.x1_m - w.x0_m, dy = w.y1_m - w.y0_m;
+    s.add_static(
+        box(std::hypot(dx, dy), w.thickness_m, w.height_m),
+        at((w.x0_m + w.x1_m) / 2, (w.y0_m + w.y1_m) / 2, w.height_m / 2, std::atan2(dy, dx)),
+        w.name, kObstacleGroup);
+  }
+  for (const auto& c : scenario.cylinders) {
+    auto shape = std::make_unique<btCylinderShapeZ>(
+        btVector3(btScalar(c.radius_m), btScalar(c.radius_m), btScalar(c.height_m / 2)));
+    shape->setMargin(btScalar(kMarginM));
+    s.add_static(std::move(shape), at(c.x_m, c.y_m, c.height_m / 2), c.name, kObstacleGroup);
+  }
+  for (const auto& b : scenario.boxes) {
+    s.add_static(box(b.size_x_m, b.size_y_m, b.height_m),
+                 at(b.x_m, b.y_m, b.height_m / 2, b.yaw_deg * kDegToRad), b.name, kObstacleGroup);
+  }
+}
+
+}  // namespace
+
+void World::State::add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& pose,
+                              const std::string& name, int group) {
+  auto object = std::make_unique<btCollisionObject>();
+  object->setCollisionShape(shape.get());
+  object->setWorldTransform(pose);
+  object->setUserIndex(static_cast<int>(names.size()));
+  object->setFriction(btScalar(0.3));
+  names.push_back(name);
+  world.addCollisionObject(object.get(), group, kRobotGroup);
+  shapes.push_back(std::move(shape));
+  statics.push_back(std::move(object));
+}
+
+void World::State::add_robot(const config::Pose2& start) {
+  const double height_m = body.height_m - kGroundClearanceM;
+  auto hull = box(body.length_m, body.width_m, height_m);
+  body_shape = std::make_unique<btCompoundShape>();
+  // The axle centre is the body origin; the box reaches front_m ahead of it.
+  body_shape->addChildShape(at(body.front_m - body.length_m / 2, 0, 0), hull.get());
+  shapes.push_back(std::move(hull));
+  btVector3 inertia;
+  body_shape->calculateLocalInertia(btScalar(body.mass_kg), inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(body.mass_kg), nullptr, body_shape.get(),
+                                                inertia);
+  info.m_startWorldTransform =
+      at(start.x_m, start.y_m, kGroundClearanceM + height_m / 2, start.heading_deg * kDegToRad);
+  info.m_friction = btScalar(0.3);
+  robot = std::make_unique<btRigidBody>(info);
+  robot->setUserIndex(-1);
+  robot->setLinearFactor(btVector3(1, 1, 0));  // planar: x, y and yaw only
+  robot->setAngularFactor(btVector3(0, 0, 1));
+  robot->setActivationState(DISABLE_DEACTIVATION);
+  robot->setCcdMotionThreshold(btScalar(0.01));  // sweep fast steps: never tunnel
+  robot->setCcdSweptSphereRadius(btScalar(0.05));
+  world.addRigidBody(robot.get(), kRobotGroup, kObstacleGroup);
+}
+
+World::State::~State() {
+  if (robot) world.removeRigidBody(robot.get());
+  for (auto& object : statics) world.removeCollisionObject(object.get());
+}
+
+World::World(const config::ScenarioSpec& scenario, const config::BodySpec& body,
+             double physics_rate_hz, const config::Pose2& start)
+    : state_(std::make_unique<State>()) {
+  state_->body = body;
+  state_->step_s = 1.0 / physics_rate_hz;
+  state_->world.setGravity(btVector3(0, 0, 0));  // planar body: gravity has nothing to do
+  add_scenario(*state_, scenario);
+  state_->add_robot(start);
+}
+
+World::~World() = default;
+
+}  // namespace dcabot::sim
