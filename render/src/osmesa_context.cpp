@@ -13,6 +13,20 @@
 
 #include "dcabot/render/renderer.hpp"
 
+// Mesa 21.2+ OSMesaDestroyContext never frees the context's framebuffer
+// (about 120 bytes each): not ours to fix, so LeakSanitizer is told to skip it.
+// It lives here because every program that renders links this file.
+#if defined(__SANITIZE_ADDRESS__)
+#define DCABOT_RENDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DCABOT_RENDER_ASAN 1
+#endif
+#endif
+#ifdef DCABOT_RENDER_ASAN
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif
+
 namespace dcabot::render {
 namespace {
 
