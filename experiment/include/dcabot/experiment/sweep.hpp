@@ -1,0 +1,65 @@
+#pragma once
+// The migration-median sweep (the paper's section 4): every median x run, N
+// at a time, resumable, and reproducible whatever N is; shards for clusters.
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "dcabot/config/spec.hpp"
+#include "dcabot/experiment/run.hpp"
+
+namespace dcabot::experiment {
+
+/// Shard `index` of `count` (0-based) runs every run k of the list with k mod count == index.
+struct Shard {
+  int index{0};
+  int count{1};
+};
+/// Parses "I/N"; InputError when malformed or I >= N.
+Shard parse_shard(const std::string& text);
+
+/// Medians ascending, then run indices ascending.
+std::vector<RunKey> run_list(const config::Config& config);
+std::vector<RunKey> shard_runs(const std::vector<RunKey>& runs, const Shard& shard);
+
+enum class ProgressStyle { automatic, bar, lines, quiet };
+
+struct SweepOptions {
+  std::filesystem::path out;  ///< sweep folder; empty: experiment.output
+  int jobs{0};                ///< runs at a time; 0: the number of cores
+  bool force{false};          ///< allow a folder made with a different configuration
+  std::optional<Shard> shard;
+  bool figures{true};         ///< draw figures at the end (needs gnuplot)
+  ProgressStyle progress{ProgressStyle::automatic};
+  std::ostream* log{nullptr};  ///< progress and messages; nullptr: std::cerr
+};
+
+struct RunFailure {
+  RunKey key;
+  std::string error;
+};
+
+struct SweepResult {
+  std::filesystem::path dir;
+  int ran{0};
+  int skipped{0};  ///< complete already
+  std::vector<RunFailure> failures;
+};
+
+/// Runs the sweep (or its shard) into the folder, then, unless sharded,
+/// writes truth.csv, the aggregate CSVs and the figures. One failed run is
+/// reported and does not stop the others.
+SweepResult sweep(const config::Config& config, const SweepOptions& options);
+
+struct MergeResult {
+  std::vector<RunKey> missing;  ///< runs without a complete folder
+};
+
+/// Builds the sweep-level CSVs and figures from the complete run folders of
+/// `dir` (its config.yaml, or `config` when given); lists missing runs.
+MergeResult merge(const std::filesystem::path& dir, bool figures, std::ostream& log,
+                  const config::Config* config = nullptr);
+
+}  // namespace dcabot::experiment

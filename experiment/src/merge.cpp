@@ -1,0 +1,74 @@
+// merge(): the sweep-level results from the complete run folders only.
+#include <fmt/format.h>
+
+#include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/analysis/plot.hpp"
+#include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/experiment/sweep.hpp"
+
+namespace dcabot::experiment {
+namespace fs = std::filesystem;
+
+config::Config sweep_base(const config::Config& config);
+
+namespace {
+
+/// The sweep's configuration, rebuilt from the first complete run folder.
+config::Config base_from_runs(const fs::path& dir) {
+  for (const auto& folder : analysis::find_run_folders(dir)) {
+    if (!fs::is_regular_file(folder.dir / kRunDoneFile)) continue;
+    const fs::path file = folder.dir / "config.yaml";
+    return sweep_base(config::parse_config(read_file(file), file.string(), folder.dir));
+  }
+  throw InputError(fmt::format("{}: no complete run folders (M###/runN/{}) to merge", dir.string(),
+                               kRunDoneFile));
+}
+
+std::vector<analysis::MedianSeries> complete_series(const fs::path& dir,
+                                                    const config::Config& base,
+                                                    const char* fpfn_file,
+                                                    std::vector<RunKey>* missing) {
+  std::vector<analysis::MedianSeries> series;
+  for (const RunKey& key : run_list(base)) {
+    const fs::path run_dir = dir / run_folder(key);
+    if (!run_complete(run_dir, config::to_yaml(run_config(base, key.median)))) {
+      if (missing) missing->push_back(key);
+      continue;
+    }
+    if (series.empty() || series.back().median != key.median) series.push_back({key.median, {}});
+    if (fs::is_regular_file(run_dir / fpfn_file))
+      series.back().runs.push_back({key.run, analysis::read_fpfn(run_dir / fpfn_file)});
+  }
+  return series;
+}
+
+}  // namespace
+
+MergeResult merge(const fs::path& dir, bool figures, std::ostream& log,
+                  const config::Config* config) {
+  const config::Config base = config ? *config : base_from_runs(dir);
+  MergeResult result;
+  write_file_atomic(dir / "config.yaml", config::to_yaml(base));
+  const analysis::TruthTable truth =
+      analysis::compute_truth(base.scenario, base.robot.antigen, base.analysis);
+  write_file_atomic(dir / "truth.csv", analysis::truth_csv(truth));
+  for (const bool truepose : {false, true}) {
+    const auto series = complete_series(dir, base, truepose ? "fpfn_truepose.csv" : "fpfn.csv",
+                                        truepose ? nullptr : &result.missing);
+    const std::string suffix = truepose ? "_truepose" : "";
+    write_file_atomic(dir / fmt::format("fpfn_by_median{}.csv", suffix),
+                      analysis::fpfn_by_median_csv(series));
+    write_file_atomic(dir / fmt::format("summary{}.csv", suffix), analysis::summary_csv(series));
+  }
+  for (const RunKey& key : result.missing)
+    log << fmt::format("merge: {} is missing or incomplete\n", run_folder(key).generic_string());
+  if (figures) analysis::plot_sweep(dir);
+  log << fmt::format("merge: {} of {} runs complete; results in {}\n",
+                     run_list(base).size() - result.missing.size(), run_list(base).size(),
+                     dir.string());
+  return result;
+}
+
+}  // namespace dcabot::experiment
