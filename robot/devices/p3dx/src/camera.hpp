@@ -1,0 +1,35 @@
+#pragma once
+// Latest frame from any OpenCV VideoCapture source, grabbed on its own thread
+// so a slow or live source never stalls the control loop.
+#include <atomic>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <opencv2/videoio.hpp>
+
+#include "dcabot/robot/device.hpp"
+
+namespace dcabot::p3dx {
+
+class Camera {
+ public:
+  explicit Camera(const std::string& source);
+  ~Camera();
+  Camera(const Camera&) = delete;
+  Camera& operator=(const Camera&) = delete;
+  /// The newest frame not yet taken (RGB8), stamped by the caller.
+  std::optional<robot::CameraImage> take(double stamp_s);
+
+ private:
+  cv::VideoCapture capture_;
+  std::mutex mutex_;
+  cv::Mat latest_;
+  bool fresh_{false};
+  std::atomic<bool> quit_{false};
+  std::thread worker_;
+  void loop();
+};
+
+}  // namespace dcabot::p3dx
