@@ -18,8 +18,10 @@ struct AntigenCell {
   bool operator==(const AntigenCell&) const = default;
 };
 
-/// Ids are decimal-readable: (sx + 1000) * 1e6 + (sy + 1000) * 1e3 + segment,
-/// so 1003007005 is square (3, 7), segment 5. Valid for |sx|, |sy| < 1000.
+/// Ids are decimal-readable: (sx + 1000) * 1e7 + (sy + 1000) * 1e3 + segment,
+/// four digits per square index and three for the segment, so 10031007005 is
+/// square (3, 7), segment 5, and 9991002000 is square (-1, 2), segment 0.
+/// Valid (and one-to-one) for |sx|, |sy| < 1000 and segments < 1000.
 constexpr std::uint64_t kAntigenSquareOffset = 1000;
 
 inline int segment_count(const config::AntigenSpec& spec) {
@@ -32,20 +34,24 @@ inline AntigenCell antigen_cell(const config::AntigenSpec& spec, double x_m, dou
   const int segments = segment_count(spec);
   double wrapped = std::fmod(heading_deg, 360.0);
   if (wrapped < 0) wrapped += 360.0;
-  const int segment = std::min(segments - 1, static_cast<int>(std::floor(wrapped / spec.segment_deg)));
-  return {static_cast<int>(std::floor(x_m / square_m)), static_cast<int>(std::floor(y_m / square_m)),
-          segment};
+  const int segment =
+      std::min(segments - 1, static_cast<int>(std::floor(wrapped / spec.segment_deg)));
+  return {static_cast<int>(std::floor(x_m / square_m)),
+          static_cast<int>(std::floor(y_m / square_m)), segment};
 }
 
 inline std::uint64_t encode_antigen(const AntigenCell& c) {
-  const auto sx = static_cast<std::uint64_t>(std::clamp(c.square_x, -999, 999) + 1000);
-  const auto sy = static_cast<std::uint64_t>(std::clamp(c.square_y, -999, 999) + 1000);
-  return sx * 1000000ULL + sy * 1000ULL + static_cast<std::uint64_t>(c.segment);
+  const int offset = static_cast<int>(kAntigenSquareOffset);
+  const auto sx = static_cast<std::uint64_t>(std::clamp(c.square_x, -999, 999) + offset);
+  const auto sy = static_cast<std::uint64_t>(std::clamp(c.square_y, -999, 999) + offset);
+  // sy + 1000 needs four digits (1..1999), so sx starts at 1e7, not 1e6.
+  return sx * 10000000ULL + sy * 1000ULL + static_cast<std::uint64_t>(c.segment);
 }
 
 inline AntigenCell decode_antigen(std::uint64_t id) {
-  return {static_cast<int>(id / 1000000ULL) - 1000, static_cast<int>(id / 1000ULL % 1000ULL) - 1000,
-          static_cast<int>(id % 1000ULL)};
+  const int offset = static_cast<int>(kAntigenSquareOffset);
+  return {static_cast<int>(id / 10000000ULL) - offset,
+          static_cast<int>(id / 1000ULL % 10000ULL) - offset, static_cast<int>(id % 1000ULL)};
 }
 
 inline std::uint64_t antigen_id(const config::AntigenSpec& spec, double x_m, double y_m,

@@ -1,0 +1,79 @@
+#pragma once
+// The controller that would run on the real robot: read -> sense -> decide.
+// It sees only SensorFrames and answers DriveCommands; time comes from the frame.
+#include <cstdint>
+#include <vector>
+
+#include "dcabot/config/spec.hpp"
+#include "dcabot/dca/mcav.hpp"
+#include "dcabot/robot/behaviours.hpp"
+#include "dcabot/robot/classifier.hpp"
+#include "dcabot/robot/device.hpp"
+#include "dcabot/robot/odometry.hpp"
+#include "dcabot/robot/signals.hpp"
+#include "dcabot/robot/vision.hpp"
+
+namespace dcabot::robot {
+
+/// Everything one control cycle sensed, decided and classified.
+struct CycleRecord {
+  std::uint64_t cycle{0};  ///< 0-based index, also the DCA origin tag of its antigen
+  double t_s{0};           ///< frame time
+  double pamp{0};          ///< 0..100, held between camera images
+  double danger{0};        ///< 0..100
+  double safe{0};          ///< 0..100
+  double area_px{0};       ///< largest pink region of the latest image
+  double v_mps{0};         ///< measured (encoders or firmware odometry)
+  double omega_radps{0};   ///< measured
+  int copies{0};           ///< equation 2
+  dca::AntigenType antigen{0};
+  double x_m{0};  ///< dead-reckoned pose, pen frame
+  double y_m{0};
+  double heading_deg{0};                         ///< [0, 360)
+  DriveCommand command{};                        ///< what step() returned
+  BehaviourId behaviour{BehaviourId::none};      ///< the layer that won
+  std::vector<dca::Presentation> presentations;  ///< made in this cycle
+};
+
+class Controller {
+ public:
+  /// Loads the training image named by config.robot.vision.training_image
+  /// (InputError if unreadable). Seeds: derive_seed(run seed, "behaviour"/"dca").
+  Controller(const config::Config& config, std::uint64_t behaviour_seed, std::uint64_t dca_seed);
+  /// The same with a ready vision pipeline (tests, or a caller that shares one image).
+  Controller(const config::Config& config, Vision vision, std::uint64_t behaviour_seed,
+             std::uint64_t dca_seed);
+
+  /// One control cycle on the device's latest frame.
+  DriveCommand step(const SensorFrame& frame);
+
+  /// End of the run: the DCA's final presentations (with flush_at_end), also in mcav().
+  const std::vector<dca::Presentation>& finish(double t_s) { return classifier_.finish(t_s); }
+
+  /// Tele-operation (ControllerSpec.teleop): drive `command` until until_s.
+  void set_teleop(const DriveCommand& command, double until_s) {
+    behaviours_.set_teleop(command, until_s);
+  }
+
+  const CycleRecord& last_cycle() const { return record_; }
+  const dca::McavTable& mcav() const { return classifier_.mcav(); }
+  /// True after the cycle that completes each AnalysisSpec.report_period_s.
+  bool mcav_report_due() const { return classifier_.report_due(); }
+  const DeadReckoning& odometry() const { return odometry_; }
+  const SignalProcessor& signals() const { return signals_; }
+
+ private:
+  Perception perception(const SensorFrame& frame) const;
+
+  config::RobotSpec robot_;
+  config::SensorsSpec sensors_;
+  Vision vision_;
+  SignalProcessor signals_;
+  DeadReckoning odometry_;
+  Behaviours behaviours_;
+  Classifier classifier_;
+  CycleRecord record_;
+  std::uint64_t cycle_{0};
+};
+
+}  // namespace dcabot::robot

@@ -1,0 +1,88 @@
+// PAMP from synthetic images: a pink disc of known radius on a grey floor.
+#include "dcabot/robot/vision.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "dcabot/common/error.hpp"
+#include "vision_fixture.hpp"
+
+namespace dcabot::robot {
+namespace {
+
+using test::disc_image;
+using test::pink_training_bgr;
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(Vision, DiscAreaWithinTenPercentOfPiRSquared) {
+  const Vision vision(config::VisionSpec{}, pink_training_bgr());
+  for (int radius : {8, 20, 40}) {
+    const VisionResult result = vision.analyse(disc_image({{160, 120, radius}}));
+    const double expected = kPi * radius * radius;
+    EXPECT_NEAR(result.area_px, expected, 0.1 * expected) << "radius " << radius;
+  }
+}
+
+TEST(Vision, NoPinkNoPamp) {
+  const Vision vision(config::VisionSpec{}, pink_training_bgr());
+  EXPECT_EQ(vision.analyse(disc_image({})).pamp, 0.0);
+  // A saturated blue disc is not the training colour.
+  EXPECT_EQ(vision.analyse(disc_image({{160, 120, 40}}, {40, 60, 200})).pamp, 0.0);
+}
+
+TEST(Vision, LargestRegionNotTheSum) {
+  const Vision vision(config::VisionSpec{}, pink_training_bgr());
+  const VisionResult result = vision.analyse(disc_image({{80, 120, 20}, {230, 120, 30}}));
+  EXPECT_NEAR(result.area_px, kPi * 30 * 30, 0.1 * kPi * 30 * 30);
+}
+
+TEST(Vision, TinySpecksAreIgnored) {
+  const Vision vision(config::VisionSpec{}, pink_training_bgr());
+  CameraImage image = disc_image({});
+  for (int i = 0; i < 3; ++i) {  // one pink pixel: below min_region_px and removed by opening
+    auto* px = &image.rgb[static_cast<std::size_t>((50 * 320 + 50 + 20 * i) * 3)];
+    px[0] = 255, px[1] = 105, px[2] = 180;
+  }
+  EXPECT_EQ(vision.analyse(image).area_px, 0.0);
+}
+
+TEST(Vision, PampIsScaledAreaClippedAt100) {
+  config::VisionSpec spec;
+  spec.pamp_scale = 0.01;
+  const Vision vision(spec, pink_training_bgr());
+  const VisionResult mid = vision.analyse(disc_image({{160, 120, 30}}));
+  EXPECT_DOUBLE_EQ(mid.pamp, mid.area_px * 0.01);
+  EXPECT_NEAR(mid.pamp, kPi * 9.0, 0.1 * kPi * 9.0);
+  spec.pamp_scale = 0.05;  // 2827 px * 0.05 = 141 -> 100
+  EXPECT_EQ(Vision(spec, pink_training_bgr()).analyse(disc_image({{160, 120, 30}})).pamp, 100.0);
+  EXPECT_EQ(pamp_from_area(-5.0, 1.0), 0.0);
+  EXPECT_EQ(pamp_from_area(50.0, 1.0), 50.0);
+}
+
+TEST(Vision, ReadsTrainingImageFromFile) {
+  const auto path = std::filesystem::temp_directory_path() / "dcabot_robot_vision_training.png";
+  ASSERT_TRUE(cv::imwrite(path.string(), pink_training_bgr()));
+  config::VisionSpec spec;
+  spec.training_image = path.string();
+  const Vision vision = Vision::from_file(spec);
+  EXPECT_GT(vision.analyse(disc_image({{160, 120, 20}})).area_px, 0.0);
+  std::filesystem::remove(path);
+  spec.training_image = "/nonexistent/pink.png";
+  EXPECT_THROW(Vision::from_file(spec), InputError);
+  EXPECT_THROW(Vision(spec, cv::Mat(10, 10, CV_8UC3, cv::Scalar(128, 128, 128))), InputError);
+}
+
+TEST(Vision, MalformedImageGivesZero) {
+  const Vision vision(config::VisionSpec{}, pink_training_bgr());
+  CameraImage image{0.0, 320, 240, std::vector<std::uint8_t>(10)};
+  EXPECT_EQ(vision.analyse(image).area_px, 0.0);
+}
+
+}  // namespace
+}  // namespace dcabot::robot
