@@ -1,0 +1,21 @@
+#!/bin/sh
+# Build the ARCOS/LMS200 decoder fuzz targets with clang's libFuzzer and run
+# each for a bounded time. Usage: fuzz/run.sh [seconds per target, default 20]
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(dirname "$here")
+seconds=${1:-20}
+out=${FUZZ_BUILD_DIR:-$root/build-fuzz}
+mkdir -p "$out"
+src="$root/robot/devices/p3dx/src"
+inc="-I$root/robot/devices/p3dx/include"
+flags="-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined"
+for target in client_decoder server_decoder; do
+  clang++ $flags $inc "$here/${target}_fuzz.cpp" "$src/arcos_codec.cpp" \
+    "$src/arcos_messages.cpp" "$src/lms200.cpp" -o "$out/${target}_fuzz"
+  mkdir -p "$out/corpus_$target"
+  echo "fuzz: $target for ${seconds}s"
+  "$out/${target}_fuzz" -max_total_time="$seconds" -max_len=1024 -print_final_stats=1 \
+    "$out/corpus_$target" 2>"$out/$target.log" || { tail -40 "$out/$target.log"; exit 1; }
+  grep -E "stat::number_of_executed_units|Done" "$out/$target.log" | head -2
+done
