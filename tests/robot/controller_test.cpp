@@ -1,6 +1,7 @@
 // The whole controller on scripted frames: obstacles, DCA cycles, determinism.
 #include "dcabot/robot/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -143,6 +144,32 @@ TEST(Controller, SameSeedsSameRecords) {
     if (ra.presentations.size() != other_dca.last_cycle().presentations.size()) ++differing;
   }
   EXPECT_GT(differing, 0U);  // the DCA seed matters
+}
+
+TEST(Controller, RecoversWhenForwardCommandsDoNotMoveTheWheels) {
+  Controller controller = make_controller(test_config());
+  std::vector<BehaviourId> winners;
+  for (int k = 0; k < 60; ++k) {  // wheels blocked: encoders never change
+    SensorFrame frame;
+    frame.stamp_s = 0.1 * k;
+    frame.encoders = EncoderReading{frame.stamp_s, 1000, 1000};
+    frame.laser = scan_with(frame.stamp_s, 8.0);
+    controller.step(frame);
+    winners.push_back(controller.last_cycle().behaviour);
+    if (winners.back() == BehaviourId::recovery) {
+      EXPECT_EQ(controller.last_cycle().command.v_mps, 0.0);
+      EXPECT_NE(controller.last_cycle().command.omega_radps, 0.0);
+    }
+  }
+  EXPECT_EQ(winners.front(), BehaviourId::wander);
+  const auto first = std::find(winners.begin(), winners.end(), BehaviourId::recovery);
+  ASSERT_NE(first, winners.end());
+  EXPECT_LE(first - winners.begin(), 12);  // after about stuck_s = 1 s of not moving
+  // Still blocked after the turn (the turn did not move the wheels either): again.
+  int episodes = 0;
+  for (std::size_t k = 1; k < winners.size(); ++k)
+    episodes += winners[k] == BehaviourId::recovery && winners[k - 1] != BehaviourId::recovery;
+  EXPECT_GE(episodes, 2);
 }
 
 TEST(Controller, MissingTrainingImageIsInputError) {
