@@ -78,6 +78,16 @@ TEST(Vision, ReadsTrainingImageFromFile) {
   EXPECT_THROW(Vision(spec, cv::Mat(10, 10, CV_8UC3, cv::Scalar(128, 128, 128))), InputError);
 }
 
+TEST(Vision, ShippedTrainingImageFindsScenarioPink) {
+  config::VisionSpec spec;
+  spec.training_image = DCABOT_SOURCE_DIR "/scenarios/pink_training.png";
+  const Vision vision = Vision::from_file(spec);
+  // The scenario's pink (1.0, 0.41, 0.71), lit and shaded, and a neutral floor.
+  const VisionResult pink = vision.analyse(disc_image({{160, 120, 25}}, {255, 105, 181}));
+  EXPECT_NEAR(pink.area_px, kPi * 25 * 25, 0.1 * kPi * 25 * 25);
+  EXPECT_EQ(vision.analyse(disc_image({})).area_px, 0.0);
+}
+
 TEST(Vision, MalformedImageGivesZero) {
   const Vision vision(config::VisionSpec{}, pink_training_bgr());
   CameraImage image{0.0, 320, 240, std::vector<std::uint8_t>(10)};
