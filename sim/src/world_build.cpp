@@ -1,6 +1,7 @@
 // Building the world: static obstacles from the scenario and the robot body.
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "world_state.hpp"
 
@@ -9,7 +10,8 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kGroundClearanceM = 0.02;  ///< body floats above the floor: no floor friction
-constexpr double kMarginM = 0.002;          ///< small margin: rims barely rounded
+constexpr double kMarginM = 0.002;          ///< contact margin: bodies stop 2 mm apart
+constexpr int kCircleSegments = 96;         ///< cylinder polygon: within 0.06 mm of r = 0.1 m
 
 btTransform at(double x_m, double y_m, double z_m, double yaw_rad = 0.0) {
   btTransform t;
@@ -26,6 +28,52 @@ std::unique_ptr<btCollisionShape> box(double sx_m, double sy_m, double sz_m) {
   return shape;
 }
 
+btVector3 v3(double x, double y, double z) { return {btScalar(x), btScalar(y), btScalar(z)}; }
+
+/// A prism standing on z = 0 (local frame) over a convex polygon, counter-clockwise.
+/// Obstacles are triangle meshes because Bullet's ray casts against convex
+/// primitives (GJK / subsimplex) are only good to a few millimetres; ray-triangle
+/// tests are exact to float precision.
+std::unique_ptr<btTriangleMesh> prism(const std::vector<btVector3>& base, double height_m) {
+  auto mesh = std::make_unique<btTriangleMesh>();
+  const btVector3 up = v3(0, 0, height_m);
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    const btVector3& a = base[i];
+    const btVector3& b = base[(i + 1) % base.size()];
+    mesh->addTriangle(a, b, b + up);
+    mesh->addTriangle(a, b + up, a + up);
+    if (i > 0 && i + 1 < base.size()) {
+      mesh->addTriangle(base[0] + up, a + up, b + up);  // top (a fan)
+      mesh->addTriangle(base[0], b, a);                 // bottom
+    }
+  }
+  return mesh;
+}
+
+std::vector<btVector3> rectangle(double sx_m, double sy_m) {
+  return {v3(-sx_m / 2, -sy_m / 2, 0), v3(sx_m / 2, -sy_m / 2, 0), v3(sx_m / 2, sy_m / 2, 0),
+          v3(-sx_m / 2, sy_m / 2, 0)};
+}
+
+/// Vertices on the circle: the polygon lies inside it by at most r (1 - cos(pi / n)).
+std::vector<btVector3> circle(double radius_m) {
+  std::vector<btVector3> pts;
+  for (int i = 0; i < kCircleSegments; ++i) {
+    const double a = 2 * std::numbers::pi * i / kCircleSegments;
+    pts.push_back(v3(radius_m * std::cos(a), radius_m * std::sin(a), 0));
+  }
+  return pts;
+}
+
+void add_prism(World::State& s, const std::vector<btVector3>& base, double height_m,
+               const btTransform& pose, const std::string& name) {
+  auto mesh = prism(base, height_m);
+  auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
+  shape->setMargin(btScalar(kMarginM));
+  s.meshes.push_back(std::move(mesh));
+  s.add_static(std::move(shape), pose, name, kObstacleGroup);
+}
+
 void add_scenario(World::State& s, const config::ScenarioSpec& scenario) {
   const double pad_m = 2.0;  // the floor reaches past the walls
   const double fx = scenario.max_x_m - scenario.min_x_m + 2 * pad_m;
@@ -36,20 +84,15 @@ void add_scenario(World::State& s, const config::ScenarioSpec& scenario) {
                "floor", kFloorGroup);
   for (const auto& w : scenario.walls) {
     const double dx = w.x1_m - w.x0_m, dy = w.y1_m - w.y0_m;
-    s.add_static(
-        box(std::hypot(dx, dy), w.thickness_m, w.height_m),
-        at((w.x0_m + w.x1_m) / 2, (w.y0_m + w.y1_m) / 2, w.height_m / 2, std::atan2(dy, dx)),
-        w.name, kObstacleGroup);
+    add_prism(s, rectangle(std::hypot(dx, dy), w.thickness_m), w.height_m,
+              at((w.x0_m + w.x1_m) / 2, (w.y0_m + w.y1_m) / 2, 0, std::atan2(dy, dx)), w.name);
   }
   for (const auto& c : scenario.cylinders) {
-    auto shape = std::make_unique<btCylinderShapeZ>(
-        btVector3(btScalar(c.radius_m), btScalar(c.radius_m), btScalar(c.height_m / 2)));
-    shape->setMargin(btScalar(kMarginM));
-    s.add_static(std::move(shape), at(c.x_m, c.y_m, c.height_m / 2), c.name, kObstacleGroup);
+    add_prism(s, circle(c.radius_m), c.height_m, at(c.x_m, c.y_m, 0), c.name);
   }
   for (const auto& b : scenario.boxes) {
-    s.add_static(box(b.size_x_m, b.size_y_m, b.height_m),
-                 at(b.x_m, b.y_m, b.height_m / 2, b.yaw_deg * kDegToRad), b.name, kObstacleGroup);
+    add_prism(s, rectangle(b.size_x_m, b.size_y_m), b.height_m,
+              at(b.x_m, b.y_m, 0, b.yaw_deg * kDegToRad), b.name);
   }
 }
 

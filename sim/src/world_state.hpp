@@ -21,6 +21,7 @@ struct World::State {
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
 
+  std::vector<std::unique_ptr<btTriangleMesh>> meshes;  ///< outlive the shapes using them
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
   std::vector<std::string> names;  ///< indexed by btCollisionObject::getUserIndex()

@@ -1,0 +1,83 @@
+// dcabot sense: place the robot in a scenario and write what its sensors see
+// (laser.csv, sonar.csv, camera.png) and a top-down map.png.
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "dcabot/common/error.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/sim/snapshot.hpp"
+
+namespace dcabot::cli {
+namespace {
+
+struct SenseOptions {
+  std::string scenario;
+  std::string pose;
+  std::string noise{"on"};
+  std::string config;
+  std::string out;
+};
+
+double parse_number(const std::string& text, const std::string& whole) {
+  double value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc{} || end != text.data() + text.size() || text.empty()) {
+    throw InputError("--pose: expected X,Y,HEADING_DEG (three numbers), got '" + whole + "'");
+  }
+  return value;
+}
+
+config::Pose2 parse_pose(const std::string& text) {
+  std::vector<std::string> parts{""};
+  for (char c : text) {
+    if (c == ',') {
+      parts.emplace_back();
+    } else {
+      parts.back() += c;
+    }
+  }
+  if (parts.size() != 3) {
+    throw InputError("--pose: expected X,Y,HEADING_DEG (three numbers), got '" + text + "'");
+  }
+  return {parse_number(parts[0], text), parse_number(parts[1], text), parse_number(parts[2], text)};
+}
+
+void run_sense(const SenseOptions& o) {
+  const config::Pose2 pose = parse_pose(o.pose);
+  config::Config config = o.config.empty() ? config::Config{} : config::load_config(o.config);
+  config.scenario = config::load_scenario(o.scenario);
+  config.scenario_file = config.scenario.source_file;
+  config.sensors.noise = o.noise == "on";
+  const sim::Snapshot snap = sim::take_snapshot(config, pose, config.experiment.seed);
+  sim::write_snapshot(o.out, config, snap);
+  std::printf("wrote laser.csv, sonar.csv, camera.png, map.png to %s\n", o.out.c_str());
+}
+
+Registrar reg{40, [](CLI::App& app) {
+                auto* sub = app.add_subcommand(
+                    "sense",
+                    "place the simulated robot at a pose and write its sensor readings, "
+                    "camera image and a top-down map");
+                auto o = std::make_shared<SenseOptions>();
+                sub->add_option("--scenario", o->scenario, "scenario file (YAML)")
+                    ->required()
+                    ->check(CLI::ExistingFile);
+                sub->add_option("--pose", o->pose, "robot pose in the pen frame")
+                    ->required()
+                    ->type_name("X,Y,HEADING_DEG");
+                sub->add_option("--noise", o->noise, "sensor noise (default on)")
+                    ->check(CLI::IsMember({"on", "off"}));
+                sub->add_option("--config", o->config,
+                                "experiment file for the sensor specs (defaults if absent)")
+                    ->check(CLI::ExistingFile);
+                sub->add_option("--out", o->out, "output folder")->required();
+                sub->callback([o] { run_sense(*o); });
+              }};
+
+}  // namespace
+}  // namespace dcabot::cli
