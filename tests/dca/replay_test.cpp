@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "dcabot/common/rng.hpp"
 #include "dcabot/dca/replay.hpp"
 
 namespace dcabot::dca {
@@ -104,6 +106,23 @@ TEST(Replay, ExampleStreamMatchesIndependentDdca) {
   const auto expected = reference(rows, true);
   EXPECT_GT(expected.size(), 1000u);
   EXPECT_EQ(lines(result.presentations), expected);
+}
+
+// The stream's labels (make_stream.py): only the places by the short pink
+// cylinder are anomalous; the tall one's high safe signal keeps its types normal.
+TEST(Replay, ExampleStreamClassifiesTheShortCylinderPlaces) {
+  const auto rows = example();
+  const std::set<AntigenType> anomalous{746, 760, 883};
+  Params defaults;  // random assignment, thresholds in 15..45
+  for (const Params& p : {example_params(Variant::classic), defaults}) {
+    const ReplayResult result = replay(p, derive_seed(2007, "dca"), rows);
+    EXPECT_EQ(result.mcav.entries().size(), 14u);
+    for (const auto& [type, entry] : result.mcav.entries()) {
+      EXPECT_EQ(result.mcav.anomalous(type, 0.6), anomalous.count(type) == 1) << type;
+    }
+    EXPECT_EQ(result.mcav.entries().at(443).mcav(), 0.0) << "tall cylinder";
+    EXPECT_EQ(result.mcav.entries().at(334).mcav(), 0.0) << "tall cylinder";
+  }
 }
 
 TEST(Replay, EmptyStream) {
