@@ -1,0 +1,65 @@
+#pragma once
+// Figures drawn by gnuplot (pngcairo). Each figure's .gp script is kept beside
+// its PNG, and reads data files in the same folder by relative names, so a user
+// can restyle it and run `gnuplot name.gp` there again.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dcabot/analysis/run_files.hpp"
+#include "dcabot/analysis/truth.hpp"
+#include "dcabot/config/spec.hpp"
+
+namespace dcabot::analysis {
+
+/// The gnuplot executable to use (tests point it at a missing one).
+struct Gnuplot {
+  std::string program{"gnuplot"};
+};
+
+/// Whether `program` can be started (found on PATH and executable).
+bool gnuplot_available(const Gnuplot& gnuplot = {});
+
+/// Runs `program script` in the script's folder. Throws std::runtime_error
+/// with a clear message when gnuplot is missing or the script fails.
+void run_gnuplot(const std::filesystem::path& script, const Gnuplot& gnuplot = {});
+
+/// dir/truth.png (+ truth.gp, truth_sectors.dat, truth_obstacles.dat): the
+/// arena top-down, each square a rosette of its segments coloured by the
+/// theoretical MCAV, anomalous (class 1) sectors outlined, obstacles drawn
+/// and named.
+void plot_truth(const std::filesystem::path& dir, const config::ScenarioSpec& scenario,
+                const config::AntigenSpec& antigen, const TruthTable& truth,
+                const Gnuplot& gnuplot = {});
+
+/// sweep_dir/figure4.png (or figure4_truepose.png) from fpfn_by_median.csv
+/// (or fpfn_by_median_truepose.csv): FP rate left, FN rate right, against
+/// time, one line per median.
+void plot_figure4(const std::filesystem::path& sweep_dir, bool truepose,
+                  const Gnuplot& gnuplot = {});
+
+/// One median's map: the arena, a run's true and dead-reckoned paths, and each
+/// segment coloured by the run's final class (MCAV over all its presentations
+/// of the robot's antigen > threshold) against the theoretical class: TP, FP,
+/// TN, FN, or white when never presented.
+struct MapInput {
+  int median{0};
+  const config::ScenarioSpec* scenario{nullptr};
+  config::AntigenSpec antigen{};
+  const TruthTable* truth{nullptr};
+  double mcav_threshold{0.6};
+  std::filesystem::path trajectory_csv;  ///< relative to the sweep folder
+  std::vector<PresentationRecord> presentations;
+};
+
+/// sweep_dir/map_MXXX.png (+ .gp, map_MXXX_sectors.dat, map_MXXX_obstacles.dat).
+void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
+              const Gnuplot& gnuplot = {});
+
+/// `dcabot plot DIR`: recomputes the aggregate CSVs if missing, writes the
+/// sweep's truth.csv if missing (from the first run's config.yaml), then draws
+/// figure4, figure4_truepose and one map per median. Throws InputError when
+/// DIR holds no run folders.
+void plot_sweep(const std::filesystem::path& sweep_dir, const Gnuplot& gnuplot = {});
+
+}  // namespace dcabot::analysis

@@ -1,0 +1,44 @@
+#pragma once
+// The per-run files the runner writes and analysis reads: presentations.csv
+// and trajectory.csv. Readers reject malformed files with an InputError that
+// names the file and line.
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dcabot::analysis {
+
+inline constexpr std::string_view kPresentationsHeader = "t_s,cell,antigen,context,true_antigen";
+inline constexpr std::string_view kTrajectoryHeader =
+    "t_s,true_x_m,true_y_m,true_heading_deg,dr_x_m,dr_y_m,dr_heading_deg";
+
+/// One presented antigen copy, in presentation order.
+struct PresentationRecord {
+  double t_s{0};                  ///< time of the cycle in which the cell migrated, s
+  int cell{0};                    ///< presenting cell's index
+  std::uint64_t antigen{0};       ///< the robot's (dead-reckoned) antigen
+  int context{0};                 ///< 1 mature, 0 semi-mature
+  std::uint64_t true_antigen{0};  ///< antigen of the true pose when the copy entered
+};
+
+/// True and dead-reckoned pose at one time.
+struct TrajectoryRecord {
+  double t_s{0};
+  double true_x_m{0}, true_y_m{0}, true_heading_deg{0};
+  double dr_x_m{0}, dr_y_m{0}, dr_heading_deg{0};
+};
+
+/// Rows in file order; t_s must not decrease, context must be 0 or 1.
+std::vector<PresentationRecord> parse_presentations(std::string_view text, const std::string& name);
+std::vector<PresentationRecord> read_presentations(const std::filesystem::path& file);
+std::string presentations_csv(std::span<const PresentationRecord> records);
+
+/// Rows in file order; t_s must not decrease.
+std::vector<TrajectoryRecord> parse_trajectory(std::string_view text, const std::string& name);
+std::vector<TrajectoryRecord> read_trajectory(const std::filesystem::path& file);
+std::string trajectory_csv(std::span<const TrajectoryRecord> records);
+
+}  // namespace dcabot::analysis

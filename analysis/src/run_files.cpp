@@ -1,0 +1,95 @@
+#include "dcabot/analysis/run_files.hpp"
+
+#include "csv.hpp"
+#include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
+
+namespace dcabot::analysis {
+namespace {
+
+void check_time_order(const csv::Reader& reader, double t_s, double& last_t_s) {
+  if (t_s < last_t_s) {
+    reader.fail("t_s " + format_double(t_s) + " is before the previous row's " +
+                format_double(last_t_s));
+  }
+  last_t_s = t_s;
+}
+
+std::string file_text(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
+  return read_file(file);
+}
+
+}  // namespace
+
+std::vector<PresentationRecord> parse_presentations(std::string_view text,
+                                                    const std::string& name) {
+  csv::Reader reader(text, name, kPresentationsHeader);
+  std::vector<PresentationRecord> out;
+  double last_t_s = -1e300;
+  while (reader.next()) {
+    PresentationRecord r;
+    r.t_s = reader.number(0);
+    check_time_order(reader, r.t_s, last_t_s);
+    r.cell = static_cast<int>(reader.unsigned_int(1));
+    r.antigen = reader.unsigned_int(2);
+    const std::uint64_t context = reader.unsigned_int(3);
+    if (context > 1)
+      reader.fail("column 4: context must be 0 or 1, got " + std::to_string(context));
+    r.context = static_cast<int>(context);
+    r.true_antigen = reader.unsigned_int(4);
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<PresentationRecord> read_presentations(const std::filesystem::path& file) {
+  return parse_presentations(file_text(file), file.string());
+}
+
+std::string presentations_csv(std::span<const PresentationRecord> records) {
+  std::string out(kPresentationsHeader);
+  out += '\n';
+  for (const auto& r : records) {
+    out += format_double(r.t_s) + ',' + std::to_string(r.cell) + ',' + std::to_string(r.antigen) +
+           ',' + std::to_string(r.context) + ',' + std::to_string(r.true_antigen) + '\n';
+  }
+  return out;
+}
+
+std::vector<TrajectoryRecord> parse_trajectory(std::string_view text, const std::string& name) {
+  csv::Reader reader(text, name, kTrajectoryHeader);
+  std::vector<TrajectoryRecord> out;
+  double last_t_s = -1e300;
+  while (reader.next()) {
+    TrajectoryRecord r;
+    r.t_s = reader.number(0);
+    check_time_order(reader, r.t_s, last_t_s);
+    r.true_x_m = reader.number(1);
+    r.true_y_m = reader.number(2);
+    r.true_heading_deg = reader.number(3);
+    r.dr_x_m = reader.number(4);
+    r.dr_y_m = reader.number(5);
+    r.dr_heading_deg = reader.number(6);
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<TrajectoryRecord> read_trajectory(const std::filesystem::path& file) {
+  return parse_trajectory(file_text(file), file.string());
+}
+
+std::string trajectory_csv(std::span<const TrajectoryRecord> records) {
+  std::string out(kTrajectoryHeader);
+  out += '\n';
+  for (const auto& r : records) {
+    out += format_double(r.t_s) + ',' + format_double(r.true_x_m) + ',' +
+           format_double(r.true_y_m) + ',' + format_double(r.true_heading_deg) + ',' +
+           format_double(r.dr_x_m) + ',' + format_double(r.dr_y_m) + ',' +
+           format_double(r.dr_heading_deg) + '\n';
+  }
+  return out;
+}
+
+}  // namespace dcabot::analysis

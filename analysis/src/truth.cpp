@@ -1,0 +1,211 @@
+#include "dcabot/analysis/truth.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "csv.hpp"
+#include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/robot/antigen.hpp"
+
+namespace dcabot::analysis {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kNoHit = std::numeric_limits<double>::infinity();
+
+// Ray directions on one circle shared by all headings: heading h_j is ray
+// j * rays_per_heading, and the field around it is D rays either side.
+struct RayFan {
+  int segments{12};
+  int headings_per_segment{10};
+  int rays_per_heading{6};
+  int half_field_rays{44};
+  double first_deg{1.5};  ///< angle of ray 0 = centre of the first heading step
+  double step_deg{0.5};
+  int rays() const { return segments * headings_per_segment * rays_per_heading; }
+};
+
+RayFan make_fan(const config::AntigenSpec& antigen, const config::AnalysisSpec& analysis,
+                const TruthOptions& options) {
+  RayFan fan;
+  fan.segments = robot::segment_count(antigen);
+  const double segment_deg = 360.0 / fan.segments;
+  fan.headings_per_segment =
+      std::max(1, static_cast<int>(std::lround(segment_deg / analysis.truth_heading_step_deg)));
+  const double heading_step_deg = segment_deg / fan.headings_per_segment;
+  fan.rays_per_heading =
+      std::max(1, static_cast<int>(std::ceil(heading_step_deg / options.ray_step_deg - 1e-9)));
+  fan.step_deg = heading_step_deg / fan.rays_per_heading;
+  fan.first_deg = 0.5 * heading_step_deg;
+  fan.half_field_rays =
+      static_cast<int>(std::floor(analysis.truth_fov_half_deg / fan.step_deg + 1e-9));
+  return fan;
+}
+
+// Unit directions of the fan's rays.
+std::vector<std::array<double, 2>> fan_directions(const RayFan& fan) {
+  std::vector<std::array<double, 2>> dirs(static_cast<std::size_t>(fan.rays()));
+  for (int i = 0; i < fan.rays(); ++i) {
+    const double angle = (fan.first_deg + i * fan.step_deg) * kDegToRad;
+    dirs[static_cast<std::size_t>(i)] = {std::cos(angle), std::sin(angle)};
+  }
+  return dirs;
+}
+
+// The nearest hit of every ray within range (infinite distance: none), stored
+// with half_field_rays of wrap-around padding on both sides so a field is one
+// contiguous slice.
+void cast_fan(const World2d& world, const RayFan& fan,
+              const std::vector<std::array<double, 2>>& dirs, double x_m, double y_m,
+              double range_m, std::vector<RayHit>& padded) {
+  const int n = fan.rays();
+  const int pad = fan.half_field_rays;
+  padded.assign(static_cast<std::size_t>(n + 2 * pad), RayHit{kNoHit, false});
+  for (int i = 0; i < n; ++i) {
+    const auto& d = dirs[static_cast<std::size_t>(i)];
+    if (const auto hit = cast_ray(world, x_m, y_m, d[0], d[1], range_m)) {
+      padded[static_cast<std::size_t>(i + pad)] = *hit;
+    }
+  }
+  for (int k = 0; k < pad; ++k) {
+    padded[static_cast<std::size_t>(k)] =
+        padded[static_cast<std::size_t>(((k - pad) % n + n) % n + pad)];
+    padded[static_cast<std::size_t>(n + pad + k)] = padded[static_cast<std::size_t>(k % n + pad)];
+  }
+}
+
+// Whether the nearest hit in the field around heading j is anomalous.
+bool field_anomalous(const RayFan& fan, const std::vector<RayHit>& padded, int heading) {
+  const auto first = static_cast<std::size_t>(heading * fan.rays_per_heading);
+  const auto last = first + static_cast<std::size_t>(2 * fan.half_field_rays);
+  const RayHit* nearest = &padded[first];
+  for (std::size_t i = first + 1; i <= last; ++i) {
+    if (padded[i].distance_m < nearest->distance_m) nearest = &padded[i];
+  }
+  return nearest->anomalous;
+}
+
+}  // namespace
+
+const TruthEntry* TruthTable::find(std::uint64_t antigen) const {
+  const auto it =
+      std::lower_bound(entries.begin(), entries.end(), antigen,
+                       [](const TruthEntry& e, std::uint64_t a) { return e.antigen < a; });
+  return it != entries.end() && it->antigen == antigen ? &*it : nullptr;
+}
+
+std::map<std::uint64_t, int> TruthTable::classes() const {
+  std::map<std::uint64_t, int> out;
+  for (const auto& e : entries) out.emplace(e.antigen, e.anomalous);
+  return out;
+}
+
+std::vector<TruthEntry> truth_for_square(const World2d& world, int square_x, int square_y,
+                                         const config::AntigenSpec& antigen,
+                                         const config::AnalysisSpec& analysis,
+                                         const TruthOptions& options) {
+  const RayFan fan = make_fan(antigen, analysis, options);
+  const double square_m = antigen.square_mm / 1000.0;
+  const int grid =
+      std::max(1, static_cast<int>(std::lround(antigen.square_mm / analysis.truth_grid_mm)));
+  const double range_m = analysis.truth_range_mm / 1000.0;
+  std::vector<int> hits(static_cast<std::size_t>(fan.segments), 0);
+  int positions = 0;
+  const auto dirs = fan_directions(fan);
+  std::vector<RayHit> ray_hits;
+  for (int ix = 0; ix < grid; ++ix) {
+    for (int iy = 0; iy < grid; ++iy) {
+      const double x_m = (square_x + (ix + 0.5) / grid) * square_m;
+      const double y_m = (square_y + (iy + 0.5) / grid) * square_m;
+      if (blocked(world, x_m, y_m, options.clearance_m)) continue;
+      ++positions;
+      cast_fan(nearby(world, x_m, y_m, range_m), fan, dirs, x_m, y_m, range_m, ray_hits);
+      for (int j = 0; j < fan.segments * fan.headings_per_segment; ++j) {
+        if (field_anomalous(fan, ray_hits, j))
+          ++hits[static_cast<std::size_t>(j / fan.headings_per_segment)];
+      }
+    }
+  }
+  std::vector<TruthEntry> out;
+  if (positions == 0) return out;
+  const int poses = positions * fan.headings_per_segment;
+  for (int s = 0; s < fan.segments; ++s) {
+    TruthEntry e;
+    e.antigen = robot::encode_antigen({square_x, square_y, s});
+    e.square_x = square_x;
+    e.square_y = square_y;
+    e.segment = s;
+    e.poses = poses;
+    e.mcav = static_cast<double>(hits[static_cast<std::size_t>(s)]) / poses;
+    e.anomalous = e.mcav > analysis.mcav_threshold ? 1 : 0;
+    out.push_back(e);
+  }
+  return out;
+}
+
+TruthTable compute_truth(const config::ScenarioSpec& scenario, const config::AntigenSpec& antigen,
+                         const config::AnalysisSpec& analysis, const TruthOptions& options) {
+  const World2d world = make_world(scenario);
+  const double square_m = antigen.square_mm / 1000.0;
+  // Squares overlapping the bounds; a tiny tolerance keeps 3.0 / 0.3 from adding a column.
+  const int x0 = static_cast<int>(std::floor(scenario.min_x_m / square_m + 1e-9));
+  const int y0 = static_cast<int>(std::floor(scenario.min_y_m / square_m + 1e-9));
+  const int x1 = static_cast<int>(std::ceil(scenario.max_x_m / square_m - 1e-9));
+  const int y1 = static_cast<int>(std::ceil(scenario.max_y_m / square_m - 1e-9));
+  TruthTable table;
+  for (int sx = x0; sx < x1; ++sx) {
+    for (int sy = y0; sy < y1; ++sy) {
+      for (const auto& e : truth_for_square(world, sx, sy, antigen, analysis, options)) {
+        table.entries.push_back(e);
+      }
+    }
+  }
+  std::sort(table.entries.begin(), table.entries.end(),
+            [](const TruthEntry& a, const TruthEntry& b) { return a.antigen < b.antigen; });
+  return table;
+}
+
+std::string truth_csv(const TruthTable& table) {
+  std::string out = "antigen,square_x,square_y,segment,mcav,class\n";
+  for (const auto& e : table.entries) {
+    out += std::to_string(e.antigen) + ',' + std::to_string(e.square_x) + ',' +
+           std::to_string(e.square_y) + ',' + std::to_string(e.segment) + ',' +
+           format_fixed(e.mcav, 6) + ',' + std::to_string(e.anomalous) + '\n';
+  }
+  return out;
+}
+
+TruthTable parse_truth_csv(std::string_view text, const std::string& name) {
+  csv::Reader reader(text, name, "antigen,square_x,square_y,segment,mcav,class");
+  TruthTable table;
+  while (reader.next()) {
+    TruthEntry e;
+    e.antigen = reader.unsigned_int(0);
+    e.square_x = static_cast<int>(reader.signed_int(1));
+    e.square_y = static_cast<int>(reader.signed_int(2));
+    e.segment = static_cast<int>(reader.unsigned_int(3));
+    e.mcav = reader.number(4);
+    e.anomalous = static_cast<int>(reader.unsigned_int(5));
+    if (robot::encode_antigen({e.square_x, e.square_y, e.segment}) != e.antigen) {
+      reader.fail("antigen " + std::to_string(e.antigen) +
+                  " does not match its square and segment");
+    }
+    if (e.anomalous > 1) reader.fail("column 6: class must be 0 or 1");
+    if (!table.entries.empty() && table.entries.back().antigen >= e.antigen) {
+      reader.fail("rows must be sorted by antigen, without repeats");
+    }
+    table.entries.push_back(e);
+  }
+  return table;
+}
+
+TruthTable read_truth_csv(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
+  return parse_truth_csv(read_file(file), file.string());
+}
+
+}  // namespace dcabot::analysis
