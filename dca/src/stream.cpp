@@ -98,10 +98,8 @@ StreamRow parse_row(std::string_view line, int line_number, const std::string& n
   return row;
 }
 
-}  // namespace
-
-std::vector<StreamRow> parse_stream(std::string_view text, const std::string& name) {
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+/// Lines without their '\n', trailing blank lines dropped.
+std::vector<std::string_view> split_lines(std::string_view text) {
   std::vector<std::string_view> lines;
   for (std::size_t start = 0; start < text.size();) {
     const auto newline = text.find('\n', start);
@@ -109,16 +107,24 @@ std::vector<StreamRow> parse_stream(std::string_view text, const std::string& na
     start = newline == std::string_view::npos ? text.size() : newline + 1;
   }
   while (!lines.empty() && trim(lines.back()).empty()) lines.pop_back();
-  if (lines.empty()) {
-    throw InputError(located(name, 1, 0, "header",
-                             "expected \"" + std::string(kStreamHeader) + "\", got an empty file"));
-  }
+  return lines;
+}
+
+void check_header(const std::vector<std::string_view>& lines, const std::string& name) {
+  const std::string expected = "expected \"" + std::string(kStreamHeader) + "\", got ";
+  if (lines.empty()) throw InputError(located(name, 1, 0, "header", expected + "an empty file"));
   const std::string_view header = trim(lines[0]);
   if (header != kStreamHeader) {
-    throw InputError(located(
-        name, 1, 0, "header",
-        "expected \"" + std::string(kStreamHeader) + "\", got \"" + std::string(header) + "\""));
+    throw InputError(located(name, 1, 0, "header", expected + '"' + std::string(header) + '"'));
   }
+}
+
+}  // namespace
+
+std::vector<StreamRow> parse_stream(std::string_view text, const std::string& name) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
+  const std::vector<std::string_view> lines = split_lines(text);
+  check_header(lines, name);
   std::vector<StreamRow> rows;
   rows.reserve(lines.size() - 1);
   for (std::size_t i = 1; i < lines.size(); ++i) {
