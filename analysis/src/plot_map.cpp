@@ -1,0 +1,83 @@
+#include <cstdio>
+#include <stdexcept>
+
+#include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/analysis/plot.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/dca/mcav.hpp"
+#include "dcabot/robot/antigen.hpp"
+#include "plot_data.hpp"
+
+namespace dcabot::analysis {
+namespace {
+
+// Sector colours (0xRRGGBB): the run's final class against the theoretical class.
+constexpr long kTp = 0x2ca02c, kFp = 0xff7f0e, kTn = 0x9ecae1, kFn = 0xd62728, kUnseen = 0xffffff;
+
+long outcome_colour(const dca::McavTable& table, const TruthEntry& e, double threshold) {
+  if (table.entries().count(e.antigen) == 0) return kUnseen;
+  const bool predicted = table.anomalous(e.antigen, threshold);
+  if (e.anomalous == 1) return predicted ? kTp : kFn;
+  return predicted ? kFp : kTn;
+}
+
+std::string key_entry(long colour, const char* title) {
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "%06lx", colour);
+  return std::string("keyentry with boxes fc rgb '#") + hex + "' title '" + title + "'";
+}
+
+}  // namespace
+
+void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
+              const Gnuplot& gnuplot) {
+  if (input.scenario == nullptr || input.truth == nullptr) {
+    throw std::invalid_argument("plot_map needs a scenario and a truth table");
+  }
+  const std::string name = "map_" + median_folder(input.median);
+  dca::McavTable table;
+  for (const auto& p : input.presentations) table.add(p.antigen, p.context);
+  const double segment_deg = 360.0 / robot::segment_count(input.antigen);
+  const double radius_m = 0.46 * input.antigen.square_mm / 1000.0;
+  std::string sectors = "# x_m,y_m,rgb: segment colour = final class vs theoretical class\n";
+  for (const auto& e : input.truth->entries) {
+    const double a0 = e.segment * segment_deg;
+    sectors += plotdata::sector_block(
+        plotdata::square_centre_m(e.square_x, input.antigen),
+        plotdata::square_centre_m(e.square_y, input.antigen), radius_m, a0, a0 + segment_deg,
+        ',' + std::to_string(outcome_colour(table, e, input.mcav_threshold)));
+  }
+  write_file_atomic(sweep_dir / (name + "_sectors.dat"), sectors);
+  write_file_atomic(sweep_dir / (name + "_obstacles.dat"),
+                    plotdata::obstacles_dat(*input.scenario));
+  const std::string trajectory = plotdata::quoted(input.trajectory_csv.generic_string());
+  std::string gp = "# gnuplot " + name + ".gp (data: " + name + "_sectors.dat, " + name +
+                   "_obstacles.dat, " + input.trajectory_csv.generic_string() + ")\n";
+  gp +=
+      "set datafile separator ','\nset terminal pngcairo size 900,900 font 'Sans,10'\nset output "
+      "'" +
+      name + ".png'\n";
+  gp += "set title " +
+        plotdata::quoted("M" + std::to_string(input.median) + ", " +
+                         input.trajectory_csv.parent_path().filename().string() +
+                         ": final class per segment (MCAV of the robot's antigen > " +
+                         format_double(input.mcav_threshold) + ") against the theoretical class") +
+        "\n";
+  gp += plotdata::arena_commands(*input.scenario, input.antigen);
+  gp += "set key outside right top\nset style fill solid 1.0 border lc rgb '#999999'\n";
+  gp += "plot '" + name +
+        "_sectors.dat' using 1:2:3 with filledcurves closed fc rgb variable notitle, \\\n";
+  gp += "     '" + name +
+        "_obstacles.dat' using 1:2:3 with filledcurves closed fc rgb variable notitle, \\\n";
+  gp += "     " + trajectory +
+        " skip 1 using 2:3 with lines lc rgb '#000000' lw 1 title 'true path', \\\n";
+  gp += "     " + trajectory +
+        " skip 1 using 5:6 with lines lc rgb '#7b3294' lw 1 dt 2 title 'dead-reckoned path', \\\n";
+  gp += "     " + key_entry(kTp, "TP") + ", " + key_entry(kFp, "FP") + ", \\\n     " +
+        key_entry(kTn, "TN") + ", " + key_entry(kFn, "FN") + ", " +
+        key_entry(kUnseen, "not presented") + "\n";
+  write_file_atomic(sweep_dir / (name + ".gp"), gp);
+  run_gnuplot(sweep_dir / (name + ".gp"), gnuplot);
+}
+
+}  // namespace dcabot::analysis

@@ -1,0 +1,72 @@
+// plot_sweep: every figure of a sweep folder, from its CSVs and run folders.
+#include <filesystem>
+
+#include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/analysis/plot.hpp"
+#include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/config/load.hpp"
+
+namespace dcabot::analysis {
+namespace {
+namespace fs = std::filesystem;
+
+bool aggregates_present(const fs::path& dir) {
+  for (const char* file : {"fpfn_by_median.csv", "summary.csv", "fpfn_by_median_truepose.csv",
+                           "summary_truepose.csv"}) {
+    if (!fs::is_regular_file(dir / file)) return false;
+  }
+  return true;
+}
+
+// The sweep's resolved config.yaml, or else the first run's (same scenario and analysis).
+config::Config sweep_config(const fs::path& dir, const std::vector<RunFolder>& runs) {
+  if (fs::is_regular_file(dir / "config.yaml")) return config::load_config(dir / "config.yaml");
+  for (const auto& run : runs) {
+    if (fs::is_regular_file(run.dir / "config.yaml"))
+      return config::load_config(run.dir / "config.yaml");
+  }
+  throw InputError(dir.string() + ": no config.yaml in the sweep folder or its run folders");
+}
+
+}  // namespace
+
+void plot_sweep(const fs::path& sweep_dir, const Gnuplot& gnuplot) {
+  const auto runs = find_run_folders(sweep_dir);
+  if (runs.empty()) throw InputError(sweep_dir.string() + ": no run folders (M###/runN/)");
+  if (!gnuplot_available(gnuplot)) {
+    throw std::runtime_error("gnuplot not found ('" + gnuplot.program +
+                             "'): install gnuplot-nox (scripts/install-deps.sh)");
+  }
+  if (!aggregates_present(sweep_dir)) write_aggregates(sweep_dir);
+  const config::Config config = sweep_config(sweep_dir, runs);
+  TruthTable truth;
+  if (fs::is_regular_file(sweep_dir / "truth.csv")) {
+    truth = read_truth_csv(sweep_dir / "truth.csv");
+  } else {
+    truth = compute_truth(config.scenario, config.robot.antigen, config.analysis);
+    write_file_atomic(sweep_dir / "truth.csv", truth_csv(truth));
+  }
+  plot_truth(sweep_dir, config.scenario, config.robot.antigen, truth, gnuplot);
+  plot_figure4(sweep_dir, false, gnuplot);
+  plot_figure4(sweep_dir, true, gnuplot);
+  int last_median = -1;
+  for (const auto& run : runs) {  // the lowest-numbered complete run of each median
+    if (run.median == last_median || !fs::is_regular_file(run.dir / "trajectory.csv") ||
+        !fs::is_regular_file(run.dir / "presentations.csv")) {
+      continue;
+    }
+    last_median = run.median;
+    MapInput input;
+    input.median = run.median;
+    input.scenario = &config.scenario;
+    input.antigen = config.robot.antigen;
+    input.truth = &truth;
+    input.mcav_threshold = config.analysis.mcav_threshold;
+    input.trajectory_csv = fs::relative(run.dir / "trajectory.csv", sweep_dir);
+    input.presentations = read_presentations(run.dir / "presentations.csv");
+    plot_map(sweep_dir, input, gnuplot);
+  }
+}
+
+}  // namespace dcabot::analysis

@@ -1,0 +1,139 @@
+#include "dcabot/analysis/plot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <filesystem>
+#include <stdexcept>
+
+#include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/common/rng.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/robot/antigen.hpp"
+#include "scenarios.hpp"
+#include "temp_dir.hpp"
+
+namespace dcabot::analysis {
+namespace {
+namespace fs = std::filesystem;
+
+bool is_png(const fs::path& file) {
+  return fs::is_regular_file(file) && read_file(file).rfind("\x89PNG\r\n\x1a\n", 0) == 0;
+}
+
+config::AnalysisSpec coarse() {  // fewer samples: these tests are about files, not values
+  config::AnalysisSpec a;
+  a.truth_grid_mm = 100.0;
+  a.truth_heading_step_deg = 10.0;
+  return a;
+}
+
+// A run that circles the pen centre (dead reckoning drifting outwards) and
+// presents the antigen of each pose, mature when near A.
+void write_run(const fs::path& dir, const TruthTable& truth, std::uint64_t seed) {
+  const config::AntigenSpec antigen;
+  Rng rng(seed);
+  std::vector<TrajectoryRecord> path;
+  std::vector<PresentationRecord> presented;
+  for (int i = 0; i <= 600; ++i) {
+    const double t = 0.1 * i, a = 0.3 * t, h = a * 180.0 / std::numbers::pi + 90.0;
+    const double drift = 1.0 + 0.004 * t;
+    TrajectoryRecord r{t, 1.5 + std::cos(a), 1.5 + std::sin(a), h, 0, 0, h + 0.1 * t};
+    r.dr_x_m = 1.5 + drift * std::cos(a);
+    r.dr_y_m = 1.5 + drift * std::sin(a);
+    path.push_back(r);
+    const auto true_id = robot::antigen_id(antigen, r.true_x_m, r.true_y_m, h);
+    const auto dr_id = robot::antigen_id(antigen, r.dr_x_m, r.dr_y_m, r.dr_heading_deg);
+    const bool near_a = std::hypot(r.true_x_m - 0.9, r.true_y_m - 2.1) < 0.8;
+    presented.push_back({t, i % 100, dr_id, near_a || rng.uniform01() < 0.1 ? 1 : 0, true_id});
+  }
+  write_file_atomic(dir / "trajectory.csv", trajectory_csv(path));
+  write_file_atomic(dir / "presentations.csv", presentations_csv(presented));
+  write_run_fpfn(dir, truth, 0.6, 1.0, 60.0);
+}
+
+TEST(AnalysisPlot, SweepFiguresAndScripts) {
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
+  const auto dir = testing::fresh_dir("plot_sweep");
+  config::Config cfg;
+  cfg.scenario = testing::oates2007();
+  cfg.analysis = coarse();
+  const TruthTable truth = compute_truth(cfg.scenario, cfg.robot.antigen, cfg.analysis);
+  for (int median : {15, 30}) {
+    for (int run : {0, 1}) {
+      write_run(dir / median_folder(median) / ("run" + std::to_string(run)), truth,
+                static_cast<std::uint64_t>(median * 10 + run));
+    }
+  }
+  write_aggregates(dir);
+  plot_figure4(dir, false);
+  plot_figure4(dir, true);
+  const std::string gp = read_file(dir / "figure4.gp");
+  EXPECT_NE(gp.find("\"fpfn_by_median.csv\""), std::string::npos);  // relative data
+  EXPECT_NE(gp.find("title 'M15'"), std::string::npos);
+  EXPECT_NE(gp.find("title 'M30'"), std::string::npos);
+  EXPECT_TRUE(is_png(dir / "figure4.png"));
+  EXPECT_TRUE(is_png(dir / "figure4_truepose.png"));
+  EXPECT_NE(read_file(dir / "figure4_truepose.gp").find("fpfn_by_median_truepose.csv"),
+            std::string::npos);
+
+  MapInput input;
+  input.median = 30;
+  input.scenario = &cfg.scenario;
+  input.truth = &truth;
+  input.trajectory_csv = fs::path("M030") / "run0" / "trajectory.csv";
+  input.presentations = read_presentations(dir / "M030" / "run0" / "presentations.csv");
+  plot_map(dir, input);
+  EXPECT_TRUE(is_png(dir / "map_M030.png"));
+  EXPECT_NE(read_file(dir / "map_M030.gp").find("\"M030/run0/trajectory.csv\""), std::string::npos);
+  // One closed sector (centre, 7 arc points, centre) per truth entry.
+  const std::string sectors = read_file(dir / "map_M030_sectors.dat");
+  EXPECT_EQ(std::count(sectors.begin(), sectors.end(), '\n'),
+            static_cast<long>(1 + truth.entries.size() * 10));
+
+  plot_truth(dir, cfg.scenario, cfg.robot.antigen, truth);
+  EXPECT_TRUE(is_png(dir / "truth.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "truth.gp"));
+}
+
+TEST(AnalysisPlot, PlotSweepRedrawsFromRunFolders) {
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
+  const auto dir = testing::fresh_dir("plot_redraw");
+  config::Config cfg;
+  cfg.scenario = testing::oates2007();
+  cfg.analysis = coarse();
+  const TruthTable truth = compute_truth(cfg.scenario, cfg.robot.antigen, cfg.analysis);
+  write_run(dir / "M060" / "run0", truth, 1);
+  write_file_atomic(dir / "truth.csv", truth_csv(truth));
+  write_file_atomic(dir / "M060" / "run0" / "config.yaml", config::to_yaml(cfg));
+  plot_sweep(dir);
+  for (const char* file : {"fpfn_by_median.csv", "summary.csv", "fpfn_by_median_truepose.csv",
+                           "summary_truepose.csv"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir / file)) << file;
+  }
+  EXPECT_TRUE(is_png(dir / "figure4.png"));
+  EXPECT_TRUE(is_png(dir / "figure4_truepose.png"));
+  EXPECT_TRUE(is_png(dir / "map_M060.png"));
+  EXPECT_TRUE(is_png(dir / "truth.png"));
+  EXPECT_THROW(plot_sweep(testing::fresh_dir("plot_empty")), InputError);
+}
+
+TEST(AnalysisPlot, MissingGnuplotIsAClearError) {
+  const auto dir = testing::fresh_dir("plot_missing");
+  write_file_atomic(dir / "fpfn_by_median.csv", "t_s,median,mean_fp_rate,mean_fn_rate\n");
+  const Gnuplot missing{"dcabot-no-such-gnuplot"};
+  EXPECT_FALSE(gnuplot_available(missing));
+  try {
+    plot_figure4(dir, false, missing);
+    FAIL() << "no error without gnuplot";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("gnuplot not found"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_regular_file(dir / "figure4.gp"));  // the script is still there to run later
+}
+
+}  // namespace
+}  // namespace dcabot::analysis
