@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "dcabot/sim/camera.hpp"
 #include "dcabot/sim/sensors.hpp"
@@ -64,14 +65,16 @@ void BM_PhysicsStep(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsStep);
 
-/// 600 simulated seconds, all sensors at default rates, a scripted wander
-/// that turns away from walls by the laser. Counter: simulated s per wall s.
+/// 600 simulated seconds, all sensors at default rates (arg 0: without the
+/// camera), a scripted wander that turns away from walls by the laser.
+/// Counters: simulated s per wall s and per CPU s of this process.
 void BM_RealTimeFactor600s(benchmark::State& state) {
   config::Config c;
   c.scenario = pen();
   for (auto _ : state) {
-    SimDevice dev(c, 2007);
+    SimDevice dev(c, 2007, {.camera = state.range(0) != 0});
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     robot::DriveCommand cmd{0.3, 0.0};
     for (int i = 0; i < 6000; ++i) {
       dev.write(cmd);
@@ -82,11 +85,13 @@ void BM_RealTimeFactor600s(benchmark::State& state) {
     }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double cpu_s = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     state.counters["realtime_x"] = dev.time_s() / wall_s;
+    state.counters["realtime_cpu_x"] = dev.time_s() / cpu_s;
     state.counters["collisions"] = dev.collision_count();
   }
 }
-BENCHMARK(BM_RealTimeFactor600s)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_RealTimeFactor600s)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace dcabot::sim

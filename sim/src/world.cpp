@@ -1,6 +1,4 @@
 // Stepping the world, ray casts and contact bookkeeping.
-#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
-
 #include <cmath>
 
 #include "world_state.hpp"
@@ -32,15 +30,19 @@ void World::step() {
   State& s = *state_;
   const double v = (s.right_mps + s.left_mps) / 2;
   const double omega = (s.right_mps - s.left_mps) / s.body.wheel_base_m;
-  // Move along the chord of this step's arc (direction heading + half the turn,
-  // length scaled by sinc): the integrated points then lie exactly on the arc.
-  const double half_turn = omega * s.step_s / 2;
+  const double dt = s.step_s, yaw0 = yaw_of(*s.robot), yaw1 = yaw0 + omega * dt;
+  // The axle centre moves along the chord of this step's arc (direction
+  // heading + half the turn, length scaled by sinc), so the integrated points
+  // lie exactly on the arc; the box centre, offset from the axle, follows rigidly.
+  const double half_turn = omega * dt / 2;
   const double chord = std::abs(half_turn) > 1e-9 ? std::sin(half_turn) / half_turn : 1.0;
-  const double heading = yaw_of(*s.robot) + half_turn;
-  s.robot->setLinearVelocity(btVector3(btScalar(v * chord * std::cos(heading)),
-                                       btScalar(v * chord * std::sin(heading)), 0));
+  const double dx = v * dt * chord * std::cos(yaw0 + half_turn) +
+                    s.centre_ahead_m * (std::cos(yaw1) - std::cos(yaw0));
+  const double dy = v * dt * chord * std::sin(yaw0 + half_turn) +
+                    s.centre_ahead_m * (std::sin(yaw1) - std::sin(yaw0));
+  s.robot->setLinearVelocity(btVector3(btScalar(dx / dt), btScalar(dy / dt), 0));
   s.robot->setAngularVelocity(btVector3(0, 0, btScalar(omega)));
-  s.world.stepSimulation(btScalar(s.step_s), 0);  // 0 substeps: exactly one fixed step
+  s.world.stepSimulation(btScalar(dt), 0);  // 0 substeps: exactly one fixed step
   ++s.steps;
   s.record_contacts();
 }
@@ -71,16 +73,18 @@ double World::time_s() const { return double(state_->steps) * state_->step_s; }
 std::int64_t World::steps() const { return state_->steps; }
 
 config::Pose2 World::pose() const {
-  const btVector3 p = state_->robot->getWorldTransform().getOrigin();
-  return {double(p.x()), double(p.y()), yaw_of(*state_->robot) * kRadToDeg};
+  const btVector3 c = state_->robot->getWorldTransform().getOrigin();
+  const double yaw = yaw_of(*state_->robot);
+  return {double(c.x()) - state_->centre_ahead_m * std::cos(yaw),
+          double(c.y()) - state_->centre_ahead_m * std::sin(yaw), yaw * kRadToDeg};
 }
 
 Eigen::Vector3d World::to_world(const Eigen::Vector3d& robot_point) const {
-  const btVector3 p = state_->robot->getWorldTransform().getOrigin();
-  const double yaw = yaw_of(*state_->robot);
+  const config::Pose2 p = pose();
+  const double yaw = p.heading_deg / kRadToDeg;
   const double c = std::cos(yaw), s = std::sin(yaw);
-  return {double(p.x()) + c * robot_point.x() - s * robot_point.y(),
-          double(p.y()) + s * robot_point.x() + c * robot_point.y(), robot_point.z()};
+  return {p.x_m + c * robot_point.x() - s * robot_point.y(),
+          p.y_m + s * robot_point.x() + c * robot_point.y(), robot_point.z()};
 }
 
 std::optional<double> World::cast_ray(const Eigen::Vector3d& from_world,
@@ -88,9 +92,8 @@ std::optional<double> World::cast_ray(const Eigen::Vector3d& from_world,
   const btVector3 from = bt(from_world);
   const btVector3 to = bt(from_world + dir_world * max_m);
   btCollisionWorld::ClosestRayResultCallback hit(from, to);
-  hit.m_collisionFilterGroup = kRobotGroup;  // the obstacles' mask accepts "robot" queries
-  hit.m_collisionFilterMask = kObstacleGroup;
-  hit.m_flags = btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;  // exact, not subsimplex
+  hit.m_collisionFilterGroup = kRayGroup;  // only the exact sensor meshes answer
+  hit.m_collisionFilterMask = kSensorGroup;
   state_->world.rayTest(from, to, hit);
   if (!hit.hasHit()) return std::nullopt;
   return double(hit.m_closestHitFraction) * max_m;

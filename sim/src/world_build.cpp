@@ -65,67 +65,79 @@ std::vector<btVector3> circle(double radius_m) {
   return pts;
 }
 
-void add_prism(World::State& s, const std::vector<btVector3>& base, double height_m,
-               const btTransform& pose, const std::string& name) {
+/// Registers an obstacle: its convex proxy for the robot and its mesh for rays.
+void add_obstacle(World::State& s, std::unique_ptr<btCollisionShape> convex, double height_m,
+                  const std::vector<btVector3>& base, const btTransform& floor_pose,
+                  const std::string& name) {
+  const int index = static_cast<int>(s.names.size());
+  s.names.push_back(name);
+  btTransform centre = floor_pose;
+  centre.getOrigin().setZ(btScalar(height_m / 2));
+  s.add_static(std::move(convex), centre, index, kObstacleGroup, kRobotGroup);
   auto mesh = prism(base, height_m);
   auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
-  shape->setMargin(btScalar(kMarginM));
   s.meshes.push_back(std::move(mesh));
-  s.add_static(std::move(shape), pose, name, kObstacleGroup);
+  s.add_static(std::move(shape), floor_pose, index, kSensorGroup, kRayGroup);
 }
 
 void add_scenario(World::State& s, const config::ScenarioSpec& scenario) {
   const double pad_m = 2.0;  // the floor reaches past the walls
   const double fx = scenario.max_x_m - scenario.min_x_m + 2 * pad_m;
   const double fy = scenario.max_y_m - scenario.min_y_m + 2 * pad_m;
+  s.names.push_back("floor");
   s.add_static(box(fx, fy, 0.1),
                at((scenario.min_x_m + scenario.max_x_m) / 2,
                   (scenario.min_y_m + scenario.max_y_m) / 2, -0.05),
-               "floor", kFloorGroup);
+               0, kFloorGroup, 0);
   for (const auto& w : scenario.walls) {
-    const double dx = w.x1_m - w.x0_m, dy = w.y1_m - w.y0_m;
-    add_prism(s, rectangle(std::hypot(dx, dy), w.thickness_m), w.height_m,
-              at((w.x0_m + w.x1_m) / 2, (w.y0_m + w.y1_m) / 2, 0, std::atan2(dy, dx)), w.name);
+    const double dx = w.x1_m - w.x0_m, dy = w.y1_m - w.y0_m, len = std::hypot(dx, dy);
+    add_obstacle(s, box(len, w.thickness_m, w.height_m), w.height_m, rectangle(len, w.thickness_m),
+                 at((w.x0_m + w.x1_m) / 2, (w.y0_m + w.y1_m) / 2, 0, std::atan2(dy, dx)), w.name);
   }
   for (const auto& c : scenario.cylinders) {
-    add_prism(s, circle(c.radius_m), c.height_m, at(c.x_m, c.y_m, 0), c.name);
+    auto cylinder = std::make_unique<btCylinderShapeZ>(v3(c.radius_m, c.radius_m, c.height_m / 2));
+    cylinder->setMargin(btScalar(kMarginM));
+    add_obstacle(s, std::move(cylinder), c.height_m, circle(c.radius_m), at(c.x_m, c.y_m, 0),
+                 c.name);
   }
   for (const auto& b : scenario.boxes) {
-    add_prism(s, rectangle(b.size_x_m, b.size_y_m), b.height_m,
-              at(b.x_m, b.y_m, 0, b.yaw_deg * kDegToRad), b.name);
+    add_obstacle(s, box(b.size_x_m, b.size_y_m, b.height_m), b.height_m,
+                 rectangle(b.size_x_m, b.size_y_m), at(b.x_m, b.y_m, 0, b.yaw_deg * kDegToRad),
+                 b.name);
   }
 }
 
 }  // namespace
 
 void World::State::add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& pose,
-                              const std::string& name, int group) {
+                              int name_index, int group, int mask) {
   auto object = std::make_unique<btCollisionObject>();
   object->setCollisionShape(shape.get());
   object->setWorldTransform(pose);
-  object->setUserIndex(static_cast<int>(names.size()));
+  object->setUserIndex(name_index);
   object->setFriction(btScalar(0.3));
-  names.push_back(name);
-  world.addCollisionObject(object.get(), group, kRobotGroup);
+  world.addCollisionObject(object.get(), group, mask);
   shapes.push_back(std::move(shape));
   statics.push_back(std::move(object));
 }
 
 void World::State::add_robot(const config::Pose2& start) {
   const double height_m = body.height_m - kGroundClearanceM;
+  // A plain box (not a compound) so contacts with walls and boxes use the
+  // analytic box-box detector; its centre sits behind or ahead of the axle.
+  centre_ahead_m = body.front_m - body.length_m / 2;
   auto hull = box(body.length_m, body.width_m, height_m);
-  body_shape = std::make_unique<btCompoundShape>();
-  // The axle centre is the body origin; the box reaches front_m ahead of it.
-  body_shape->addChildShape(at(body.front_m - body.length_m / 2, 0, 0), hull.get());
-  shapes.push_back(std::move(hull));
   btVector3 inertia;
-  body_shape->calculateLocalInertia(btScalar(body.mass_kg), inertia);
-  btRigidBody::btRigidBodyConstructionInfo info(btScalar(body.mass_kg), nullptr, body_shape.get(),
+  hull->calculateLocalInertia(btScalar(body.mass_kg), inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(body.mass_kg), nullptr, hull.get(),
                                                 inertia);
+  const double yaw = start.heading_deg * kDegToRad;
   info.m_startWorldTransform =
-      at(start.x_m, start.y_m, kGroundClearanceM + height_m / 2, start.heading_deg * kDegToRad);
+      at(start.x_m + centre_ahead_m * std::cos(yaw), start.y_m + centre_ahead_m * std::sin(yaw),
+         kGroundClearanceM + height_m / 2, yaw);
   info.m_friction = btScalar(0.3);
   robot = std::make_unique<btRigidBody>(info);
+  shapes.push_back(std::move(hull));
   robot->setUserIndex(-1);
   robot->setLinearFactor(btVector3(1, 1, 0));  // planar: x, y and yaw only
   robot->setAngularFactor(btVector3(0, 0, 1));

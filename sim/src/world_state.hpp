@@ -11,8 +11,16 @@
 
 namespace dcabot::sim {
 
-/// Collision groups: sensors and the robot see obstacles, never the floor.
-enum CollisionGroup : int { kRobotGroup = 1 << 6, kObstacleGroup = 1 << 7, kFloorGroup = 1 << 8 };
+/// Collision groups. Each obstacle has two proxies: a convex one the robot
+/// collides with (box-box contacts are analytic and cheap) and an exact
+/// triangle mesh that only sensor rays see. Nothing sees the floor.
+enum CollisionGroup : int {
+  kRobotGroup = 1 << 6,
+  kObstacleGroup = 1 << 7,  ///< convex physics proxies
+  kSensorGroup = 1 << 8,    ///< triangle meshes for rays
+  kRayGroup = 1 << 9,       ///< ray queries
+  kFloorGroup = 1 << 10,
+};
 
 struct World::State {
   btDefaultCollisionConfiguration collision_config;
@@ -24,9 +32,9 @@ struct World::State {
   std::vector<std::unique_ptr<btTriangleMesh>> meshes;  ///< outlive the shapes using them
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
-  std::vector<std::string> names;  ///< indexed by btCollisionObject::getUserIndex()
-  std::unique_ptr<btCompoundShape> body_shape;
-  std::unique_ptr<btRigidBody> robot;
+  std::vector<std::string> names;      ///< indexed by btCollisionObject::getUserIndex()
+  std::unique_ptr<btRigidBody> robot;  ///< origin at the box centre, not the axle
+  double centre_ahead_m{0};            ///< box centre ahead of the axle centre
 
   config::BodySpec body;
   double step_s{0.01};
@@ -36,8 +44,8 @@ struct World::State {
   std::vector<Contact> contacts;
 
   ~State();
-  void add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& pose,
-                  const std::string& name, int group);
+  void add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& pose, int name_index,
+                  int group, int mask);
   void add_robot(const config::Pose2& start);
   void record_contacts();
 };
