@@ -1,0 +1,62 @@
+// dcabot truth: the theoretical model of a scenario (truth.csv, truth.png).
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "dcabot/analysis/plot.hpp"
+#include "dcabot/analysis/truth.hpp"
+#include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/config/load.hpp"
+
+namespace dcabot::cli {
+namespace {
+
+struct TruthCli {
+  std::string scenario;
+  std::string config;
+  std::string out;
+};
+
+void truth_command(const TruthCli& o) {
+  if (o.scenario.empty() && o.config.empty()) {
+    throw InputError("dcabot truth: give --scenario FILE (and/or --config EXP.yaml)");
+  }
+  config::Config cfg;  // defaults: 300 mm x 30 deg antigen, +-22 deg, 1200 mm, 0.6
+  if (!o.config.empty()) cfg = config::load_config(o.config);
+  if (!o.scenario.empty()) cfg.scenario = config::load_scenario(o.scenario);
+  const analysis::TruthTable truth =
+      analysis::compute_truth(cfg.scenario, cfg.robot.antigen, cfg.analysis);
+  const std::filesystem::path dir(o.out);
+  write_file_atomic(dir / "truth.csv", analysis::truth_csv(truth));
+  std::size_t anomalous = 0;
+  for (const auto& e : truth.entries) anomalous += static_cast<std::size_t>(e.anomalous);
+  std::cout << fmt::format("truth: {} antigen types, {} anomalous (MCAV > {}); {}\n",
+                           truth.entries.size(), anomalous, cfg.analysis.mcav_threshold,
+                           (dir / "truth.csv").string());
+  analysis::plot_truth(dir, cfg.scenario, cfg.robot.antigen, truth);
+  std::cout << fmt::format("truth: {} (script {})\n", (dir / "truth.png").string(),
+                           (dir / "truth.gp").string());
+}
+
+const Registrar truth_reg{
+    40, [](CLI::App& app) {
+      auto o = std::make_shared<TruthCli>();
+      auto* sub = app.add_subcommand(
+          "truth",
+          "The theoretical model: for every antigen type (grid square x heading segment) of the "
+          "scenario, the fraction of poses from which an anomalous object is the nearest thing in "
+          "the field ahead within range (2D, sensor at the robot centre). Writes DIR/truth.csv and "
+          "DIR/truth.png (gnuplot; the .gp script is kept beside it).");
+      sub->add_option("--scenario", o->scenario, "scenario file (YAML)");
+      sub->add_option("--config", o->config,
+                      "experiment file: its antigen grid and analysis settings (and its scenario "
+                      "unless --scenario is given)");
+      sub->add_option("--out", o->out, "output folder")->required();
+      sub->callback([o] { truth_command(*o); });
+    }};
+
+}  // namespace
+}  // namespace dcabot::cli
