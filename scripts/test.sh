@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# One command on a fresh Debian 12 machine: install, build with warnings as
+# errors, run every test (unit, end-to-end, Slurm), then the unit tests again
+# built with AddressSanitizer and UndefinedBehaviorSanitizer, and the fuzzers
+# for a bounded time. CI (.ci/run) calls exactly this.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+started=$(date +%s)
+stage() { echo; echo "=== $* ($(( $(date +%s) - started )) s)"; }
+
+stage "installing packages"
+"$root/scripts/install-deps.sh"
+
+stage "building (Release, -Werror)"
+"$root/scripts/build.sh" "$root/build-ci" -DDCABOT_WERROR=ON -DDCABOT_BUILD_BENCH=ON
+
+stage "running the test suite"
+ctest --test-dir "$root/build-ci" --output-on-failure -j 2 --timeout 600
+
+stage "building the unit tests with ASan + UBSan"
+"$root/scripts/build.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DDCABOT_SANITIZE=ON -DDCABOT_WERROR=ON -DDCABOT_BUILD_BENCH=OFF
+
+stage "running the unit tests under ASan + UBSan"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$root/build-asan" -L unit --output-on-failure -j 2 --timeout 900
+
+if [ -x "$root/fuzz/run.sh" ]; then
+  stage "fuzzing the ARCOS decoders (bounded)"
+  "$root/fuzz/run.sh" 20
+fi
+
+if [ -x "$root/tests/slurm/e2e.sh" ]; then
+  stage "Slurm job array end to end"
+  "$root/tests/slurm/e2e.sh" "$root/build-ci/cli/dcabot"
+fi
+
+stage "all tests passed"
