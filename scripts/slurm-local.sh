@@ -142,7 +142,7 @@ cancel_jobs() {
   local jobs
   jobs="$(squeue -h -o '%A' 2>/dev/null || true)"
   [ -z "$jobs" ] && return 0
-  say "cancelling jobs: $(echo $jobs)"
+  say "cancelling jobs: ${jobs//$'\n'/ }"
   # shellcheck disable=SC2086
   scancel $jobs || true
   local i

@@ -14,7 +14,12 @@ set -euo pipefail
 [ $# -ge 1 ] || { echo "usage: $0 DCABOT [WORKDIR]" >&2; exit 2; }
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 dcabot="$(realpath "$1")"
-work="${2:-$(mktemp -d /tmp/dcabot-slurm-e2e.XXXXXX)}"
+work="${2:-}"
+made_work=false
+if [ -z "$work" ]; then
+  work="$(mktemp -d /tmp/dcabot-slurm-e2e.XXXXXX)"
+  made_work=true
+fi
 poll_limit_s="${DCABOT_E2E_TIMEOUT_S:-300}"
 
 log() { echo "e2e: $*"; }
@@ -37,6 +42,7 @@ teardown() {
     tail -n 20 "$DCABOT_SLURM_DIR"/log/*.log >&2 || true
   fi
   "$root/scripts/slurm-local.sh" down || status=1
+  if [ $status -eq 0 ] && $made_work; then rm -rf "$work"; fi  # kept for a look when failed
   exit $status
 }
 trap teardown EXIT
