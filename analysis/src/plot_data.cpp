@@ -86,7 +86,7 @@ std::string quoted(const std::string& text) {
 std::string arena_commands(const config::ScenarioSpec& scenario,
                            const config::AntigenSpec& antigen) {
   const double margin_m = 0.15;
-  std::string out = "set size ratio -1\n";
+  std::string out = "set size ratio -1\nset style textbox opaque noborder\n";
   out += "set xrange [" + format_fixed(scenario.min_x_m - margin_m, 3) + ":" +
          format_fixed(scenario.max_x_m + margin_m, 3) + "]\n";
   out += "set yrange [" + format_fixed(scenario.min_y_m - margin_m, 3) + ":" +
@@ -99,7 +99,7 @@ std::string arena_commands(const config::ScenarioSpec& scenario,
     if (name.empty()) return;
     const std::string text = anomalous ? name + " (anomalous)" : name;
     out += "set label " + quoted(text) + " at " + format_fixed(x + r + 0.03, 3) + "," +
-           format_fixed(y + r + 0.03, 3) + " front font ',11' textcolor rgb '#000000'\n";
+           format_fixed(y + r + 0.03, 3) + " front boxed font ',11' textcolor rgb '#000000'\n";
   };
   for (const auto& c : scenario.cylinders) label(c.name, c.anomalous, c.x_m, c.y_m, c.radius_m);
   for (const auto& b : scenario.boxes) {

@@ -12,7 +12,7 @@ namespace dcabot::analysis {
 namespace {
 
 // Sector colours (0xRRGGBB): the run's final class against the theoretical class.
-constexpr long kTp = 0x2ca02c, kFp = 0xff7f0e, kTn = 0x9ecae1, kFn = 0xd62728, kUnseen = 0xffffff;
+constexpr long kTp = 0x2ca02c, kFp = 0xff7f0e, kTn = 0x9ecae1, kFn = 0xd62728, kUnseen = 0xe8e8e8;
 
 long outcome_colour(const dca::McavTable& table, const TruthEntry& e, double threshold) {
   if (table.entries().count(e.antigen) == 0) return kUnseen;

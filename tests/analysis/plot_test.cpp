@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <filesystem>
+#include <numbers>
 #include <stdexcept>
 
 #include "dcabot/analysis/aggregate.hpp"

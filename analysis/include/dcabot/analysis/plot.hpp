@@ -41,7 +41,7 @@ void plot_figure4(const std::filesystem::path& sweep_dir, bool truepose,
 /// One median's map: the arena, a run's true and dead-reckoned paths, and each
 /// segment coloured by the run's final class (MCAV over all its presentations
 /// of the robot's antigen > threshold) against the theoretical class: TP, FP,
-/// TN, FN, or white when never presented.
+/// TN, FN, or light grey when never presented.
 struct MapInput {
   int median{0};
   const config::ScenarioSpec* scenario{nullptr};
