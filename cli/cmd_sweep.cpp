@@ -43,48 +43,53 @@ void sweep_command(const SweepCli& o) {
   if (!result.failures.empty()) set_exit_status(1);
 }
 
-const Registrar sweep_reg{30, [](CLI::App& app) {
-  auto o = std::make_shared<SweepCli>();
-  auto* sub = app.add_subcommand(
-      "sweep",
-      "Run every migration median x run of the experiment file (the paper's section 4), N at a "
-      "time, then write fpfn_by_median.csv, summary.csv (and _truepose variants), truth.csv, "
-      "figure4.png and map_MXXX.png. Resumable: complete runs are skipped, incomplete ones redone. "
-      "The same file gives the same bytes whatever -j is.");
-  add_experiment_options(sub, o->experiment);
-  sub->add_option("--out", o->out, "sweep folder (default: experiment.output)");
-  sub->add_option("-j,--jobs", o->jobs, "runs at a time (default: the number of cores)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_flag("--force", o->force,
-                "use a folder that holds results of a different configuration (replacing them)");
-  sub->add_option("--shard", o->shard,
-                  "I/N: run only shard I (0-based) of N: run k of the sorted list when k mod N = I; "
-                  "writes run folders only (see `dcabot merge`)");
-  sub->add_flag("--no-figures", o->no_figures, "skip the gnuplot figures");
-  sub->add_option("--progress", o->progress,
-                  "auto (a bar on a terminal, lines otherwise), bar, lines or quiet")
-      ->check(CLI::IsMember({"auto", "bar", "lines", "quiet"}));
-  sub->callback([o] { sweep_command(*o); });
-}};
+const Registrar sweep_reg{
+    30, [](CLI::App& app) {
+      auto o = std::make_shared<SweepCli>();
+      auto* sub = app.add_subcommand(
+          "sweep",
+          "Run every migration median x run of the experiment file (the paper's section 4), N at a "
+          "time, then write fpfn_by_median.csv, summary.csv (and _truepose variants), truth.csv, "
+          "figure4.png and map_MXXX.png. Resumable: complete runs are skipped, incomplete ones "
+          "redone. "
+          "The same file gives the same bytes whatever -j is.");
+      add_experiment_options(sub, o->experiment);
+      sub->add_option("--out", o->out, "sweep folder (default: experiment.output)");
+      sub->add_option("-j,--jobs", o->jobs, "runs at a time (default: the number of cores)")
+          ->check(CLI::NonNegativeNumber);
+      sub->add_flag(
+          "--force", o->force,
+          "use a folder that holds results of a different configuration (replacing them)");
+      sub->add_option(
+          "--shard", o->shard,
+          "I/N: run only shard I (0-based) of N: run k of the sorted list when k mod N = I; "
+          "writes run folders only (see `dcabot merge`)");
+      sub->add_flag("--no-figures", o->no_figures, "skip the gnuplot figures");
+      sub->add_option("--progress", o->progress,
+                      "auto (a bar on a terminal, lines otherwise), bar, lines or quiet")
+          ->check(CLI::IsMember({"auto", "bar", "lines", "quiet"}));
+      sub->callback([o] { sweep_command(*o); });
+    }};
 
 struct MergeCli {
   std::string dir;
   bool no_figures{false};
 };
 
-const Registrar merge_reg{31, [](CLI::App& app) {
-  auto o = std::make_shared<MergeCli>();
-  auto* sub = app.add_subcommand(
-      "merge",
-      "Build a sweep folder's CSVs and figures from its complete run folders (e.g. after "
-      "`sweep --shard`); lists missing or incomplete runs and exits 1 if there are any.");
-  sub->add_option("dir", o->dir, "sweep folder")->required()->check(CLI::ExistingDirectory);
-  sub->add_flag("--no-figures", o->no_figures, "skip the gnuplot figures");
-  sub->callback([o] {
-    const auto result = experiment::merge(o->dir, !o->no_figures, std::cerr);
-    if (!result.missing.empty()) set_exit_status(1);
-  });
-}};
+const Registrar merge_reg{
+    31, [](CLI::App& app) {
+      auto o = std::make_shared<MergeCli>();
+      auto* sub = app.add_subcommand(
+          "merge",
+          "Build a sweep folder's CSVs and figures from its complete run folders (e.g. after "
+          "`sweep --shard`); lists missing or incomplete runs and exits 1 if there are any.");
+      sub->add_option("dir", o->dir, "sweep folder")->required()->check(CLI::ExistingDirectory);
+      sub->add_flag("--no-figures", o->no_figures, "skip the gnuplot figures");
+      sub->callback([o] {
+        const auto result = experiment::merge(o->dir, !o->no_figures, std::cerr);
+        if (!result.missing.empty()) set_exit_status(1);
+      });
+    }};
 
 }  // namespace
 }  // namespace dcabot::cli

@@ -28,7 +28,8 @@ inline void add_experiment_options(CLI::App* sub, ExperimentOptions& o) {
 
 inline config::Config load(const ExperimentOptions& o) {
   std::vector<std::string> overrides = o.overrides;
-  if (o.duration_s > 0) overrides.push_back("experiment.duration_s=" + std::to_string(o.duration_s));
+  if (o.duration_s > 0)
+    overrides.push_back("experiment.duration_s=" + std::to_string(o.duration_s));
   return config::load_config(o.file, overrides);
 }
 

@@ -26,8 +26,7 @@ config::Config base_from_runs(const fs::path& dir) {
                                kRunDoneFile));
 }
 
-std::vector<analysis::MedianSeries> complete_series(const fs::path& dir,
-                                                    const config::Config& base,
+std::vector<analysis::MedianSeries> complete_series(const fs::path& dir, const config::Config& base,
                                                     const char* fpfn_file,
                                                     std::vector<RunKey>* missing) {
   std::vector<analysis::MedianSeries> series;

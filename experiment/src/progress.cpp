@@ -45,10 +45,9 @@ void Progress::draw_locked() {
   const double fraction = total_ * sim_s_per_run_ > 0 ? sim_s / (total_ * sim_s_per_run_) : 1;
   constexpr int kWidth = 30;
   const int filled = std::clamp(static_cast<int>(fraction * kWidth), 0, kWidth);
-  const std::string eta =
-      rate > 0 ? fmt::format("{}:{:02d}", static_cast<int>(left_s / rate) / 60,
-                             static_cast<int>(left_s / rate) % 60)
-               : "--:--";
+  const std::string eta = rate > 0 ? fmt::format("{}:{:02d}", static_cast<int>(left_s / rate) / 60,
+                                                 static_cast<int>(left_s / rate) % 60)
+                                   : "--:--";
   out_ << fmt::format("\r[{}{}] {}/{} runs  {:.0f}x real time  {} left ", std::string(filled, '#'),
                       std::string(kWidth - filled, '.'), done_, total_, rate, eta)
        << std::flush;

@@ -26,11 +26,11 @@ void Recorder::cycle(const robot::CycleRecord& r, const config::Pose2* true_pose
   double heading = std::fmod(truth.heading_deg, 360.0);
   if (heading < 0) heading += 360.0;
   trajectory_.push_back({r.t_s, truth.x_m, truth.y_m, heading, r.x_m, r.y_m, r.heading_deg});
-  signals_ += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", format_fixed(r.t_s, 3),
-                          format_fixed(r.pamp, 4), format_fixed(r.danger, 4),
-                          format_fixed(r.safe, 4), format_fixed(r.v_mps, 4),
-                          format_fixed(r.omega_radps, 4), r.copies, r.antigen, true_antigen,
-                          robot::behaviour_name(r.behaviour));
+  signals_ +=
+      fmt::format("{},{},{},{},{},{},{},{},{},{}\n", format_fixed(r.t_s, 3),
+                  format_fixed(r.pamp, 4), format_fixed(r.danger, 4), format_fixed(r.safe, 4),
+                  format_fixed(r.v_mps, 4), format_fixed(r.omega_radps, 4), r.copies, r.antigen,
+                  true_antigen, robot::behaviour_name(r.behaviour));
   add_presentations(r.presentations);
 }
 
@@ -66,9 +66,9 @@ RunSummary Recorder::write(const fs::path& dir, const analysis::TruthTable& trut
                                            a.mcav_threshold, a.report_period_s, duration_s);
   write_file_atomic(dir / "fpfn.csv", analysis::fpfn_csv(rows));
   if (ground_truth_) {
-    const auto true_rows = analysis::compute_fpfn(presentations_, analysis::AntigenSource::true_pose,
-                                                  truth, a.mcav_threshold, a.report_period_s,
-                                                  duration_s);
+    const auto true_rows =
+        analysis::compute_fpfn(presentations_, analysis::AntigenSource::true_pose, truth,
+                               a.mcav_threshold, a.report_period_s, duration_s);
     write_file_atomic(dir / "fpfn_truepose.csv", analysis::fpfn_csv(true_rows));
   }
   RunSummary summary;

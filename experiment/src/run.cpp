@@ -27,9 +27,10 @@ RunSeeds run_seeds(const config::Config& config, const RunKey& key) {
   const auto run = static_cast<std::uint64_t>(key.run);
   const bool paired = config.sweep.pairing == config::Pairing::paired;
   RunSeeds seeds;
-  seeds.world = paired ? derive_seed(base, "world", {run}) : derive_seed(base, "world", {median, run});
-  seeds.behaviour =
-      paired ? derive_seed(base, "behaviour", {run}) : derive_seed(base, "behaviour", {median, run});
+  seeds.world =
+      paired ? derive_seed(base, "world", {run}) : derive_seed(base, "world", {median, run});
+  seeds.behaviour = paired ? derive_seed(base, "behaviour", {run})
+                           : derive_seed(base, "behaviour", {median, run});
   seeds.dca = derive_seed(base, "dca", {median, run});
   return seeds;
 }
@@ -108,8 +109,7 @@ RunSummary run_one(const config::Config& base, const RunKey& key, const fs::path
     const robot::SensorFrame frame = handle.device->read();
     const robot::DriveCommand command = controller.step(frame);
     handle.device->write(command);
-    const config::Pose2 truth_pose =
-        handle.sim ? handle.sim->true_pose() : config::Pose2{};
+    const config::Pose2 truth_pose = handle.sim ? handle.sim->true_pose() : config::Pose2{};
     recorder.cycle(controller.last_cycle(), handle.sim ? &truth_pose : nullptr);
     if (controller.mcav_report_due()) recorder.mcav_snapshot(frame.stamp_s, controller.mcav());
     if (hooks.on_second && frame.stamp_s + 1e-9 >= next_second_s) {

@@ -91,10 +91,11 @@ void check_sweep_config(const fs::path& dir, const std::string& yaml, bool force
 
 std::string run_line(const RunKey& key, const RunSummary& s, double wall_s, double sim_s) {
   auto rate = [](double r) { return r < 0 ? std::string("-") : fmt::format("{:.3f}", r); };
-  return fmt::format("{} done: {} presentations, {} antigen types, {} collisions, final FP {} FN {} "
-                     "({:.1f} s, {:.0f}x real time)",
-                     key_name(key), s.presentations, s.antigen_types, s.collisions,
-                     rate(s.final_fp_rate), rate(s.final_fn_rate), wall_s, sim_s / wall_s);
+  return fmt::format(
+      "{} done: {} presentations, {} antigen types, {} collisions, final FP {} FN {} "
+      "({:.1f} s, {:.0f}x real time)",
+      key_name(key), s.presentations, s.antigen_types, s.collisions, rate(s.final_fp_rate),
+      rate(s.final_fn_rate), wall_s, sim_s / wall_s);
 }
 
 }  // namespace
@@ -117,12 +118,13 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
 
   std::vector<RunKey> runs = run_list(base);
   if (options.shard) runs = shard_runs(runs, *options.shard);
-  const std::vector<RunKey> todo = runs_to_do(base, runs, result.dir, options.force, result.skipped);
-  const int jobs = std::max(1, options.jobs > 0 ? options.jobs
-                                                : static_cast<int>(std::thread::hardware_concurrency()));
-  const bool bar = options.progress == ProgressStyle::bar ||
-                   (options.progress == ProgressStyle::automatic && options.log == nullptr &&
-                    isatty(STDERR_FILENO));
+  const std::vector<RunKey> todo =
+      runs_to_do(base, runs, result.dir, options.force, result.skipped);
+  const int jobs = std::max(
+      1, options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency()));
+  const bool bar =
+      options.progress == ProgressStyle::bar || (options.progress == ProgressStyle::automatic &&
+                                                 options.log == nullptr && isatty(STDERR_FILENO));
   log << fmt::format("sweep: {} runs ({} complete already, {} to do), {} at a time, into {}\n",
                      runs.size(), result.skipped, todo.size(), jobs, result.dir.string());
   const analysis::TruthTable truth =
@@ -166,7 +168,8 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
       }
     };
     std::vector<std::thread> pool;
-    for (int j = 1; j < std::min<int>(jobs, static_cast<int>(todo.size())); ++j) pool.emplace_back(worker);
+    for (int j = 1; j < std::min<int>(jobs, static_cast<int>(todo.size())); ++j)
+      pool.emplace_back(worker);
     worker();
     for (auto& t : pool) t.join();
   }

@@ -31,7 +31,7 @@ struct SweepOptions {
   int jobs{0};                ///< runs at a time; 0: the number of cores
   bool force{false};          ///< allow a folder made with a different configuration
   std::optional<Shard> shard;
-  bool figures{true};         ///< draw figures at the end (needs gnuplot)
+  bool figures{true};  ///< draw figures at the end (needs gnuplot)
   ProgressStyle progress{ProgressStyle::automatic};
   std::ostream* log{nullptr};  ///< progress and messages; nullptr: std::cerr
 };

@@ -1,0 +1,3 @@
+dcabot_add_test(dcabot_experiment_tests
+  SOURCES run_test.cpp sweep_test.cpp vision_render_test.cpp
+  LIBS dcabot::experiment dcabot_sim dcabot_robot dcabot_render)

@@ -1,0 +1,160 @@
+// The sweep: shards, -j independence, resume after an interruption, refusal
+// to mix configurations, a failed run that spoils nothing, and merge.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "dcabot/common/files.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/experiment/sweep.hpp"
+
+namespace dcabot::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kRoot = DCABOT_SOURCE_DIR;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("dcabot_sweep_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+/// Every file below dir (relative path -> bytes).
+std::map<std::string, std::string> tree(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file())
+      files[fs::relative(e.path(), dir).generic_string()] = read_file(e.path());
+  return files;
+}
+
+config::Config short_sweep() {
+  return config::load_config(
+      kRoot / "experiments.yaml",
+      {"experiment.medians=[60, 15]", "experiment.runs_per_median=2", "experiment.duration_s=8"});
+}
+
+SweepResult run_sweep(const config::Config& c, const fs::path& out, int jobs,
+                      std::optional<Shard> shard = std::nullopt, bool force = false) {
+  std::ostringstream log;
+  SweepOptions o;
+  o.out = out, o.jobs = jobs, o.shard = shard, o.force = force, o.figures = false, o.log = &log;
+  o.progress = ProgressStyle::lines;
+  return sweep(c, o);
+}
+
+TEST(RunList, SortedByMedianThenRunAndShardedRoundRobin) {
+  const auto runs = run_list(short_sweep());
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0], (RunKey{15, 0}));
+  EXPECT_EQ(runs[1], (RunKey{15, 1}));
+  EXPECT_EQ(runs[2], (RunKey{60, 0}));
+  const auto shard1 = shard_runs(runs, {1, 3});
+  ASSERT_EQ(shard1.size(), 1u);
+  EXPECT_EQ(shard1[0], (RunKey{15, 1}));
+  EXPECT_EQ(shard_runs(runs, {0, 3}).size(), 2u);
+  EXPECT_EQ(parse_shard("2/5").index, 2);
+  EXPECT_THROW(parse_shard("5/5"), InputError);
+  EXPECT_THROW(parse_shard("1-2"), InputError);
+}
+
+class SweepFolders : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    reference_ = new std::map<std::string, std::string>();
+    const fs::path dir = temp_dir("j1");
+    const auto result = run_sweep(short_sweep(), dir, 1);
+    EXPECT_EQ(result.ran, 4);
+    *reference_ = tree(dir);
+    fs::remove_all(dir);
+  }
+  static void TearDownTestSuite() { delete reference_; }
+  static std::map<std::string, std::string>* reference_;
+};
+std::map<std::string, std::string>* SweepFolders::reference_ = nullptr;
+
+TEST_F(SweepFolders, HoldsRunsAndAggregates) {
+  for (const char* f : {"config.yaml", "truth.csv", "fpfn_by_median.csv", "summary.csv",
+                        "fpfn_by_median_truepose.csv", "summary_truepose.csv", "M015/run0/run.done",
+                        "M060/run1/fpfn.csv"})
+    EXPECT_TRUE(reference_->count(f)) << f;
+  EXPECT_EQ(reference_->count("M015/run0/error.txt"), 0u);
+}
+
+TEST_F(SweepFolders, TwoJobsGiveTheSameBytes) {
+  const fs::path dir = temp_dir("j2");
+  run_sweep(short_sweep(), dir, 2);
+  EXPECT_EQ(tree(dir), *reference_);
+  fs::remove_all(dir);
+}
+
+TEST_F(SweepFolders, ShardsPlusMergeGiveTheSameBytes) {
+  const fs::path dir = temp_dir("shards");
+  for (int i = 0; i < 3; ++i) {
+    const auto r = run_sweep(short_sweep(), dir, 1, Shard{i, 3});
+    EXPECT_TRUE(r.failures.empty());
+  }
+  EXPECT_FALSE(fs::exists(dir / "summary.csv"));  // shards write run folders only
+  std::ostringstream log;
+  const auto merged = merge(dir, false, log);
+  EXPECT_TRUE(merged.missing.empty()) << log.str();
+  EXPECT_EQ(tree(dir), *reference_);
+  fs::remove_all(dir);
+}
+
+TEST_F(SweepFolders, ResumeAfterAnInterruptionEndsTheSame) {
+  const fs::path dir = temp_dir("resume");
+  run_sweep(short_sweep(), dir, 2);
+  // As if killed mid-run: one run lost its marker and has a torn file, another
+  // left a temporary file behind, and the aggregates were never written.
+  fs::remove(dir / "M060/run0/run.done");
+  write_file_atomic(dir / "M060/run0/presentations.csv", "t_s,cell,antigen,con");
+  write_file_atomic(dir / "M015/run1/mcav.csv.tmp", "partial");
+  fs::remove(dir / "M015/run1/run.done");
+  fs::remove(dir / "summary.csv");
+  const auto resumed = run_sweep(short_sweep(), dir, 1);
+  EXPECT_EQ(resumed.skipped, 2);
+  EXPECT_EQ(resumed.ran, 2);
+  EXPECT_EQ(tree(dir), *reference_);
+  std::ostringstream log;
+  EXPECT_TRUE(merge(dir, false, log).missing.empty());
+  fs::remove(dir / "M015/run0/run.done");
+  EXPECT_EQ(merge(dir, false, log).missing.size(), 1u);  // merge names what is incomplete
+  fs::remove_all(dir);
+}
+
+TEST_F(SweepFolders, RefusesToMixConfigurationsUnlessForced) {
+  const fs::path dir = temp_dir("mix");
+  run_sweep(short_sweep(), dir, 2);
+  config::Config other = short_sweep();
+  other.dca.cells = 50;
+  EXPECT_THROW(run_sweep(other, dir, 2), InputError);
+  const auto forced = run_sweep(other, dir, 2, std::nullopt, true);
+  EXPECT_EQ(forced.ran, 4);
+  EXPECT_NE(read_file(dir / "M015/run0/presentations.csv"),
+            reference_->at("M015/run0/presentations.csv"));
+  fs::remove_all(dir);
+}
+
+TEST_F(SweepFolders, AFailedRunIsReportedAndSpoilsNothingElse) {
+  const fs::path dir = temp_dir("fail");
+  fs::create_directories(dir);
+  write_file_atomic(dir / "M015", "a file where the median's folder should be");
+  const auto result = run_sweep(short_sweep(), dir, 2);
+  EXPECT_EQ(result.failures.size(), 2u);
+  EXPECT_EQ(result.ran, 2);
+  EXPECT_EQ(read_file(dir / "M060/run1/presentations.csv"),
+            reference_->at("M060/run1/presentations.csv"));
+  fs::remove(dir / "M015");
+  const auto again = run_sweep(short_sweep(), dir, 2);
+  EXPECT_TRUE(again.failures.empty());
+  EXPECT_EQ(again.skipped, 2);
+  EXPECT_EQ(tree(dir), *reference_);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dcabot::experiment
