@@ -15,7 +15,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kLongSidePx = 800;
 constexpr int kMarginPx = 60;
-constexpr int kLegendPx = 190;  ///< strip on the right for the legend
+constexpr int kLegendPx = 250;  ///< strip on the right for the legend
 
 /// Pen metres to canvas pixels (sub-pixel, cv::LINE_AA shift 4).
 struct Frame {
@@ -68,6 +68,7 @@ void draw_obstacles(cv::Mat& img, const Frame& f, const config::ScenarioSpec& s)
 
 void draw_sonar(cv::Mat& img, const Frame& f, const config::Config& cfg, const Snapshot& snap) {
   cv::Mat overlay = img.clone();
+  std::vector<std::vector<cv::Point>> arcs;
   const double h = snap.pose.heading_deg * kDeg, half = cfg.sensors.sonar.cone_deg / 2;
   for (const auto& e : snap.sonar) {
     const auto& t = cfg.sensors.sonar.transducers.at(std::size_t(e.index));
@@ -79,8 +80,10 @@ void draw_sonar(cv::Mat& img, const Frame& f, const config::Config& cfg, const S
       wedge.push_back(f.at(ox + e.range_m * std::cos(dir), oy + e.range_m * std::sin(dir)));
     }
     cv::fillConvexPoly(overlay, wedge, kSonar, cv::LINE_AA, 4);
+    arcs.emplace_back(wedge.begin() + 1, wedge.end());
   }
   cv::addWeighted(overlay, 0.22, img, 0.78, 0, img);
+  cv::polylines(img, arcs, false, kSonar, 1, cv::LINE_AA, 4);  // the echo ranges
 }
 
 void draw_laser(cv::Mat& img, const Frame& f, const config::Config& cfg, const Snapshot& snap) {

@@ -72,7 +72,8 @@ TEST(Snapshot, PicturesHaveTheirSizes) {
   EXPECT_EQ(camera.cols, 320);
   EXPECT_EQ(camera.rows, 240);
   const cv::Mat map = cv::imdecode(map_png(c, snap), cv::IMREAD_COLOR);
-  EXPECT_EQ(std::max(map.rows, map.cols - 190), 800);
+  EXPECT_EQ(map.rows, 800);  // the pen's long side sets the size; the legend is beside it
+  EXPECT_GT(map.cols, 800);
 }
 
 }  // namespace
