@@ -106,7 +106,29 @@ wait_for() {
   die "timed out after ${limit} s waiting for $what (logs in $state/log)"
 }
 
+# ready NAME COMMAND...: COMMAND succeeds; stops waiting at once if NAME died.
+ready() {
+  local name="$1"
+  shift
+  if ! alive "$name"; then
+    tail -n 5 "$state/log/$name"* >&2 || true
+    die "$name exited during start-up (logs in $state/log)"
+  fi
+  "$@"
+}
+
+ctld_up() { scontrol ping 2>/dev/null | grep -q 'is UP'; }
 node_idle() { sinfo -h -o '%T' 2>/dev/null | grep -qx 'idle'; }
+
+# munged refuses a socket whose folder's ancestors others cannot traverse.
+check_traversable() {
+  local dir="$state"
+  while [ "$dir" != / ]; do
+    dir="$(dirname "$dir")"
+    [ "$(( 0$(stat -c %a "$dir") & 1 ))" -eq 1 ] ||
+      die "$dir is not traversable by others (mode $(stat -c %a "$dir")); munged needs that: chmod o+x it or set DCABOT_SLURM_DIR"
+  done
+}
 
 up() {
   if alive munged && alive slurmctld && alive slurmd; then
@@ -118,6 +140,8 @@ up() {
     alive "$d" && die "$d still runs from a half-started cluster: run 'down' first"
   done
   install_packages
+  mkdir -p "$state"
+  check_traversable
   mkdir -p "$state/munge" "$state/spool/ctld" "$state/spool/d" "$state/log"
   chmod 755 "$state" "$state/munge"  # munged refuses a socket folder others can write
   if [ ! -f "$state/munge.key" ]; then
@@ -129,11 +153,11 @@ up() {
   start munged munged -F --key-file="$state/munge.key" --socket="$socket" \
     --pid-file="$state/munge/munged.pidfile" --log-file="$state/log/munged.log" \
     --seed-file="$state/munge/munged.seed"
-  wait_for 10 "the munge socket" test -S "$socket"
+  wait_for 10 "the munge socket" ready munged test -S "$socket"
   start slurmctld slurmctld -D -i -f "$conf"
-  wait_for "$wait_s" "slurmctld" scontrol ping -h >/dev/null 2>&1
+  wait_for "$wait_s" "slurmctld" ready slurmctld ctld_up
   start slurmd slurmd -D -f "$conf"
-  wait_for "$wait_s" "the node to be idle" node_idle
+  wait_for "$wait_s" "the node to be idle" ready slurmd node_idle
   say "up: node $(hostname -s) idle; export SLURM_CONF=$conf"
 }
 

@@ -20,6 +20,8 @@ if [ -z "$work" ]; then
   work="$(mktemp -d /tmp/dcabot-slurm-e2e.XXXXXX)"
   made_work=true
 fi
+mkdir -p "$work"
+chmod 755 "$work"  # munged wants every folder above its socket traversable
 poll_limit_s="${DCABOT_E2E_TIMEOUT_S:-300}"
 
 log() { echo "e2e: $*"; }
@@ -39,7 +41,7 @@ export SLURM_CONF="$DCABOT_SLURM_DIR/slurm.conf"
 teardown() {
   local status=$?
   if [ $status -ne 0 ] && [ -d "$DCABOT_SLURM_DIR/log" ]; then
-    tail -n 20 "$DCABOT_SLURM_DIR"/log/*.log >&2 || true
+    tail -n 20 "$DCABOT_SLURM_DIR"/log/* >&2 || true
   fi
   "$root/scripts/slurm-local.sh" down || status=1
   if [ $status -eq 0 ] && $made_work; then rm -rf "$work"; fi  # kept for a look when failed
