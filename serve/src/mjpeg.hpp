@@ -1,9 +1,12 @@
 #pragma once
 // A minimal MJPEG-over-HTTP server: each client gets multipart/x-mixed-replace
-// JPEG parts, one per published frame. Polled from the serve loop, no threads.
+// JPEG parts, one per published frame. Polled from the serve loop, no threads;
+// writes never block: a viewer still busy with the last frame skips this one.
+#include <cstddef>
 #include <memory>
 #include <vector>
 
+#include "dcabot/p3dx/bytes.hpp"
 #include "dcabot/p3dx/transport.hpp"
 #include "dcabot/robot/device.hpp"
 
@@ -13,13 +16,17 @@ class MjpegServer {
  public:
   explicit MjpegServer(int port);
   int port() const { return listener_.port(); }
-  /// Accept new viewers and send them this frame (JPEG via OpenCV).
+  /// Accept new viewers and queue this frame (JPEG via OpenCV) for each.
   void publish(const robot::CameraImage& image);
+  /// Accept new viewers, drop closed ones, send what is queued.
   void accept();
+  std::size_t viewers() const { return viewers_.size(); }
 
  private:
   struct Viewer {
     std::unique_ptr<p3dx::FdStream> stream;
+    p3dx::Bytes queued;  ///< bytes not yet accepted by the socket
+    std::size_t sent{0};
     bool header_sent{false};
   };
   p3dx::TcpListener listener_;

@@ -6,7 +6,6 @@
 #include <numbers>
 #include <optional>
 
-#include "dcabot/p3dx/arcos_server.hpp"
 #include "dcabot/sim/sim_device.hpp"
 #include "mjpeg.hpp"
 
@@ -25,23 +24,11 @@ class Odometer {
         heading_rad_(start.heading_deg * std::numbers::pi / 180.0) {}
 
   void update(const robot::EncoderReading& enc, p3dx::ServedState& state) {
-    if (previous_) {
-      const double left_m =
-          static_cast<double>(enc.left_ticks - previous_->left_ticks) * metres_per_tick_;
-      const double right_m =
-          static_cast<double>(enc.right_ticks - previous_->right_ticks) * metres_per_tick_;
-      const double dt_s = enc.stamp_s - previous_->stamp_s;
-      const double dth = (right_m - left_m) / wheel_base_m_;
-      const double ds = (left_m + right_m) / 2.0;
-      x_m_ += ds * std::cos(heading_rad_ + dth / 2.0);
-      y_m_ += ds * std::sin(heading_rad_ + dth / 2.0);
-      heading_rad_ += dth;
-      if (dt_s > 0) {
-        state.left_mps = left_m / dt_s;
-        state.right_mps = right_m / dt_s;
-      }
-    }
+    // A plain flag rather than std::optional: GCC -O2 misreads the optional as
+    // maybe-uninitialized here (-Wmaybe-uninitialized under -Werror).
+    if (has_previous_) advance(enc, state);
     previous_ = enc;
+    has_previous_ = true;
     state.x_m = x_m_;
     state.y_m = y_m_;
     state.heading_rad = heading_rad_;
@@ -50,7 +37,25 @@ class Odometer {
  private:
   double metres_per_tick_, wheel_base_m_;
   double x_m_, y_m_, heading_rad_;
-  std::optional<robot::EncoderReading> previous_;
+  bool has_previous_{false};
+  robot::EncoderReading previous_{};
+
+  void advance(const robot::EncoderReading& enc, p3dx::ServedState& state) {
+    const double left_m =
+        static_cast<double>(enc.left_ticks - previous_.left_ticks) * metres_per_tick_;
+    const double right_m =
+        static_cast<double>(enc.right_ticks - previous_.right_ticks) * metres_per_tick_;
+    const double dt_s = enc.stamp_s - previous_.stamp_s;
+    const double dth = (right_m - left_m) / wheel_base_m_;
+    const double ds = (left_m + right_m) / 2.0;
+    x_m_ += ds * std::cos(heading_rad_ + dth / 2.0);
+    y_m_ += ds * std::sin(heading_rad_ + dth / 2.0);
+    heading_rad_ += dth;
+    if (dt_s > 0) {
+      state.left_mps = left_m / dt_s;
+      state.right_mps = right_m / dt_s;
+    }
+  }
 };
 
 void absorb(const robot::SensorFrame& frame, Odometer& odometer, p3dx::ServedState& state) {
@@ -65,35 +70,52 @@ void absorb(const robot::SensorFrame& frame, Odometer& odometer, p3dx::ServedSta
   }
 }
 
+ServeStatus status_of(const sim::SimDevice& sim, const robot::DriveCommand& command,
+                      const p3dx::ServedState& state, const p3dx::ArcosServer& server,
+                      double wheel_base_m) {
+  ServeStatus status;
+  status.t_s = sim.time_s();
+  status.true_pose = sim.true_pose();
+  status.command = command;
+  status.v_mps = (state.left_mps + state.right_mps) / 2.0;
+  status.omega_radps = (state.right_mps - state.left_mps) / wheel_base_m;
+  status.client = server.has_client();
+  status.stats = server.stats();
+  return status;
+}
+
 }  // namespace
 
-void serve(const config::Config& config, const ServeOptions& options, const std::atomic<bool>& stop,
-           const std::function<void(int, int)>& on_ready) {
+p3dx::ServerStats serve(const config::Config& config, const ServeOptions& options,
+                        const std::atomic<bool>& stop, const ServeCallbacks& callbacks) {
   using Clock = std::chrono::steady_clock;
+  const double wheel_base_m = config.robot.body.wheel_base_m;
   sim::SimDevice sim(config, options.seed, sim::SimOptions{options.camera_port >= 0});
   Odometer odometer(config.robot.body, sim.true_pose());
   p3dx::ServedState pending;
   robot::DriveCommand command;
-  p3dx::ServerCallbacks callbacks;
-  callbacks.state = [&pending] {
+  p3dx::ServerCallbacks server_callbacks;
+  server_callbacks.state = [&pending] {
     p3dx::ServedState out = pending;
     pending.sonar.clear();     // a SIP carries only readings new since the last one
     pending.laser_mm.clear();  // and each scan is sent once
     return out;
   };
-  callbacks.command = [&command](const p3dx::ServedCommand& c) {
+  server_callbacks.command = [&command](const p3dx::ServedCommand& c) {
     command = {c.v_mps, c.omega_radps};
   };
   p3dx::ServerOptions server_options;
   server_options.port = options.arcos_port;
-  server_options.wheel_base_m = config.robot.body.wheel_base_m;
-  p3dx::ArcosServer server(server_options, callbacks);
+  server_options.wheel_base_m = wheel_base_m;
+  p3dx::ArcosServer server(server_options, server_callbacks);
   std::optional<MjpegServer> camera;
   if (options.camera_port >= 0) camera.emplace(options.camera_port);
-  if (on_ready) on_ready(server.port(), camera ? camera->port() : -1);
+  if (callbacks.on_ready) callbacks.on_ready(server.port(), camera ? camera->port() : -1);
 
-  const auto period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(1.0 / config.robot.controller.rate_hz));
+  const double period_s = 1.0 / config.robot.controller.rate_hz;
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
+  double next_status_s = options.status_period_s;
   auto next_step = Clock::now();
   while (!stop.load()) {
     const double until_step_s = std::chrono::duration<double>(next_step - Clock::now()).count();
@@ -106,8 +128,14 @@ void serve(const config::Config& config, const ServeOptions& options, const std:
     absorb(frame, odometer, pending);
     if (camera && frame.camera) camera->publish(*frame.camera);
     if (camera) camera->accept();
+    if (callbacks.on_status && sim.time_s() + 1e-9 >= next_status_s) {
+      callbacks.on_status(status_of(sim, command, pending, server, wheel_base_m));
+      next_status_s += options.status_period_s;
+    }
   }
+  sim.write({});  // leave the served robot standing, as a real one would be left
   sim.stop();
+  return server.stats();
 }
 
 }  // namespace dcabot::serve

@@ -6,17 +6,38 @@
 #include <functional>
 
 #include "dcabot/config/spec.hpp"
+#include "dcabot/p3dx/arcos_server.hpp"
+#include "dcabot/robot/device.hpp"
 
 namespace dcabot::serve {
 
 struct ServeOptions {
-  int arcos_port{8101};      ///< 0 picks a free port
-  int camera_port{8102};     ///< 0 picks a free port; -1 = no camera stream
-  std::uint64_t seed{2007};  ///< world seed (sensor noise)
+  int arcos_port{8101};         ///< 0 picks a free port
+  int camera_port{8102};        ///< 0 picks a free port; -1 = no camera stream
+  std::uint64_t seed{2007};     ///< world seed (sensor noise)
+  double status_period_s{1.0};  ///< simulated seconds between on_status calls
 };
 
-/// Runs until `stop` is set. `on_ready(arcos_port, camera_port)` is called once listening.
-void serve(const config::Config& config, const ServeOptions& options, const std::atomic<bool>& stop,
-           const std::function<void(int, int)>& on_ready);
+/// What the served world is doing, for logs and tests (the client never sees it).
+struct ServeStatus {
+  double t_s{0};                  ///< simulated time since the server started
+  config::Pose2 true_pose{};      ///< ground truth in the pen frame
+  robot::DriveCommand command{};  ///< the command applied to the simulated robot
+  double v_mps{0};                ///< measured by the simulated encoders
+  double omega_radps{0};          ///< measured by the simulated encoders
+  bool client{false};             ///< an ARCOS client is connected
+  p3dx::ServerStats stats{};
+};
+
+struct ServeCallbacks {
+  /// Called once listening, with the bound ports (camera -1 if none).
+  std::function<void(int arcos_port, int camera_port)> on_ready;
+  /// Called every status_period_s of simulated time.
+  std::function<void(const ServeStatus&)> on_status;
+};
+
+/// Runs until `stop` is set; the robot is stopped first. Returns the final counters.
+p3dx::ServerStats serve(const config::Config& config, const ServeOptions& options,
+                        const std::atomic<bool>& stop, const ServeCallbacks& callbacks);
 
 }  // namespace dcabot::serve
