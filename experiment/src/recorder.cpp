@@ -17,7 +17,8 @@ Recorder::Recorder(const config::Config& config, bool ground_truth)
   mcav_ = std::string(kMcavHeader) + "\n";
 }
 
-void Recorder::cycle(const robot::CycleRecord& r, const config::Pose2* true_pose) {
+void Recorder::cycle(const robot::CycleRecord& r, const config::Pose2* true_pose,
+                     const dca::McavTable* due_mcav) {
   const config::Pose2 truth = true_pose ? *true_pose : config::Pose2{r.x_m, r.y_m, r.heading_deg};
   const std::uint64_t true_antigen =
       robot::antigen_id(config_.robot.antigen, truth.x_m, truth.y_m, truth.heading_deg);
@@ -32,6 +33,10 @@ void Recorder::cycle(const robot::CycleRecord& r, const config::Pose2* true_pose
                   format_fixed(r.v_mps, 4), format_fixed(r.omega_radps, 4), r.copies, r.antigen,
                   true_antigen, robot::behaviour_name(r.behaviour));
   add_presentations(r.presentations);
+  stream_.push_back({r.t_s, r.pamp, r.danger, r.safe, r.area_px, r.v_mps, r.omega_radps, r.x_m,
+                     r.y_m, r.heading_deg, truth.x_m, truth.y_m, truth.heading_deg, r.antigen,
+                     r.copies, static_cast<std::int32_t>(r.behaviour), 0});
+  if (due_mcav) mcav_snapshot(r.t_s, *due_mcav);
 }
 
 void Recorder::add_presentations(const std::vector<dca::Presentation>& presentations) {
@@ -54,7 +59,7 @@ void Recorder::final_presentations(const std::vector<dca::Presentation>& present
 }
 
 RunSummary Recorder::write(const fs::path& dir, const analysis::TruthTable& truth,
-                           const std::string& config_yaml) const {
+                           const std::string& config_yaml, const StreamHeader& header) const {
   const auto& a = config_.analysis;
   const double duration_s = config_.experiment.duration_s;
   write_file_atomic(dir / "config.yaml", config_yaml);
@@ -62,6 +67,7 @@ RunSummary Recorder::write(const fs::path& dir, const analysis::TruthTable& trut
   write_file_atomic(dir / "trajectory.csv", analysis::trajectory_csv(trajectory_));
   write_file_atomic(dir / "presentations.csv", analysis::presentations_csv(presentations_));
   write_file_atomic(dir / "mcav.csv", mcav_);
+  write_file_atomic(dir / kStreamFile, encode_stream({header, stream_}));
   const auto rows = analysis::compute_fpfn(presentations_, analysis::AntigenSource::robot, truth,
                                            a.mcav_threshold, a.report_period_s, duration_s);
   write_file_atomic(dir / "fpfn.csv", analysis::fpfn_csv(rows));
@@ -92,6 +98,32 @@ std::string Recorder::done_text(const RunSummary& s, const RunSeeds& seeds) cons
       "seeds: {{world: {}, behaviour: {}, dca: {}}}\n",
       s.cycles, s.presentations, s.antigen_types, s.collisions, ground_truth_ ? "true" : "false",
       rate(s.final_fp_rate), rate(s.final_fn_rate), seeds.world, seeds.behaviour, seeds.dca);
+}
+
+StreamHeader stream_header(const config::Config& c, const RunKey& key, const RunSeeds& seeds,
+                           bool ground_truth) {
+  StreamHeader h;
+  h.source = c.device == config::DeviceKind::sim ? "sim" : "p3dx";
+  h.scenario = c.scenario.name;
+  h.config_hash = stream_config_hash(c, ReplayLevel::stream);
+  h.experiment_seed = c.experiment.seed;
+  h.key = key;
+  h.seeds = seeds;
+  h.period_s = 1.0 / c.robot.controller.rate_hz;
+  h.ground_truth = ground_truth;
+  return h;
+}
+
+RunSummary finish_run(Recorder& recorder, const std::vector<dca::Presentation>& final,
+                      const fs::path& dir, const analysis::TruthTable& truth,
+                      const std::string& config_yaml, const StreamHeader& header,
+                      std::uint64_t cycles) {
+  recorder.final_presentations(final);
+  RunSummary summary = recorder.write(dir, truth, config_yaml, header);
+  summary.cycles = cycles;
+  summary.collisions = header.collisions;
+  write_file_atomic(dir / kRunDoneFile, recorder.done_text(summary, header.seeds));
+  return summary;
 }
 
 }  // namespace dcabot::experiment

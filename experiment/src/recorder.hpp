@@ -1,6 +1,8 @@
 #pragma once
 // Collects a run's per-cycle records and writes the run folder's files.
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,7 +11,9 @@
 #include "dcabot/config/spec.hpp"
 #include "dcabot/dca/mcav.hpp"
 #include "dcabot/experiment/run.hpp"
+#include "dcabot/experiment/stream.hpp"
 #include "dcabot/robot/controller.hpp"
+#include "dcabot/robot/device.hpp"
 
 namespace dcabot::experiment {
 
@@ -23,17 +27,22 @@ class Recorder {
   /// dead-reckoned ones and fpfn_truepose.csv is not written.
   Recorder(const config::Config& config, bool ground_truth);
 
-  void cycle(const robot::CycleRecord& record, const config::Pose2* true_pose);
-  void mcav_snapshot(double t_s, const dca::McavTable& table);
+  /// One classified cycle (its presentations made), the same whether a
+  /// Controller (run) or a bare Classifier (replay) made it; `due_mcav`: the
+  /// MCAV table when the classifier's report fell due in this cycle.
+  void cycle(const robot::CycleRecord& record, const config::Pose2* true_pose,
+             const dca::McavTable* due_mcav);
   void final_presentations(const std::vector<dca::Presentation>& presentations);
 
-  /// Writes every file but run.done; returns the summary of what was written.
+  /// Writes every file but run.done (stream.bin with `header`); returns the summary.
   RunSummary write(const std::filesystem::path& dir, const analysis::TruthTable& truth,
-                   const std::string& config_yaml) const;
+                   const std::string& config_yaml, const StreamHeader& header) const;
   std::string done_text(const RunSummary& summary, const RunSeeds& seeds) const;
+  const std::vector<StreamRecord>& stream() const { return stream_; }
 
  private:
   void add_presentations(const std::vector<dca::Presentation>& presentations);
+  void mcav_snapshot(double t_s, const dca::McavTable& table);
 
   config::Config config_;
   bool ground_truth_;
@@ -42,6 +51,32 @@ class Recorder {
   std::vector<analysis::TrajectoryRecord> trajectory_;
   std::vector<analysis::PresentationRecord> presentations_;
   std::vector<std::uint64_t> true_antigen_by_cycle_;
+  std::vector<StreamRecord> stream_;
 };
+
+/// The header of a run's stream (everything but the collision count).
+StreamHeader stream_header(const config::Config& config, const RunKey& key, const RunSeeds& seeds,
+                           bool ground_truth);
+
+/// The end both a run and a replay share: the DCA's final presentations, every
+/// file, then run.done last.
+RunSummary finish_run(Recorder& recorder, const std::vector<dca::Presentation>& final,
+                      const std::filesystem::path& dir, const analysis::TruthTable& truth,
+                      const std::string& config_yaml, const StreamHeader& header,
+                      std::uint64_t cycles);
+
+/// Control cycles in a run of the configuration's duration.
+std::uint64_t run_cycles(const config::Config& config);
+
+class SensorRecorder;
+
+/// Where a cycle's true pose comes from (nullopt: no ground truth).
+using TruthSource = std::function<std::optional<config::Pose2>(std::uint64_t cycle)>;
+
+/// The run's loop, shared by run_one and a sensors replay: `cycles` times
+/// read -> controller.step -> write -> recorder (and the raw sensors, if kept).
+void drive(robot::Device& device, robot::Controller& controller, Recorder& recorder,
+           std::uint64_t cycles, const TruthSource& truth, const RunHooks& hooks,
+           SensorRecorder* sensors);
 
 }  // namespace dcabot::experiment

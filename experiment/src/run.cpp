@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <opencv2/core/utility.hpp>
+#include <optional>
 
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
@@ -17,6 +18,7 @@
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/sim/sim_device.hpp"
 #include "recorder.hpp"
+#include "stream_sensors.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -88,12 +90,34 @@ struct StopGuard {
 
 }  // namespace
 
+void drive(robot::Device& device, robot::Controller& controller, Recorder& recorder,
+           std::uint64_t cycles, const TruthSource& truth, const RunHooks& hooks,
+           SensorRecorder* sensors) {
+  double next_second_s = 1.0;
+  for (std::uint64_t k = 0; k < cycles; ++k) {
+    const robot::SensorFrame frame = device.read();
+    if (sensors) sensors->frame(frame);
+    device.write(controller.step(frame));
+    const std::optional<config::Pose2> truth_pose = truth(k);
+    recorder.cycle(controller.last_cycle(), truth_pose ? &*truth_pose : nullptr,
+                   controller.mcav_report_due() ? &controller.mcav() : nullptr);
+    if (hooks.on_second && frame.stamp_s + 1e-9 >= next_second_s) {
+      hooks.on_second(frame.stamp_s);
+      next_second_s += 1.0;
+    }
+  }
+}
+
+std::uint64_t run_cycles(const config::Config& c) {
+  const double period_s = 1.0 / c.robot.controller.rate_hz;
+  return static_cast<std::uint64_t>(std::llround(c.experiment.duration_s / period_s));
+}
+
 RunSummary run_one(const config::Config& base, const RunKey& key, const fs::path& dir,
                    const analysis::TruthTable& truth, const RunHooks& hooks) {
   cv::setNumThreads(1);  // parallel runs, not parallel pixels
   const config::Config c = run_config(base, key.median);
   const RunSeeds seeds = run_seeds(c, key);
-  const std::string config_yaml = config::to_yaml(c);
   fs::create_directories(dir);
   fs::remove(dir / kRunDoneFile);
 
@@ -101,30 +125,22 @@ RunSummary run_one(const config::Config& base, const RunKey& key, const fs::path
   StopGuard guard{*handle.device};
   robot::Controller controller(c, seeds.behaviour, seeds.dca);
   Recorder recorder(c, handle.sim != nullptr);
-
-  const double period_s = 1.0 / c.robot.controller.rate_hz;
-  const auto cycles = static_cast<std::uint64_t>(std::llround(c.experiment.duration_s / period_s));
-  double next_second_s = 1.0;
-  for (std::uint64_t k = 0; k < cycles; ++k) {
-    const robot::SensorFrame frame = handle.device->read();
-    const robot::DriveCommand command = controller.step(frame);
-    handle.device->write(command);
-    const config::Pose2 truth_pose = handle.sim ? handle.sim->true_pose() : config::Pose2{};
-    recorder.cycle(controller.last_cycle(), handle.sim ? &truth_pose : nullptr);
-    if (controller.mcav_report_due()) recorder.mcav_snapshot(frame.stamp_s, controller.mcav());
-    if (hooks.on_second && frame.stamp_s + 1e-9 >= next_second_s) {
-      hooks.on_second(frame.stamp_s);
-      next_second_s += 1.0;
-    }
-  }
+  std::optional<SensorRecorder> sensors;
+  if (hooks.record_sensors) sensors.emplace(dir);
+  const TruthSource true_pose = [&](std::uint64_t) -> std::optional<config::Pose2> {
+    if (handle.sim) return handle.sim->true_pose();
+    return std::nullopt;
+  };
+  const std::uint64_t cycles = run_cycles(c);
+  drive(*handle.device, controller, recorder, cycles, true_pose, hooks,
+        sensors ? &*sensors : nullptr);
   handle.device->stop();
-  recorder.final_presentations(controller.finish(c.experiment.duration_s));
 
-  RunSummary summary = recorder.write(dir, truth, config_yaml);
-  summary.cycles = cycles;
-  summary.collisions = handle.sim ? handle.sim->collision_count() : 0;
-  write_file_atomic(dir / kRunDoneFile, recorder.done_text(summary, seeds));
-  return summary;
+  StreamHeader header = stream_header(c, key, seeds, handle.sim != nullptr);
+  header.collisions = handle.sim ? handle.sim->collision_count() : 0;
+  if (sensors) header.sensors_hash = sensors->finish(stream_config_hash(c, ReplayLevel::sensors));
+  return finish_run(recorder, controller.finish(c.experiment.duration_s), dir, truth,
+                    config::to_yaml(c), header, cycles);
 }
 
 }  // namespace dcabot::experiment

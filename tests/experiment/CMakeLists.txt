@@ -1,3 +1,4 @@
 dcabot_add_test(dcabot_experiment_tests
   SOURCES run_test.cpp sweep_test.cpp vision_render_test.cpp
   LIBS dcabot::experiment dcabot_sim dcabot_robot dcabot_render)
+target_sources(dcabot_experiment_tests PRIVATE replay_test.cpp)

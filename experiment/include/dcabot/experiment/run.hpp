@@ -24,6 +24,7 @@ struct RunSeeds {
   std::uint64_t world{0};      ///< sensor noise, encoder errors
   std::uint64_t behaviour{0};  ///< wander's random turns
   std::uint64_t dca{0};        ///< thresholds and antigen assignment
+  bool operator==(const RunSeeds&) const = default;
 };
 RunSeeds run_seeds(const config::Config& config, const RunKey& key);
 
@@ -51,10 +52,13 @@ struct RunSummary {
 struct RunHooks {
   /// Called after every simulated (or wall) second with the run's time.
   std::function<void(double t_s)> on_second;
+  /// `dcabot run --record-sensors`: also keep the raw sensors (sensors.bin,
+  /// camera.avi) so vision and signals can be replayed (experiment/STREAM-FORMAT.md).
+  bool record_sensors{false};
 };
 
 /// Performs the run and writes config.yaml, signals.csv, trajectory.csv,
-/// presentations.csv, mcav.csv, fpfn.csv, fpfn_truepose.csv and run.done
+/// presentations.csv, mcav.csv, fpfn.csv, fpfn_truepose.csv, stream.bin and run.done
 /// into `dir` (each written whole, run.done last). `truth` is the scenario's
 /// theoretical model (compute_truth), shared by the runs of a sweep.
 RunSummary run_one(const config::Config& base, const RunKey& key, const std::filesystem::path& dir,
