@@ -17,6 +17,10 @@ sweep:
 scenario: scenarios/oates2007.yaml  # relative to this file
 device: sim                         # sim | p3dx (the real robot; see README)
 
+robot:
+  vision:
+    pamp_scale: 0.00326             # from `dcabot calibrate experiments.yaml` (7-minute walk)
+
 dca:
   cells: 100
   migration:

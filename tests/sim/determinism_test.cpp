@@ -52,7 +52,7 @@ TEST(Determinism, SameSeedSameBytesAfterSixtySeconds) {
 TEST(Determinism, GoldenHash) {
   // Pinned on Debian 12 (Bullet 3.24, float); any change to the models,
   // schedules or noise streams changes it on purpose.
-  EXPECT_EQ(drive_60s(2007), 0x4ec4c4ff6a38ee84ULL);
+  EXPECT_EQ(drive_60s(2007), 0x6d31228de208ece8ULL);
 }
 
 }  // namespace

@@ -1,0 +1,99 @@
+#include "dcabot/experiment/calibrate.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+
+#include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/common/rng.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/p3dx/p3dx_device.hpp"
+#include "dcabot/robot/controller.hpp"
+#include "dcabot/sim/sim_device.hpp"
+
+namespace dcabot::experiment {
+
+namespace {
+
+double percentile(std::vector<double> values, double q) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const double index = q * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(index));
+  const auto hi = std::min(values.size() - 1, lo + 1);
+  return values[lo] + (values[hi] - values[lo]) * (index - static_cast<double>(lo));
+}
+
+std::unique_ptr<robot::Device> calibration_device(const config::Config& c) {
+  if (c.device == config::DeviceKind::p3dx) return std::make_unique<p3dx::P3dxDevice>(c);
+  return std::make_unique<sim::SimDevice>(c, derive_seed(c.experiment.seed, "calibrate-world"));
+}
+
+}  // namespace
+
+Calibration calibrate(const config::Config& c, double duration_s,
+                      const std::function<void(double)>& on_second) {
+  auto device = calibration_device(c);
+  robot::Controller controller(c, derive_seed(c.experiment.seed, "calibrate-behaviour"),
+                               derive_seed(c.experiment.seed, "calibrate-dca"));
+  Calibration out;
+  out.duration_s = duration_s;
+  std::vector<double> areas;
+  const auto cycles = static_cast<long long>(std::llround(duration_s * c.robot.controller.rate_hz));
+  double next_s = 1;
+  try {
+    for (long long k = 0; k < cycles; ++k) {
+      const robot::SensorFrame frame = device->read();
+      device->write(controller.step(frame));
+      if (frame.camera) {
+        ++out.frames;
+        const double area = controller.last_cycle().area_px;
+        if (area > 0) areas.push_back(area);
+      }
+      if (on_second && frame.stamp_s + 1e-9 >= next_s) on_second(frame.stamp_s), next_s += 1;
+    }
+  } catch (...) {
+    device->stop();
+    throw;
+  }
+  device->stop();
+  out.frames_with_pink = static_cast<int>(areas.size());
+  if (areas.empty())
+    throw std::runtime_error(fmt::format(
+        "calibrate: no pink region in any of {} camera frames; check the training image and the "
+        "scenario",
+        out.frames));
+  out.median_area_px = percentile(areas, 0.5);
+  out.p95_area_px = percentile(areas, 0.95);
+  out.max_area_px = percentile(areas, 1.0);
+  out.pamp_scale = 100.0 / out.p95_area_px;
+  return out;
+}
+
+void write_pamp_scale(const std::filesystem::path& file, double pamp_scale) {
+  std::string text = read_file(file);
+  const std::string value = fmt::format("{:.6g}", pamp_scale);
+  const std::regex key(R"((^[ \t]*pamp_scale:[ \t]*)([^#\n]*?)([ \t]*(#[^\n]*)?)$)",
+                       std::regex::multiline);
+  if (std::regex_search(text, key)) {
+    text = std::regex_replace(text, key, "$01" + value + "$3",
+                              std::regex_constants::format_first_only);
+  } else if (!std::regex_search(text, std::regex(R"(^robot:)", std::regex::multiline))) {
+    text +=
+        fmt::format("\nrobot:\n  vision:\n    pamp_scale: {}   # from dcabot calibrate\n", value);
+  } else {
+    throw InputError(fmt::format(
+        "{}: has a robot section without robot.vision.pamp_scale; add `pamp_scale: {}` under "
+        "robot.vision yourself",
+        file.string(), value));
+  }
+  write_file_atomic(file, text);
+  const config::Config check = config::load_config(file);  // the edit must still load
+  if (std::abs(check.robot.vision.pamp_scale - std::stod(value)) > 1e-12)
+    throw std::runtime_error(file.string() + ": pamp_scale was not written where it is read");
+}
+
+}  // namespace dcabot::experiment
