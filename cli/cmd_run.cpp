@@ -19,6 +19,7 @@ struct RunOptions {
   int median{30};
   int run{0};
   std::string out;
+  bool record_sensors{false};
 };
 
 void run_command(const RunOptions& o) {
@@ -32,6 +33,7 @@ void run_command(const RunOptions& o) {
       analysis::compute_truth(config.scenario, config.robot.antigen, config.analysis);
   const auto start = std::chrono::steady_clock::now();
   experiment::RunHooks hooks;
+  hooks.record_sensors = o.record_sensors;
   const double duration_s = config.experiment.duration_s;
   if (tty) {
     hooks.on_second = [&](double t_s) {
@@ -66,6 +68,10 @@ const Registrar reg{
                       "run index; with the median it fixes the run's seeds (default 0)")
           ->check(CLI::NonNegativeNumber);
       sub->add_option("--out", opts->out, "run folder");
+      sub->add_flag(
+          "--record-sensors", opts->record_sensors,
+          "also keep the raw sensors (sensors.bin, camera.avi) so `dcabot replay` can re-run "
+          "vision and signals");
       sub->callback([opts] { run_command(*opts); });
     }};
 

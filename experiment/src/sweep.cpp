@@ -17,6 +17,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "paired.hpp"
 #include "progress.hpp"
 
 namespace dcabot::experiment {
@@ -167,6 +168,13 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
         }
       }
     };
+    // --- paired sweeps (issue 8, experiment/src/paired.cpp): one simulation per run
+    // index, every median replayed on its stream; the workers below then find nothing.
+    if (base.sweep.pairing == config::Pairing::paired) {
+      result.failures = run_paired(base, todo, result.dir, truth, jobs, progress).failures;
+      next = todo.size();
+    }
+    // --- end paired sweeps ---
     std::vector<std::thread> pool;
     for (int j = 1; j < std::min<int>(jobs, static_cast<int>(todo.size())); ++j)
       pool.emplace_back(worker);
