@@ -19,8 +19,13 @@ stage "running the test suite"
 ctest --test-dir "$root/build-ci" --output-on-failure -j 2 --timeout 600
 
 stage "building the unit tests with ASan + UBSan"
-"$root/scripts/build.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DDCABOT_SANITIZE=ON -DDCABOT_WERROR=ON -DDCABOT_BUILD_BENCH=OFF
+# Only the unit-test executables: -O1 keeps compile and run times short.
+cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DDCABOT_SANITIZE=ON -DDCABOT_WERROR=ON \
+  -DDCABOT_BUILD_BENCH=OFF >"$root/build-asan.configure.log"
+mapfile -t unit_targets < <(cmake --build "$root/build-asan" --target help |
+  sed -n 's/^\(dcabot_[a-z0-9_]*_tests\):.*/\1/p')
+cmake --build "$root/build-asan" -j "${DCABOT_JOBS:-$(nproc)}" --target "${unit_targets[@]}"
 
 stage "running the unit tests under ASan + UBSan"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
