@@ -2,6 +2,10 @@
 function(dcabot_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
                                            -Wnon-virtual-dtor -Wold-style-cast)
+  # GCC 12 reports false -Wrestrict on inlined std::string copies at -O2/-O3 (GCC PR 105329).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(DCABOT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
