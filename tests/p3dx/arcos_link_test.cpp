@@ -285,6 +285,18 @@ TEST(ArcosLink, LinkLossIsDetectedWithinASecond) {
   EXPECT_LT(elapsed_s, 1.5);
 }
 
+TEST(ArcosLink, ABusyCallerIsNotALostLink) {
+  // SIPs that arrived while the caller was away (here 1.5 s, beyond the 1 s
+  // link timeout) prove the robot is alive: service() must take them first.
+  ServedRobot robot;
+  ArcosClient client(robot.connect(), fast_client());
+  client.connect();
+  std::this_thread::sleep_for(1500ms);
+  EXPECT_NO_THROW(client.service(0.05));
+  EXPECT_FALSE(client.link_lost());
+  EXPECT_FALSE(client.take_sips().empty());
+}
+
 TEST(ArcosLink, ServerCountsAndSkipsMalformedPackets) {
   ServedRobot robot;
   auto raw = robot.connect();

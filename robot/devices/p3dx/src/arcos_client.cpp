@@ -91,11 +91,23 @@ void ArcosClient::request_laser() {
   send(build::laser_enable_old(1));  // 0x60 packets
 }
 
+void ArcosClient::drain() {
+  // What arrived while nobody was servicing the link counts as heard: without
+  // this, a caller busy for more than link_timeout_s would see a false link loss.
+  std::uint8_t buffer[512];
+  for (int i = 0; i < 64; ++i) {
+    const std::size_t n = link_->read(buffer, 0.0);
+    if (n == 0) return;
+    decoder_.feed(std::span(buffer, n));
+  }
+}
+
 void ArcosClient::service(double wait_s) {
   if (!connected_) throw LinkError("not connected");
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(wait_s));
   try {
+    drain();
     for (;;) {
       while (auto packet = decoder_.next()) {
         last_rx_ = Clock::now();

@@ -47,13 +47,15 @@ P3dxDevice::P3dxDevice(const config::Config& config, std::unique_ptr<ByteStream>
                        P3dxDeviceOptions options)
     : config_(config), options_(options) {
   if (options_.use_signal_flag) install_stop_signal_handlers();
+  // The camera before the robot: opening a stream can take seconds, and the
+  // motors must not be on while nobody services the link.
+  if (!config_.p3dx.camera.empty()) camera_ = std::make_unique<Camera>(config_.p3dx.camera);
   client_ = std::make_unique<ArcosClient>(std::move(link), options_.client);
   client_->connect();
   try {
     const std::string& laser_port = config_.p3dx.laser_port;
     if (!client_->simulator() && !laser_port.empty() && laser_port != "arcos")
       lms_ = std::make_unique<Lms200Reader>(open_serial(laser_port, 9600), config_.p3dx.laser_baud);
-    if (!config_.p3dx.camera.empty()) camera_ = std::make_unique<Camera>(config_.p3dx.camera);
   } catch (...) {
     safe_stop();  // motors are on by now: never leave them on after a failed start
     throw;

@@ -195,7 +195,9 @@ TcpListener::~TcpListener() {
 std::unique_ptr<FdStream> TcpListener::accept(double timeout_s) {
   pollfd p{fd_, POLLIN, 0};
   if (::poll(&p, 1, timeout_ms(timeout_s)) <= 0) return nullptr;
-  const int fd = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC);
+  // Non-blocking: a peer that stops reading makes write() fail after 1 s
+  // instead of freezing the serve loop (and with it the simulated robot).
+  const int fd = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
   if (fd < 0) return nullptr;
   const int one = 1;
   ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);

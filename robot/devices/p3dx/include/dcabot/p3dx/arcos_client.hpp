@@ -86,6 +86,7 @@ class ArcosClient {
   std::optional<Packet> wait_for(std::uint8_t id, double timeout_s);
   bool handshake_once();
   void pump(double wait_s);
+  void drain();
   void absorb(const Packet& packet);
   void absorb_laser(const LaserPacket& laser);
   void switch_baud();
