@@ -49,7 +49,8 @@ config::Pose2 parse_pose(const std::string& text) {
 
 void run_sense(const SenseOptions& o) {
   const config::Pose2 pose = parse_pose(o.pose);
-  config::Config config = o.config.empty() ? config::Config{} : config::load_config(o.config);
+  config::Config config;  // (not ?: of two Configs: GCC 12 then warns of uninitialised strings)
+  if (!o.config.empty()) config = config::load_config(o.config);
   config.scenario = config::load_scenario(o.scenario);
   config.scenario_file = config.scenario.source_file;
   config.sensors.noise = o.noise == "on";

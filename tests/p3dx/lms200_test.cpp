@@ -35,7 +35,7 @@ TEST(Lms200, DecoderParsesAScanAfterGarbageAndABadCrc) {
   Bytes frame = encode({kReplyAddress, payload});
   Bytes stream{0x55, 0x02, 0x13};
   Bytes broken = frame;
-  broken.back() ^= 0xFF;
+  broken.at(broken.size() - 1) ^= 0xFF;  // at(): GCC 12 -O3 misreads back() on a copy as empty
   stream.insert(stream.end(), broken.begin(), broken.end());
   stream.insert(stream.end(), frame.begin(), frame.end());
   Decoder decoder;
