@@ -10,9 +10,8 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/p3dx/p3dx_device.hpp"
 #include "dcabot/robot/controller.hpp"
-#include "dcabot/sim/sim_device.hpp"
+#include "device.hpp"
 
 namespace dcabot::experiment {
 
@@ -27,16 +26,13 @@ double percentile(std::vector<double> values, double q) {
   return values[lo] + (values[hi] - values[lo]) * (index - static_cast<double>(lo));
 }
 
-std::unique_ptr<robot::Device> calibration_device(const config::Config& c) {
-  if (c.device == config::DeviceKind::p3dx) return std::make_unique<p3dx::P3dxDevice>(c);
-  return std::make_unique<sim::SimDevice>(c, derive_seed(c.experiment.seed, "calibrate-world"));
-}
-
 }  // namespace
 
 Calibration calibrate(const config::Config& c, double duration_s,
                       const std::function<void(double)>& on_second) {
-  auto device = calibration_device(c);
+  DeviceHandle handle = make_device(c, derive_seed(c.experiment.seed, "calibrate-world"));
+  robot::Device* device = handle.device.get();
+  StopGuard guard{*device};
   robot::Controller controller(c, derive_seed(c.experiment.seed, "calibrate-behaviour"),
                                derive_seed(c.experiment.seed, "calibrate-dca"));
   Calibration out;
@@ -44,22 +40,16 @@ Calibration calibrate(const config::Config& c, double duration_s,
   std::vector<double> areas;
   const auto cycles = static_cast<long long>(std::llround(duration_s * c.robot.controller.rate_hz));
   double next_s = 1;
-  try {
-    for (long long k = 0; k < cycles; ++k) {
-      const robot::SensorFrame frame = device->read();
-      device->write(controller.step(frame));
-      if (frame.camera) {
-        ++out.frames;
-        const double area = controller.last_cycle().area_px;
-        if (area > 0) areas.push_back(area);
-      }
-      if (on_second && frame.stamp_s + 1e-9 >= next_s) on_second(frame.stamp_s), next_s += 1;
+  for (long long k = 0; k < cycles; ++k) {
+    const robot::SensorFrame frame = device->read();
+    device->write(controller.step(frame));
+    if (frame.camera) {
+      ++out.frames;
+      const double area = controller.last_cycle().area_px;
+      if (area > 0) areas.push_back(area);
     }
-  } catch (...) {
-    device->stop();
-    throw;
+    if (on_second && frame.stamp_s + 1e-9 >= next_s) on_second(frame.stamp_s), next_s += 1;
   }
-  device->stop();
   out.frames_with_pink = static_cast<int>(areas.size());
   if (areas.empty())
     throw std::runtime_error(fmt::format(

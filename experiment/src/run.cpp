@@ -13,10 +13,10 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/p3dx/p3dx_device.hpp"
 #include "dcabot/robot/antigen.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/sim/sim_device.hpp"
+#include "device.hpp"
 #include "recorder.hpp"
 #include "stream_sensors.hpp"
 
@@ -58,38 +58,6 @@ bool run_complete(const fs::path& dir, const std::string& config_yaml) {
   }
 }
 
-namespace {
-
-struct DeviceHandle {
-  std::unique_ptr<robot::Device> device;
-  const sim::SimDevice* sim{nullptr};  ///< ground truth, when simulated
-};
-
-DeviceHandle make_device(const config::Config& c, const RunSeeds& seeds) {
-  DeviceHandle handle;
-  if (c.device == config::DeviceKind::sim) {
-    auto device = std::make_unique<sim::SimDevice>(c, seeds.world);
-    handle.sim = device.get();
-    handle.device = std::move(device);
-  } else {
-    handle.device = std::make_unique<p3dx::P3dxDevice>(c);
-  }
-  return handle;
-}
-
-/// Stops the robot however the run ends (a real robot must never keep moving).
-struct StopGuard {
-  robot::Device& device;
-  ~StopGuard() {
-    try {
-      device.stop();
-    } catch (...) {  // nothing more can be done while unwinding
-    }
-  }
-};
-
-}  // namespace
-
 void drive(robot::Device& device, robot::Controller& controller, Recorder& recorder,
            std::uint64_t cycles, const TruthSource& truth, const RunHooks& hooks,
            SensorRecorder* sensors) {
@@ -121,7 +89,7 @@ RunSummary run_one(const config::Config& base, const RunKey& key, const fs::path
   fs::create_directories(dir);
   fs::remove(dir / kRunDoneFile);
 
-  DeviceHandle handle = make_device(c, seeds);
+  DeviceHandle handle = make_device(c, seeds.world);
   StopGuard guard{*handle.device};
   robot::Controller controller(c, seeds.behaviour, seeds.dca);
   Recorder recorder(c, handle.sim != nullptr);
