@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
@@ -63,15 +62,34 @@ Calibration calibrate(const config::Config& c, double duration_s,
   return out;
 }
 
+namespace {
+
+/// The line of `key:` (after indentation) and where its value starts, or npos.
+std::size_t find_key_line(const std::string& text, const std::string& key, std::size_t& value) {
+  for (std::size_t line = 0; line < text.size();) {
+    const std::size_t end = std::min(text.find('\n', line), text.size());
+    const std::size_t first = text.find_first_not_of(" \t", line);
+    if (first < end && text.compare(first, key.size() + 1, key + ":") == 0) {
+      value = first + key.size() + 1;
+      return line;
+    }
+    line = end + 1;
+  }
+  return std::string::npos;
+}
+
+}  // namespace
+
 void write_pamp_scale(const std::filesystem::path& file, double pamp_scale) {
   std::string text = read_file(file);
   const std::string value = fmt::format("{:.6g}", pamp_scale);
-  const std::regex key(R"((^[ \t]*pamp_scale:[ \t]*)([^#\n]*?)([ \t]*(#[^\n]*)?)$)",
-                       std::regex::multiline);
-  if (std::regex_search(text, key)) {
-    text = std::regex_replace(text, key, "$01" + value + "$3",
-                              std::regex_constants::format_first_only);
-  } else if (!std::regex_search(text, std::regex(R"(^robot:)", std::regex::multiline))) {
+  std::size_t value_at = 0;
+  if (find_key_line(text, "pamp_scale", value_at) != std::string::npos) {
+    // Keep the indentation and any trailing comment; replace the number.
+    const std::size_t end = std::min(text.find('\n', value_at), text.size());
+    const std::size_t comment = std::min(text.find('#', value_at), end);
+    text.replace(value_at, comment - value_at, " " + value + (comment < end ? "   " : ""));
+  } else if (text.rfind("robot:", 0) != 0 && text.find("\nrobot:") == std::string::npos) {
     text +=
         fmt::format("\nrobot:\n  vision:\n    pamp_scale: {}   # from dcabot calibrate\n", value);
   } else {

@@ -1,6 +1,7 @@
 // Paired sweeps: one simulation per run index, every median replayed on its
 // stream, must give the very folders that separate run_one calls give.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <map>
@@ -20,7 +21,8 @@ namespace fs = std::filesystem;
 const fs::path kRoot = DCABOT_SOURCE_DIR;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("dcabot_paired_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("dcabot_paired_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }

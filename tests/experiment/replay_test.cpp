@@ -2,6 +2,7 @@
 // bare Classifier (and, with --record-sensors, through the Controller) must
 // reproduce the run byte for byte; another median must equal a fresh run.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <map>
@@ -20,7 +21,8 @@ namespace fs = std::filesystem;
 const fs::path kRoot = DCABOT_SOURCE_DIR;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("dcabot_replay_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("dcabot_replay_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }

@@ -1,5 +1,6 @@
 // A whole simulated run of the default scenario through the experiment library.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +19,8 @@ namespace fs = std::filesystem;
 const fs::path kRoot = DCABOT_SOURCE_DIR;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("dcabot_test_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("dcabot_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }

@@ -1,6 +1,7 @@
 // The sweep: shards, -j independence, resume after an interruption, refusal
 // to mix configurations, a failed run that spoils nothing, and merge.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <map>
@@ -17,7 +18,8 @@ namespace fs = std::filesystem;
 const fs::path kRoot = DCABOT_SOURCE_DIR;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("dcabot_sweep_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("dcabot_sweep_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
