@@ -159,4 +159,18 @@ server_pid=""
 [ "$server_status" -eq 0 ] || fail "dcabot serve exited with $server_status after SIGTERM"
 grep -q "^served: sessions" "$work/serve.out" || fail "no final counters from dcabot serve"
 step "$(grep '^served:' "$work/serve.out")"
+
+# --- 6. the real-robot-style recording replayed for every median -----------
+[ -s "$work/run/stream.bin" ] || fail "the run recorded no stream.bin"
+for median in 15 30 60 120 240; do
+  "$dcabot" replay "$work/run" --set "dca.migration.median=$median" --out "$work/replay_M$median" \
+    >"$work/replay_M$median.out" 2>&1 || { cat "$work/replay_M$median.out"; fail "replay at M$median failed"; }
+  [ -s "$work/replay_M$median/presentations.csv" ] && [ -s "$work/replay_M$median/fpfn.csv" ] &&
+    [ -s "$work/replay_M$median/run.done" ] || fail "replay at M$median wrote no complete run folder"
+done
+cmp -s "$work/replay_M30/presentations.csv" "$work/run/presentations.csv" ||
+  fail "replaying the recording with its own median did not reproduce presentations.csv"
+! cmp -s "$work/replay_M240/presentations.csv" "$work/run/presentations.csv" ||
+  fail "replaying at M240 gave the same presentations as M30"
+step "replayed the recording for M15..M240"
 step "PASS ($presentations presentations)"
