@@ -37,9 +37,10 @@ void read_experiment(MapReader r, ExperimentSpec& e) {
   r.finish();
   for (double m : e.medians)
     if (m != std::floor(m) || m > 99999)
-      r.fail_here(fmt::format("medians: {} is not a whole number up to 99999 (run folders are "
-                              "named M030 etc.)",
-                              m));
+      r.fail_here(
+          fmt::format("medians: {} is not a whole number up to 99999 (run folders are "
+                      "named M030 etc.)",
+                      m));
   for (std::size_t i = 0; i < e.medians.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (e.medians[i] == e.medians[j])

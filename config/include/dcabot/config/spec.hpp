@@ -131,7 +131,7 @@ struct CameraSpec {
 
 struct EncoderSpec {
   double scale_error_sigma{0.001};  ///< per-wheel systematic scale error, drawn per run
-  double slip_sigma{0.05};         ///< per-step relative random slip
+  double slip_sigma{0.05};          ///< per-step relative random slip
 };
 
 struct SensorsSpec {

@@ -11,12 +11,12 @@ namespace dcabot::experiment {
 
 struct Calibration {
   double duration_s{0};
-  int frames{0};            ///< camera frames analysed
-  int frames_with_pink{0};  ///< frames whose largest region is non-empty
-  double median_area_px{0}; ///< of the frames with pink
+  int frames{0};             ///< camera frames analysed
+  int frames_with_pink{0};   ///< frames whose largest region is non-empty
+  double median_area_px{0};  ///< of the frames with pink
   double p95_area_px{0};
   double max_area_px{0};
-  double pamp_scale{0};     ///< 100 / p95: the 95th percentile maps to PAMP 100
+  double pamp_scale{0};  ///< 100 / p95: the 95th percentile maps to PAMP 100
 };
 
 /// Wanders for duration_s (default seven minutes) with the configured device

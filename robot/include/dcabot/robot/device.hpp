@@ -21,8 +21,8 @@ struct OdometryReading {
   double x_m{0};
   double y_m{0};
   double heading_rad{0};
-  double v_mps{0};          ///< measured translational velocity
-  double omega_radps{0};    ///< measured rotational velocity
+  double v_mps{0};        ///< measured translational velocity
+  double omega_radps{0};  ///< measured rotational velocity
 };
 
 /// One planar laser scan; beam i points at angle_min_rad + i * angle_increment_rad
@@ -54,18 +54,18 @@ struct CameraImage {
 /// Everything the device produced since the previous read(). Sensors run at
 /// different rates, so each part is optional and carries its own stamp.
 struct SensorFrame {
-  double stamp_s{0};                        ///< device time of this frame
+  double stamp_s{0};  ///< device time of this frame
   std::optional<EncoderReading> encoders;
   std::optional<OdometryReading> odometry;
   std::optional<LaserScan> laser;
-  std::vector<SonarEcho> sonar;             ///< echoes new since the last frame
+  std::vector<SonarEcho> sonar;  ///< echoes new since the last frame
   std::optional<CameraImage> camera;
-  bool stalled{false};                      ///< a wheel is pushing against something
+  bool stalled{false};  ///< a wheel is pushing against something
 };
 
 struct DriveCommand {
-  double v_mps{0};          ///< translational velocity, forward positive
-  double omega_radps{0};    ///< rotational velocity, counter-clockwise positive
+  double v_mps{0};        ///< translational velocity, forward positive
+  double omega_radps{0};  ///< rotational velocity, counter-clockwise positive
   bool operator==(const DriveCommand&) const = default;
 };
 
