@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 
 namespace dcabot::cli {
@@ -28,8 +29,7 @@ inline void add_experiment_options(CLI::App* sub, ExperimentOptions& o) {
 
 inline config::Config load(const ExperimentOptions& o) {
   std::vector<std::string> overrides = o.overrides;
-  if (o.duration_s > 0)
-    overrides.push_back("experiment.duration_s=" + std::to_string(o.duration_s));
+  if (o.duration_s > 0) overrides.push_back("experiment.duration_s=" + format_double(o.duration_s));
   return config::load_config(o.file, overrides);
 }
 

@@ -78,7 +78,7 @@ void MapReader::fail(const YAML::Node& at, const std::string& key, const std::st
   for (const auto& given : source_->overridden) {
     if (full == given || full.rfind(given + ".", 0) == 0 || full.rfind(given + "[", 0) == 0 ||
         given.rfind(full + ".", 0) == 0)
-      throw InputError(located("--set " + given, 0, 0, full, what));
+      throw InputError(located("--set", 0, 0, full, what));  // the value came from the command line
   }
   const YAML::Mark mark = at.IsDefined() ? at.Mark() : node_.Mark();
   const int line = mark.line >= 0 ? mark.line + 1 : 0;

@@ -87,8 +87,8 @@ TEST(ConfigReject, SyntaxErrorsDuplicatesAndMissingFiles) {
 
 TEST(ConfigReject, OverridesAreBlamedOnTheCommandLine) {
   EXPECT_EQ(rejection("", {"dca.cells=-3"}),
-            "--set dca.cells: dca.cells: expected a positive integer, got -3");
-  EXPECT_THAT(rejection("", {"dca.cellz=3"}), HasSubstr("--set dca.cellz: dca.cellz: unknown key"));
+            "--set: dca.cells: expected a positive integer, got -3");
+  EXPECT_THAT(rejection("", {"dca.cellz=3"}), HasSubstr("--set: dca.cellz: unknown key"));
   EXPECT_THAT(rejection("", {"nonsense"}), HasSubstr("--set nonsense: expected key.path=value"));
   EXPECT_THAT(rejection("", {"dca.cells.x=1"}),
               HasSubstr("dca.cells: expected a positive integer"));

@@ -41,7 +41,7 @@ inline std::string format_double(double value) {
   return {buffer, result.ptr};
 }
 
-/// Fixed decimals, for CSV columns people read ("0.125000" -> "0.125").
+/// Fixed decimals, for CSV columns people read (0.125, 3 -> "0.125"; never "-0.000").
 inline std::string format_fixed(double value, int decimals) {
   char buffer[64];
   const auto result =
