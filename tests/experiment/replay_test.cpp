@@ -13,6 +13,7 @@
 #include "dcabot/experiment/replay.hpp"
 #include "dcabot/experiment/run.hpp"
 #include "dcabot/experiment/stream.hpp"
+#include "folders.hpp"
 
 namespace dcabot::experiment {
 namespace {
@@ -20,12 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kRoot = DCABOT_SOURCE_DIR;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("dcabot_replay_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path temp_dir(const std::string& name) { return testing::temp_dir("replay", name); }
 
 /// Every file in a folder (name -> bytes).
 std::map<std::string, std::string> files(const fs::path& dir) {

@@ -11,6 +11,7 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/run.hpp"
+#include "folders.hpp"
 
 namespace dcabot::experiment {
 namespace {
@@ -18,12 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kRoot = DCABOT_SOURCE_DIR;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("dcabot_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path temp_dir(const std::string& name) { return testing::temp_dir("test", name); }
 
 struct SignalRow {
   double pamp{0}, danger{0}, safe{0};

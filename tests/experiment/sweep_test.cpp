@@ -10,6 +10,7 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/sweep.hpp"
+#include "folders.hpp"
 
 namespace dcabot::experiment {
 namespace {
@@ -17,21 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kRoot = DCABOT_SOURCE_DIR;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("dcabot_sweep_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path temp_dir(const std::string& name) { return testing::temp_dir("sweep", name); }
 
-/// Every file below dir (relative path -> bytes).
-std::map<std::string, std::string> tree(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file())
-      files[fs::relative(e.path(), dir).generic_string()] = read_file(e.path());
-  return files;
-}
+using testing::tree;
 
 config::Config short_sweep() {
   return config::load_config(
