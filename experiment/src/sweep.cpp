@@ -168,18 +168,16 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
         }
       }
     };
-    // --- paired sweeps (issue 8, experiment/src/paired.cpp): one simulation per run
-    // index, every median replayed on its stream; the workers below then find nothing.
     if (base.sweep.pairing == config::Pairing::paired) {
+      // One simulation per run index, every median replayed on its stream (paired.cpp).
       result.failures = run_paired(base, todo, result.dir, truth, jobs, progress).failures;
-      next = todo.size();
+    } else {
+      std::vector<std::thread> pool;
+      for (int j = 1; j < std::min<int>(jobs, static_cast<int>(todo.size())); ++j)
+        pool.emplace_back(worker);
+      worker();
+      for (auto& t : pool) t.join();
     }
-    // --- end paired sweeps ---
-    std::vector<std::thread> pool;
-    for (int j = 1; j < std::min<int>(jobs, static_cast<int>(todo.size())); ++j)
-      pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
   }
   result.ran = static_cast<int>(todo.size() - result.failures.size());
   std::sort(result.failures.begin(), result.failures.end(),
