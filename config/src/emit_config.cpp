@@ -6,29 +6,18 @@
 
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "emit.hpp"
 
 namespace dcabot::config {
 namespace {
 
-// Shortest round-trip text, so reading the file back gives the same doubles.
-YAML::Emitter& num(YAML::Emitter& out, const char* key, double value) {
-  return out << YAML::Key << key << YAML::Value << format_double(value);
-}
-
-template <class T>
-YAML::Emitter& kv(YAML::Emitter& out, const char* key, const T& value) {
-  return out << YAML::Key << key << YAML::Value << value;
-}
+using detail::kv;
+using detail::num;
+using detail::numbers;
 
 void colour(YAML::Emitter& out, const char* key, const Rgb& c) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (double v : {c.r, c.g, c.b}) out << format_double(std::round(v * 255.0 * 1e6) / 1e6);
-  out << YAML::EndSeq;
-}
-
-void numbers(YAML::Emitter& out, const char* key, const auto& values) {
-  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (double v : values) out << format_double(v);
   out << YAML::EndSeq;
 }
 

@@ -3,30 +3,9 @@
 
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/spec.hpp"
+#include "emit.hpp"
 
 namespace dcabot::config::detail {
-namespace {
-
-YAML::Emitter& num(YAML::Emitter& out, const char* key, double value) {
-  return out << YAML::Key << key << YAML::Value << format_double(value);
-}
-
-template <class T>
-YAML::Emitter& kv(YAML::Emitter& out, const char* key, const T& value) {
-  return out << YAML::Key << key << YAML::Value << value;
-}
-
-YAML::Emitter& begin(YAML::Emitter& out, const char* key) {
-  return out << YAML::Key << key << YAML::Value << YAML::BeginMap;
-}
-
-void row(YAML::Emitter& out, const char* key, const dca::WeightRow& w) {
-  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (double v : w) out << format_double(v);
-  out << YAML::EndSeq;
-}
-
-}  // namespace
 
 void emit_robot(YAML::Emitter& out, const RobotSpec& r) {
   begin(out, "robot");
@@ -112,8 +91,8 @@ void emit_rest(YAML::Emitter& out, const Config& c) {
   kv(out, "variant", d.variant == dca::Variant::deterministic ? "deterministic" : "classic");
   kv(out, "cells", d.cells);
   begin(out, "weights");
-  row(out, "csm", d.weights.csm), row(out, "semi", d.weights.semi),
-      row(out, "mature", d.weights.mature);
+  numbers(out, "csm", d.weights.csm), numbers(out, "semi", d.weights.semi);
+  numbers(out, "mature", d.weights.mature);
   out << YAML::EndMap;
   begin(out, "ddca");
   num(out, "safe_weight", d.ddca.safe_weight);
@@ -121,9 +100,7 @@ void emit_rest(YAML::Emitter& out, const Config& c) {
   begin(out, "migration");
   num(out, "median", d.migration_median), num(out, "spread", d.migration_spread);
   out << YAML::EndMap;
-  out << YAML::Key << "thresholds" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (double t : d.thresholds) out << format_double(t);
-  out << YAML::EndSeq;
+  numbers(out, "thresholds", d.thresholds);
   kv(out, "assignment", d.assignment == dca::Assignment::round_robin ? "round_robin" : "random");
   kv(out, "flush_at_end", d.flush_at_end);
   out << YAML::EndMap;
