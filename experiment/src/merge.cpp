@@ -46,13 +46,14 @@ std::vector<analysis::MedianSeries> complete_series(const fs::path& dir, const c
 }  // namespace
 
 MergeResult merge(const fs::path& dir, bool figures, std::ostream& log,
-                  const config::Config* config) {
+                  const config::Config* config, const analysis::TruthTable* truth) {
   const config::Config base = config ? *config : base_from_runs(dir);
   MergeResult result;
   write_file_atomic(dir / "config.yaml", config::to_yaml(base));
-  const analysis::TruthTable truth =
-      analysis::compute_truth(base.scenario, base.robot.antigen, base.analysis);
-  write_file_atomic(dir / "truth.csv", analysis::truth_csv(truth));
+  const analysis::TruthTable computed =
+      truth ? analysis::TruthTable{}
+            : analysis::compute_truth(base.scenario, base.robot.antigen, base.analysis);
+  write_file_atomic(dir / "truth.csv", analysis::truth_csv(truth ? *truth : computed));
   for (const bool truepose : {false, true}) {
     const auto series = complete_series(dir, base, truepose ? "fpfn_truepose.csv" : "fpfn.csv",
                                         truepose ? nullptr : &result.missing);

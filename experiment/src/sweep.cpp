@@ -184,7 +184,7 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
             [](const RunFailure& a, const RunFailure& b) {
               return std::pair(a.key.median, a.key.run) < std::pair(b.key.median, b.key.run);
             });
-  if (!options.shard) merge(result.dir, options.figures, log, &base);
+  if (!options.shard) merge(result.dir, options.figures, log, &base, &truth);
   return result;
 }
 

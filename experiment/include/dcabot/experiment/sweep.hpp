@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dcabot/analysis/truth.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/experiment/run.hpp"
 
@@ -58,8 +59,11 @@ struct MergeResult {
 };
 
 /// Builds the sweep-level CSVs and figures from the complete run folders of
-/// `dir` (its config.yaml, or `config` when given); lists missing runs.
+/// `dir`; lists missing runs. The configuration is rebuilt from the first
+/// complete run folder unless `config` is given, and the theoretical model
+/// computed unless `truth` (of that configuration) is.
 MergeResult merge(const std::filesystem::path& dir, bool figures, std::ostream& log,
-                  const config::Config* config = nullptr);
+                  const config::Config* config = nullptr,
+                  const analysis::TruthTable* truth = nullptr);
 
 }  // namespace dcabot::experiment
