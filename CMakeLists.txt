@@ -18,9 +18,10 @@ include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
 include(cmake/Testing.cmake)
 
-# One library per folder; the arrows point one way:
-# common <- dca <- config <- robot <- p3dx; render <- sim <- analysis <- experiment <- cli
-set(DCABOT_MODULES common dca config robot robot/devices/p3dx render sim serve analysis experiment cluster cli)
+# One library per folder; the arrows point one way (the README draws the graph,
+# and the module_graph test fails on an include outside a module's dependencies).
+set(DCABOT_MODULES common dca config robot/io robot robot/devices/p3dx render sim serve analysis
+                   experiment cluster cli)
 # tests/<name>/ folders for modules whose folder name differs, and end-to-end tests
 set(DCABOT_TEST_FOLDERS p3dx e2e)
 # Developers may build a subset while other folders are mid-change.
@@ -33,6 +34,9 @@ foreach(module IN LISTS DCABOT_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+include(cmake/ModuleGraph.cmake)
+dcabot_check_module_links()
 
 if(DCABOT_BUILD_TESTS)
   enable_testing()

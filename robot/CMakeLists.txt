@@ -1,10 +1,10 @@
 # The controller that would run on the real robot: vision, signals, dead
-# reckoning, behaviours, the DCA classifier beside them, and a scripted device.
-# It sees only robot::Device; no Bullet, OpenGL or protocol code here.
+# reckoning, behaviours, and the DCA classifier beside them. It sees only
+# robot::Device (robot/io); no Bullet, OpenGL or protocol code here.
 file(GLOB DCABOT_ROBOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(dcabot_robot ${DCABOT_ROBOT_SOURCES})
 add_library(dcabot::robot ALIAS dcabot_robot)
 target_include_directories(dcabot_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dcabot_robot PUBLIC dcabot::config dcabot::dca ${OpenCV_LIBS})
+target_link_libraries(dcabot_robot PUBLIC dcabot::config dcabot::dca dcabot::robot_io ${OpenCV_LIBS})
 target_include_directories(dcabot_robot SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 dcabot_set_warnings(dcabot_robot)

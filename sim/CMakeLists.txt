@@ -5,8 +5,8 @@ add_library(dcabot_sim ${DCABOT_SIM_SOURCES})
 add_library(dcabot::sim ALIAS dcabot_sim)
 target_include_directories(dcabot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# robot for the Device interface only; OpenCV draws the top-down map.
-target_link_libraries(dcabot_sim PUBLIC dcabot::config dcabot::common dcabot_robot dcabot_render
+# robot_io for the Device interface; OpenCV draws the top-down map.
+target_link_libraries(dcabot_sim PUBLIC dcabot::config dcabot::common dcabot::robot_io dcabot_render
                                         Eigen3::Eigen
                                  PRIVATE PkgConfig::BULLET opencv_core opencv_imgproc
                                          opencv_imgcodecs)

@@ -8,3 +8,9 @@ foreach(folder IN LISTS test_folders)
     add_subdirectory(${folder})
   endif()
 endforeach()
+
+# Every module's includes stay within cmake/ModuleGraph.cmake, and the README draws that graph.
+add_test(NAME module_graph
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                 ${PROJECT_SOURCE_DIR}/cmake/check_module_graph.cmake)
+set_tests_properties(module_graph PROPERTIES LABELS unit)

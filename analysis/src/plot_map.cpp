@@ -5,7 +5,7 @@
 #include "dcabot/analysis/plot.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/dca/mcav.hpp"
-#include "dcabot/robot/antigen.hpp"
+#include "dcabot/robot_io/antigen.hpp"
 #include "plot_data.hpp"
 
 namespace dcabot::analysis {

@@ -9,7 +9,7 @@
 #include "csv.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
-#include "dcabot/robot/antigen.hpp"
+#include "dcabot/robot_io/antigen.hpp"
 
 namespace dcabot::analysis {
 namespace {

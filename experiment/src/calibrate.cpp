@@ -11,6 +11,7 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "device.hpp"
+#include "run_loop.hpp"
 
 namespace dcabot::experiment {
 
@@ -30,25 +31,21 @@ double percentile(std::vector<double> values, double q) {
 Calibration calibrate(const config::Config& c, double duration_s,
                       const std::function<void(double)>& on_second) {
   DeviceHandle handle = make_device(c, derive_seed(c.experiment.seed, "calibrate-world"));
-  robot::Device* device = handle.device.get();
-  StopGuard guard{*device};
   robot::Controller controller(c, derive_seed(c.experiment.seed, "calibrate-behaviour"),
                                derive_seed(c.experiment.seed, "calibrate-dca"));
   Calibration out;
   out.duration_s = duration_s;
   std::vector<double> areas;
-  const auto cycles = static_cast<long long>(std::llround(duration_s * c.robot.controller.rate_hz));
-  double next_s = 1;
-  for (long long k = 0; k < cycles; ++k) {
-    const robot::SensorFrame frame = device->read();
-    device->write(controller.step(frame));
-    if (frame.camera) {
-      ++out.frames;
-      const double area = controller.last_cycle().area_px;
-      if (area > 0) areas.push_back(area);
-    }
-    if (on_second && frame.stamp_s + 1e-9 >= next_s) on_second(frame.stamp_s), next_s += 1;
-  }
+  const auto cycles =
+      static_cast<std::uint64_t>(std::llround(duration_s * c.robot.controller.rate_hz));
+  run_loop(
+      *handle.device, controller, cycles,
+      [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
+        if (!frame.camera) return;
+        ++out.frames;
+        if (record.area_px > 0) areas.push_back(record.area_px);
+      },
+      on_second);
   out.frames_with_pink = static_cast<int>(areas.size());
   if (areas.empty())
     throw std::runtime_error(fmt::format(

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::sim {
 class SimDevice;
@@ -14,21 +14,10 @@ namespace dcabot::experiment {
 
 struct DeviceHandle {
   std::unique_ptr<robot::Device> device;
-  const sim::SimDevice* sim{nullptr};  ///< ground truth, when simulated
+  const sim::SimDevice* sim{nullptr};  ///< when simulated: its collision count
 };
 
 /// config.device: a SimDevice seeded with world_seed, or a P3dxDevice.
 DeviceHandle make_device(const config::Config& c, std::uint64_t world_seed);
-
-/// Stops the robot however the run ends (a real robot must never keep moving).
-struct StopGuard {
-  robot::Device& device;
-  ~StopGuard() {
-    try {
-      device.stop();
-    } catch (...) {  // nothing more can be done while unwinding
-    }
-  }
-};
 
 }  // namespace dcabot::experiment

@@ -3,30 +3,41 @@
 #include <fmt/format.h>
 
 #include <set>
+#include <stdexcept>
 
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
-#include "dcabot/robot/antigen.hpp"
+#include "dcabot/common/units.hpp"
+#include "dcabot/robot_io/antigen.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
 
+ReportClock::ReportClock(double period_s) : period_s_(period_s) {
+  if (!(period_s > 0)) throw std::invalid_argument("report period must be > 0");
+}
+
+bool ReportClock::tick(double t_s) {
+  if (!next_s_) next_s_ = t_s + period_s_;
+  const bool due = t_s >= *next_s_;
+  while (t_s >= *next_s_) *next_s_ += period_s_;
+  return due;
+}
+
 Recorder::Recorder(const config::Config& config, bool ground_truth)
-    : config_(config), ground_truth_(ground_truth) {
+    : config_(config), ground_truth_(ground_truth), report_clock_(config.analysis.report_period_s) {
   signals_ = std::string(kSignalsHeader) + "\n";
   mcav_ = std::string(kMcavHeader) + "\n";
 }
 
-void Recorder::cycle(const robot::CycleRecord& r, const config::Pose2* true_pose,
-                     const dca::McavTable* due_mcav) {
+void Recorder::cycle(const robot::CycleRecord& r, const std::optional<config::Pose2>& true_pose) {
   const config::Pose2 truth = true_pose ? *true_pose : config::Pose2{r.x_m, r.y_m, r.heading_deg};
   const std::uint64_t true_antigen =
       robot::antigen_id(config_.robot.antigen, truth.x_m, truth.y_m, truth.heading_deg);
   if (true_antigen_by_cycle_.size() <= r.cycle) true_antigen_by_cycle_.resize(r.cycle + 1);
   true_antigen_by_cycle_[r.cycle] = true_antigen;
-  double heading = std::fmod(truth.heading_deg, 360.0);
-  if (heading < 0) heading += 360.0;
-  trajectory_.push_back({r.t_s, truth.x_m, truth.y_m, heading, r.x_m, r.y_m, r.heading_deg});
+  trajectory_.push_back(
+      {r.t_s, truth.x_m, truth.y_m, wrap_deg_360(truth.heading_deg), r.x_m, r.y_m, r.heading_deg});
   signals_ +=
       fmt::format("{},{},{},{},{},{},{},{},{},{}\n", format_fixed(r.t_s, 3),
                   format_fixed(r.pamp, 4), format_fixed(r.danger, 4), format_fixed(r.safe, 4),
@@ -36,7 +47,7 @@ void Recorder::cycle(const robot::CycleRecord& r, const config::Pose2* true_pose
   stream_.push_back({r.t_s, r.pamp, r.danger, r.safe, r.area_px, r.v_mps, r.omega_radps, r.x_m,
                      r.y_m, r.heading_deg, truth.x_m, truth.y_m, truth.heading_deg, r.antigen,
                      r.copies, static_cast<std::int32_t>(r.behaviour), 0});
-  if (due_mcav) mcav_snapshot(r.t_s, *due_mcav);
+  if (report_clock_.tick(r.t_s)) mcav_snapshot(r.t_s);
 }
 
 void Recorder::add_presentations(const std::vector<dca::Presentation>& presentations) {
@@ -44,12 +55,13 @@ void Recorder::add_presentations(const std::vector<dca::Presentation>& presentat
     const std::uint64_t true_antigen =
         p.origin < true_antigen_by_cycle_.size() ? true_antigen_by_cycle_[p.origin] : p.antigen;
     presentations_.push_back({p.t_s, p.cell, p.antigen, p.context, true_antigen});
+    mcav_table_.add(p);
   }
 }
 
-void Recorder::mcav_snapshot(double t_s, const dca::McavTable& table) {
+void Recorder::mcav_snapshot(double t_s) {
   const std::string t = format_fixed(t_s, 3);
-  for (const auto& [antigen, entry] : table.entries())
+  for (const auto& [antigen, entry] : mcav_table_.entries())
     mcav_ += fmt::format("{},{},{},{}\n", t, antigen, format_fixed(entry.mcav(), 6),
                          entry.presentations);
 }

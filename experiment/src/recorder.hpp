@@ -1,7 +1,6 @@
 #pragma once
 // Collects a run's per-cycle records and writes the run folder's files.
 #include <filesystem>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,13 +12,27 @@
 #include "dcabot/experiment/run.hpp"
 #include "dcabot/experiment/stream.hpp"
 #include "dcabot/robot/controller.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::experiment {
 
 inline constexpr const char* kSignalsHeader =
     "t_s,pamp,danger,safe,v_mps,omega_radps,copies,antigen,true_antigen,behaviour";
 inline constexpr const char* kMcavHeader = "t_s,antigen,mcav,presentations";
+
+/// "MCAVs about once a second": a report falls due after the first cycle at or
+/// after (first cycle's time + period), then on that grid; whole periods are
+/// skipped when cycles are sparse, so reports stay on the grid.
+class ReportClock {
+ public:
+  explicit ReportClock(double period_s);
+  /// The cycle at t_s happened; true when a report falls due after it.
+  bool tick(double t_s);
+
+ private:
+  double period_s_;
+  std::optional<double> next_s_;
+};
 
 class Recorder {
  public:
@@ -28,10 +41,9 @@ class Recorder {
   Recorder(const config::Config& config, bool ground_truth);
 
   /// One classified cycle (its presentations made), the same whether a
-  /// Controller (run) or a bare Classifier (replay) made it; `due_mcav`: the
-  /// MCAV table when the classifier's report fell due in this cycle.
-  void cycle(const robot::CycleRecord& record, const config::Pose2* true_pose,
-             const dca::McavTable* due_mcav);
+  /// Controller (run) or a bare Classifier (replay) made it, with the frame's
+  /// ground truth (none on a real robot).
+  void cycle(const robot::CycleRecord& record, const std::optional<config::Pose2>& true_pose);
   void final_presentations(const std::vector<dca::Presentation>& presentations);
 
   /// Writes every file but run.done (stream.bin with `header`); returns the summary.
@@ -42,7 +54,7 @@ class Recorder {
 
  private:
   void add_presentations(const std::vector<dca::Presentation>& presentations);
-  void mcav_snapshot(double t_s, const dca::McavTable& table);
+  void mcav_snapshot(double t_s);
 
   config::Config config_;
   bool ground_truth_;
@@ -52,6 +64,8 @@ class Recorder {
   std::vector<analysis::PresentationRecord> presentations_;
   std::vector<std::uint64_t> true_antigen_by_cycle_;
   std::vector<StreamRecord> stream_;
+  dca::McavTable mcav_table_;  ///< every presentation so far
+  ReportClock report_clock_;
 };
 
 /// The header of a run's stream (everything but the collision count).
@@ -67,16 +81,5 @@ RunSummary finish_run(Recorder& recorder, const std::vector<dca::Presentation>& 
 
 /// Control cycles in a run of the configuration's duration.
 std::uint64_t run_cycles(const config::Config& config);
-
-class SensorRecorder;
-
-/// Where a cycle's true pose comes from (nullopt: no ground truth).
-using TruthSource = std::function<std::optional<config::Pose2>(std::uint64_t cycle)>;
-
-/// The run's loop, shared by run_one and a sensors replay: `cycles` times
-/// read -> controller.step -> write -> recorder (and the raw sensors, if kept).
-void drive(robot::Device& device, robot::Controller& controller, Recorder& recorder,
-           std::uint64_t cycles, const TruthSource& truth, const RunHooks& hooks,
-           SensorRecorder* sensors);
 
 }  // namespace dcabot::experiment

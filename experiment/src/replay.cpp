@@ -10,11 +10,12 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/robot/antigen.hpp"
 #include "dcabot/robot/classifier.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/robot/vision.hpp"
+#include "dcabot/robot_io/antigen.hpp"
 #include "recorder.hpp"
+#include "run_loop.hpp"
 #include "stream_sensors.hpp"
 
 namespace dcabot::experiment {
@@ -65,6 +66,13 @@ robot::CycleRecord cycle_record(const StreamRecord& s, std::uint64_t cycle,
   return r;
 }
 
+/// The simulator's pose recorded with cycle k (none from a real robot).
+std::optional<config::Pose2> recorded_true_pose(const Stream& stream, std::uint64_t k) {
+  if (!stream.header.ground_truth) return std::nullopt;
+  const StreamRecord& s = stream.records.at(k);
+  return config::Pose2{s.true_x_m, s.true_y_m, s.true_heading_deg};
+}
+
 StreamHeader output_header(const config::Config& config, const Stream& stream,
                            const RunSeeds& seeds) {
   StreamHeader h =
@@ -98,7 +106,7 @@ RunSummary replay_stream(const Stream& stream, const config::Config& config, con
   check_length(stream, config);
   fs::create_directories(out);
   fs::remove(out / kRunDoneFile);
-  robot::Classifier classifier(config.dca, seeds.dca, config.analysis.report_period_s);
+  robot::Classifier classifier(config.dca, seeds.dca);
   Recorder recorder(config, stream.header.ground_truth);
   for (std::uint64_t k = 0; k < stream.records.size(); ++k) {
     const StreamRecord& s = stream.records[k];
@@ -106,9 +114,7 @@ RunSummary replay_stream(const Stream& stream, const config::Config& config, con
     // As Controller::step: this cycle's signals and antigen, tagged with the cycle index.
     r.presentations =
         classifier.cycle(r.t_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, r.cycle);
-    const config::Pose2 pose{s.true_x_m, s.true_y_m, s.true_heading_deg};
-    recorder.cycle(r, stream.header.ground_truth ? &pose : nullptr,
-                   classifier.report_due() ? &classifier.mcav() : nullptr);
+    recorder.cycle(r, recorded_true_pose(stream, k));
   }
   return finish_run(recorder, classifier.finish(config.experiment.duration_s), out, truth,
                     config::to_yaml(config), output_header(config, stream, seeds),
@@ -129,12 +135,10 @@ RunSummary replay_sensors(const fs::path& run_dir, const Stream& stream,
   fs::remove(out / kRunDoneFile);
   robot::Controller controller(config, seeds.behaviour, seeds.dca);
   Recorder recorder(config, stream.header.ground_truth);
-  const TruthSource true_pose = [&](std::uint64_t k) -> std::optional<config::Pose2> {
-    if (!stream.header.ground_truth) return std::nullopt;
-    const StreamRecord& s = stream.records.at(k);
-    return config::Pose2{s.true_x_m, s.true_y_m, s.true_heading_deg};
-  };
-  drive(device, controller, recorder, stream.records.size(), true_pose, {}, nullptr);
+  run_loop(device, controller, stream.records.size(),
+           [&](const robot::SensorFrame&, const robot::CycleRecord& record) {
+             recorder.cycle(record, recorded_true_pose(stream, record.cycle));
+           });
   return finish_run(recorder, controller.finish(config.experiment.duration_s), out, truth,
                     config::to_yaml(config), output_header(config, stream, seeds),
                     stream.records.size());

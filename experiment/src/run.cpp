@@ -3,21 +3,19 @@
 
 #include <fmt/format.h>
 
-#include <bit>
 #include <cmath>
 #include <memory>
 #include <opencv2/core/utility.hpp>
 #include <optional>
 
-#include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/robot/antigen.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/sim/sim_device.hpp"
 #include "device.hpp"
 #include "recorder.hpp"
+#include "run_loop.hpp"
 #include "stream_sensors.hpp"
 
 namespace dcabot::experiment {
@@ -58,24 +56,6 @@ bool run_complete(const fs::path& dir, const std::string& config_yaml) {
   }
 }
 
-void drive(robot::Device& device, robot::Controller& controller, Recorder& recorder,
-           std::uint64_t cycles, const TruthSource& truth, const RunHooks& hooks,
-           SensorRecorder* sensors) {
-  double next_second_s = 1.0;
-  for (std::uint64_t k = 0; k < cycles; ++k) {
-    const robot::SensorFrame frame = device.read();
-    if (sensors) sensors->frame(frame);
-    device.write(controller.step(frame));
-    const std::optional<config::Pose2> truth_pose = truth(k);
-    recorder.cycle(controller.last_cycle(), truth_pose ? &*truth_pose : nullptr,
-                   controller.mcav_report_due() ? &controller.mcav() : nullptr);
-    if (hooks.on_second && frame.stamp_s + 1e-9 >= next_second_s) {
-      hooks.on_second(frame.stamp_s);
-      next_second_s += 1.0;
-    }
-  }
-}
-
 std::uint64_t run_cycles(const config::Config& c) {
   const double period_s = 1.0 / c.robot.controller.rate_hz;
   return static_cast<std::uint64_t>(std::llround(c.experiment.duration_s / period_s));
@@ -90,19 +70,18 @@ RunSummary run_one(const config::Config& base, const RunKey& key, const fs::path
   fs::remove(dir / kRunDoneFile);
 
   DeviceHandle handle = make_device(c, seeds.world);
-  StopGuard guard{*handle.device};
   robot::Controller controller(c, seeds.behaviour, seeds.dca);
   Recorder recorder(c, handle.sim != nullptr);
   std::optional<SensorRecorder> sensors;
   if (hooks.record_sensors) sensors.emplace(dir);
-  const TruthSource true_pose = [&](std::uint64_t) -> std::optional<config::Pose2> {
-    if (handle.sim) return handle.sim->true_pose();
-    return std::nullopt;
-  };
   const std::uint64_t cycles = run_cycles(c);
-  drive(*handle.device, controller, recorder, cycles, true_pose, hooks,
-        sensors ? &*sensors : nullptr);
-  handle.device->stop();
+  run_loop(
+      *handle.device, controller, cycles,
+      [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
+        if (sensors) sensors->frame(frame);
+        recorder.cycle(record, frame.true_pose);
+      },
+      hooks.on_second);
 
   StreamHeader header = stream_header(c, key, seeds, handle.sim != nullptr);
   header.collisions = handle.sim ? handle.sim->collision_count() : 0;

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "dcabot/common/files.hpp"
+#include "dcabot/common/hash.hpp"
 #include "dcabot/config/load.hpp"
 #include "stream_binary.hpp"
 #include "stream_header.hpp"
@@ -112,15 +113,6 @@ Stream read_stream(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file))
     throw InputError(file.string() + ": no such stream (was the run made by an older dcabot?)");
   return decode_stream(read_file(file), file.string());
-}
-
-std::uint64_t fnv1a64(std::string_view text) {
-  std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001B3ULL;
-  }
-  return h;
 }
 
 std::string stream_config_hash(const config::Config& config, ReplayLevel level) {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace cv {
 class VideoWriter;

@@ -1,9 +1,9 @@
 #include "dcabot/robot/controller.hpp"
 
-#include <numbers>
 #include <utility>
 
-#include "dcabot/robot/antigen.hpp"
+#include "dcabot/common/units.hpp"
+#include "dcabot/robot_io/antigen.hpp"
 
 namespace dcabot::robot {
 
@@ -19,7 +19,7 @@ Controller::Controller(const config::Config& config, Vision vision, std::uint64_
       signals_(config.robot.signals, static_cast<int>(config.sensors.sonar.transducers.size())),
       odometry_(config.robot.body, config.scenario.start),
       behaviours_(config.robot.controller, behaviour_seed),
-      classifier_(config.dca, dca_seed, config.analysis.report_period_s) {}
+      classifier_(config.dca, dca_seed) {}
 
 Perception Controller::perception(const SensorFrame& frame) const {
   const auto points = obstacle_points(signals_.laser(), sensors_.laser.mount_x_m,
@@ -28,43 +28,41 @@ Perception Controller::perception(const SensorFrame& frame) const {
   p.v_mps = odometry_.v_mps();
   p.omega_radps = odometry_.omega_radps();
   p.stalled = frame.stalled;
-  p.previous = record_.command;
+  p.previous = previous_;
   return p;
 }
 
-DriveCommand Controller::step(const SensorFrame& frame) {
+CycleRecord Controller::step(const SensorFrame& frame) {
   // Sense: each part of the frame updates its own consumer; the rest holds.
-  if (frame.camera) {
-    const VisionResult seen = vision_.analyse(*frame.camera);
-    record_.area_px = seen.area_px;
-    record_.pamp = seen.pamp;
-  }
+  if (frame.camera) seen_ = vision_.analyse(*frame.camera);
   signals_.update(frame);
   odometry_.update(frame);
 
-  record_.cycle = cycle_;
-  record_.t_s = frame.stamp_s;
-  record_.danger = signals_.danger();
-  record_.safe = signals_.safe();
-  record_.v_mps = odometry_.v_mps();
-  record_.omega_radps = odometry_.omega_radps();
-  record_.x_m = odometry_.x_m();
-  record_.y_m = odometry_.y_m();
-  record_.heading_deg = odometry_.heading_deg();
-  record_.antigen = antigen_id(robot_.antigen, record_.x_m, record_.y_m, record_.heading_deg);
+  CycleRecord r;
+  r.cycle = cycle_;
+  r.t_s = frame.stamp_s;
+  r.area_px = seen_.area_px;
+  r.pamp = seen_.pamp;
+  r.danger = signals_.danger();
+  r.safe = signals_.safe();
+  r.v_mps = odometry_.v_mps();
+  r.omega_radps = odometry_.omega_radps();
+  r.x_m = odometry_.x_m();
+  r.y_m = odometry_.y_m();
+  r.heading_deg = odometry_.heading_deg();
+  r.antigen = antigen_id(robot_.antigen, r.x_m, r.y_m, r.heading_deg);
   const config::ControllerSpec& c = robot_.controller;
-  record_.copies = antigen_copies(record_.v_mps, record_.omega_radps * 180.0 / std::numbers::pi,
-                                  c.v_max_mps, c.omega_max_dps);
+  r.copies = antigen_copies(r.v_mps, rad_to_deg(r.omega_radps), c.v_max_mps, c.omega_max_dps);
 
   // Classify (never steers), then decide.
-  record_.presentations =
-      classifier_.cycle(frame.stamp_s, {record_.pamp, record_.danger, record_.safe},
-                        record_.antigen, record_.copies, cycle_);
+  r.presentations =
+      classifier_.cycle(frame.stamp_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, cycle_);
   const Decision decision = behaviours_.decide(perception(frame));
-  record_.command = decision.command;
-  record_.behaviour = decision.winner;
+  r.command = decision.command;
+  r.behaviour = decision.winner;
+  previous_ = decision.command;
   ++cycle_;
-  return decision.command;
+  return r;
 }
 
 }  // namespace dcabot::robot

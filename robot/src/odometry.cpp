@@ -1,59 +1,30 @@
 #include "dcabot/robot/odometry.hpp"
 
 #include <cmath>
-#include <numbers>
-#include <stdexcept>
+
+#include "dcabot/common/units.hpp"
 
 namespace dcabot::robot {
-namespace {
-constexpr double kPi = std::numbers::pi;
-constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
-}  // namespace
 
 DeadReckoning::DeadReckoning(const config::BodySpec& body, const config::Pose2& start)
-    : metres_per_tick_(kPi * body.wheel_diameter_m / body.ticks_per_rev),
-      wheel_base_m_(body.wheel_base_m),
+    : wheels_(body, start),
       start_(start),
       x_m_(start.x_m),
       y_m_(start.y_m),
-      heading_rad_(deg_to_rad(start.heading_deg)) {
-  if (body.ticks_per_rev <= 0 || body.wheel_diameter_m <= 0 || body.wheel_base_m <= 0)
-    throw std::invalid_argument("DeadReckoning: body geometry must be positive");
-}
+      heading_rad_(deg_to_rad(start.heading_deg)) {}
 
-double DeadReckoning::heading_deg() const {
-  double deg = std::fmod(heading_rad_ * 180.0 / kPi, 360.0);
-  if (deg < 0) deg += 360.0;
-  return deg >= 360.0 ? 0.0 : deg;
-}
+double DeadReckoning::heading_deg() const { return wrap_deg_360(rad_to_deg(heading_rad_)); }
 
 void DeadReckoning::update(const SensorFrame& frame) {
   if (frame.odometry) {
     update_odometry(*frame.odometry);
   } else if (frame.encoders) {
-    update_encoders(*frame.encoders);
-  }
-}
-
-void DeadReckoning::update_encoders(const EncoderReading& reading) {
-  if (!last_ticks_) {
-    last_ticks_ = reading;
-    return;
-  }
-  const auto left = static_cast<double>(reading.left_ticks - last_ticks_->left_ticks);
-  const auto right = static_cast<double>(reading.right_ticks - last_ticks_->right_ticks);
-  const double dt_s = reading.stamp_s - last_ticks_->stamp_s;
-  last_ticks_ = reading;
-  const double distance_m = 0.5 * (left + right) * metres_per_tick_;
-  const double dtheta_rad = (right - left) * metres_per_tick_ / wheel_base_m_;
-  // Midpoint rule: move along the mean heading of the step.
-  const double mid = heading_rad_ + 0.5 * dtheta_rad;
-  x_m_ += distance_m * std::cos(mid);
-  y_m_ += distance_m * std::sin(mid);
-  heading_rad_ += dtheta_rad;
-  if (dt_s > 0) {
-    v_mps_ = distance_m / dt_s;
-    omega_radps_ = dtheta_rad / dt_s;
+    wheels_.update(*frame.encoders);
+    x_m_ = wheels_.x_m();
+    y_m_ = wheels_.y_m();
+    heading_rad_ = wheels_.heading_rad();
+    v_mps_ = wheels_.v_mps();
+    omega_radps_ = wheels_.omega_radps();
   }
 }
 

@@ -8,7 +8,7 @@
 
 #include "dcabot/p3dx/bytes.hpp"
 #include "dcabot/p3dx/transport.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::serve {
 

@@ -3,63 +3,27 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <optional>
 
+#include "dcabot/robot_io/wheel_odometry.hpp"
 #include "dcabot/sim/sim_device.hpp"
 #include "mjpeg.hpp"
 
 namespace dcabot::serve {
 namespace {
 
-/// Firmware-style dead reckoning from the simulated encoders, starting at the
-/// true start pose so the served odometry shares the pen frame.
-class Odometer {
- public:
-  Odometer(const config::BodySpec& body, const config::Pose2& start)
-      : metres_per_tick_(std::numbers::pi * body.wheel_diameter_m / body.ticks_per_rev),
-        wheel_base_m_(body.wheel_base_m),
-        x_m_(start.x_m),
-        y_m_(start.y_m),
-        heading_rad_(start.heading_deg * std::numbers::pi / 180.0) {}
-
-  void update(const robot::EncoderReading& enc, p3dx::ServedState& state) {
-    // A plain flag rather than std::optional: GCC -O2 misreads the optional as
-    // maybe-uninitialized here (-Wmaybe-uninitialized under -Werror).
-    if (has_previous_) advance(enc, state);
-    previous_ = enc;
-    has_previous_ = true;
-    state.x_m = x_m_;
-    state.y_m = y_m_;
-    state.heading_rad = heading_rad_;
+/// Firmware-style dead reckoning from the simulated encoders (WheelOdometry,
+/// started at the true start pose so the served odometry shares the pen frame).
+void absorb(const robot::SensorFrame& frame, robot::WheelOdometry& odometer,
+            p3dx::ServedState& state) {
+  if (frame.encoders) {
+    odometer.update(*frame.encoders);
+    state.x_m = odometer.x_m();
+    state.y_m = odometer.y_m();
+    state.heading_rad = odometer.heading_rad();
+    state.left_mps = odometer.left_mps();
+    state.right_mps = odometer.right_mps();
   }
-
- private:
-  double metres_per_tick_, wheel_base_m_;
-  double x_m_, y_m_, heading_rad_;
-  bool has_previous_{false};
-  robot::EncoderReading previous_{};
-
-  void advance(const robot::EncoderReading& enc, p3dx::ServedState& state) {
-    const double left_m =
-        static_cast<double>(enc.left_ticks - previous_.left_ticks) * metres_per_tick_;
-    const double right_m =
-        static_cast<double>(enc.right_ticks - previous_.right_ticks) * metres_per_tick_;
-    const double dt_s = enc.stamp_s - previous_.stamp_s;
-    const double dth = (right_m - left_m) / wheel_base_m_;
-    const double ds = (left_m + right_m) / 2.0;
-    x_m_ += ds * std::cos(heading_rad_ + dth / 2.0);
-    y_m_ += ds * std::sin(heading_rad_ + dth / 2.0);
-    heading_rad_ += dth;
-    if (dt_s > 0) {
-      state.left_mps = left_m / dt_s;
-      state.right_mps = right_m / dt_s;
-    }
-  }
-};
-
-void absorb(const robot::SensorFrame& frame, Odometer& odometer, p3dx::ServedState& state) {
-  if (frame.encoders) odometer.update(*frame.encoders, state);
   state.stalled_left = state.stalled_right = frame.stalled;
   for (const robot::SonarEcho& echo : frame.sonar)
     state.sonar.push_back({echo.index, static_cast<int>(std::lround(echo.range_m * 1000.0))});
@@ -91,7 +55,7 @@ p3dx::ServerStats serve(const config::Config& config, const ServeOptions& option
   using Clock = std::chrono::steady_clock;
   const double wheel_base_m = config.robot.body.wheel_base_m;
   sim::SimDevice sim(config, options.seed, sim::SimOptions{options.camera_port >= 0});
-  Odometer odometer(config.robot.body, sim.true_pose());
+  robot::WheelOdometry odometer(config.robot.body, sim.true_pose());
   p3dx::ServedState pending;
   robot::DriveCommand command;
   p3dx::ServerCallbacks server_callbacks;
@@ -133,8 +97,7 @@ p3dx::ServerStats serve(const config::Config& config, const ServeOptions& option
       next_status_s += options.status_period_s;
     }
   }
-  sim.write({});  // leave the served robot standing, as a real one would be left
-  sim.stop();
+  sim.deactivate();  // leave the served robot standing, as a real one would be left
   return server.stats();
 }
 

@@ -42,13 +42,14 @@ SimDevice::SimDevice(const config::Config& config, std::uint64_t world_seed, Sim
 SimDevice::~SimDevice() = default;
 
 void SimDevice::write(const robot::DriveCommand& command) { command_ = command; }
-void SimDevice::stop() { command_ = {}; }
+void SimDevice::deactivate() noexcept { command_ = {}; }
 
 robot::SensorFrame SimDevice::read() {
   robot::SensorFrame frame;
   for (std::int64_t i = 0; i < steps_per_control_; ++i) physics_step(frame);
   frame.stamp_s = world_.time_s();
   frame.encoders = encoders_.reading(frame.stamp_s);
+  frame.true_pose = world_.pose();
   return frame;
 }
 

@@ -7,7 +7,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/dca/mcav.hpp"
-#include "dcabot/robot/antigen.hpp"
+#include "dcabot/robot_io/antigen.hpp"
 
 namespace dcabot::analysis {
 namespace {

@@ -12,7 +12,7 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/robot/antigen.hpp"
+#include "dcabot/robot_io/antigen.hpp"
 #include "scenarios.hpp"
 #include "temp_dir.hpp"
 

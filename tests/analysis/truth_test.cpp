@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "dcabot/common/error.hpp"
-#include "dcabot/robot/antigen.hpp"
+#include "dcabot/robot_io/antigen.hpp"
 #include "scenarios.hpp"
 
 namespace dcabot::analysis {

@@ -1,5 +1,5 @@
 // Antigen ids (300 mm squares x 30 deg segments) and equation 2.
-#include "dcabot/robot/antigen.hpp"
+#include "dcabot/robot_io/antigen.hpp"
 
 #include <gtest/gtest.h>
 

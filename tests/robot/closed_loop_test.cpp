@@ -104,8 +104,9 @@ TEST_P(ClosedLoop, WandersTheKinematicPenWithoutTouchingAnything) {
   std::set<BehaviourId> winners;
   const int steps = 1200;  // 120 s at 10 Hz (600 s runs were checked by hand too)
   for (int k = 0; k < steps; ++k) {
-    const DriveCommand c = controller.step(world.sense(0.1 * k, config));
-    winners.insert(controller.last_cycle().behaviour);
+    const CycleRecord r = controller.step(world.sense(0.1 * k, config));
+    const DriveCommand c = r.command;
+    winners.insert(r.behaviour);
     world.drive(c, 0.1, config.robot.body.wheel_base_m);
     path_m += std::abs(c.v_mps) * 0.1;
     wall_min = std::min({wall_min, world.x, world.y, kPen_m - world.x, kPen_m - world.y});

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "dcabot/common/error.hpp"
-#include "dcabot/robot/antigen.hpp"
-#include "dcabot/robot/scripted_device.hpp"
+#include "dcabot/robot_io/antigen.hpp"
+#include "dcabot/robot_io/scripted_device.hpp"
 #include "vision_fixture.hpp"
 
 namespace dcabot::robot {
@@ -58,11 +58,11 @@ TEST(Controller, ObstacleAheadOnLaserMakesAvoidWin) {
   Controller controller = make_controller(config);
   SensorFrame frame;
   frame.laser = scan_with(0.0, 0.5);  // 0.5 + 0.02 mount - 0.25 body = 0.27 m clearance
-  const DriveCommand command = controller.step(frame);
-  EXPECT_EQ(controller.last_cycle().behaviour, BehaviourId::avoid);
-  EXPECT_LT(command.v_mps, config.robot.controller.cruise_speed_mps);
-  EXPECT_NEAR(std::abs(command.omega_radps), 45 * kDeg, 1e-12);
-  EXPECT_NEAR(controller.last_cycle().safe, 90.0 - 40.0 * 200.0 / 300.0, 1e-4);  // LUT(500 mm)
+  const CycleRecord r = controller.step(frame);
+  EXPECT_EQ(r.behaviour, BehaviourId::avoid);
+  EXPECT_LT(r.command.v_mps, config.robot.controller.cruise_speed_mps);
+  EXPECT_NEAR(std::abs(r.command.omega_radps), 45 * kDeg, 1e-12);
+  EXPECT_NEAR(r.safe, 90.0 - 40.0 * 200.0 / 300.0, 1e-4);  // LUT(500 mm)
 }
 
 TEST(Controller, ObstacleOnlySonarSeesStillTriggersAvoid) {
@@ -70,8 +70,7 @@ TEST(Controller, ObstacleOnlySonarSeesStillTriggersAvoid) {
   SensorFrame frame;
   frame.laser = scan_with(0.0, 8.0);  // the laser plane passes over cylinder A
   frame.sonar = {{0.0, 3, 0.35}, {0.0, 4, 0.35}};
-  controller.step(frame);
-  const CycleRecord& r = controller.last_cycle();
+  const CycleRecord r = controller.step(frame);
   EXPECT_EQ(r.behaviour, BehaviourId::avoid);
   EXPECT_EQ(r.safe, 0.0);
   EXPECT_NEAR(r.danger, 90.0 - 40.0 * 50.0 / 300.0, 1e-9);  // LUT(350 mm)
@@ -81,9 +80,9 @@ TEST(Controller, ClearViewWanders) {
   Controller controller = make_controller(test_config());
   SensorFrame frame;
   frame.laser = scan_with(0.0, 8.0);
-  controller.step(frame);
-  EXPECT_EQ(controller.last_cycle().behaviour, BehaviourId::wander);
-  EXPECT_EQ(controller.last_cycle().command.v_mps, 0.3);
+  const CycleRecord r = controller.step(frame);
+  EXPECT_EQ(r.behaviour, BehaviourId::wander);
+  EXPECT_EQ(r.command.v_mps, 0.3);
 }
 
 TEST(Controller, OneDcaCycleAndRecordPerStep) {
@@ -91,12 +90,9 @@ TEST(Controller, OneDcaCycleAndRecordPerStep) {
   Controller controller = make_controller(config);
   std::vector<CycleRecord> records;
   std::size_t presented = 0;
-  int reports = 0;
   for (int k = 0; k < 60; ++k) {
-    controller.step(frame_at(k));
-    records.push_back(controller.last_cycle());
+    records.push_back(controller.step(frame_at(k)));
     presented += records.back().presentations.size();
-    reports += controller.mcav_report_due() ? 1 : 0;
   }
   for (std::size_t k = 0; k < records.size(); ++k) {
     const CycleRecord& r = records[k];
@@ -116,10 +112,6 @@ TEST(Controller, OneDcaCycleAndRecordPerStep) {
   EXPECT_LT(records[10].copies, 102);
   EXPECT_NEAR(records[10].v_mps, 313 * std::numbers::pi * 0.195 / 19150 / 0.1, 0.01);
   EXPECT_GT(presented, 0U);
-  std::uint64_t in_table = 0;
-  for (const auto& [antigen, entry] : controller.mcav().entries()) in_table += entry.presentations;
-  EXPECT_EQ(in_table, presented);
-  EXPECT_EQ(reports, 5);  // t = 1.0, 2.0, ..., 5.0 within 0..5.9 s
 }
 
 TEST(Controller, SameSeedsSameRecords) {
@@ -129,9 +121,9 @@ TEST(Controller, SameSeedsSameRecords) {
   std::size_t differing = 0;
   for (int k = 0; k < 80; ++k) {
     const SensorFrame frame = frame_at(k);
-    EXPECT_EQ(a.step(frame), b.step(frame));
-    other_dca.step(frame);
-    const CycleRecord &ra = a.last_cycle(), &rb = b.last_cycle();
+    const CycleRecord ra = a.step(frame), rb = b.step(frame);
+    const CycleRecord other = other_dca.step(frame);
+    EXPECT_EQ(ra.command, rb.command);
     EXPECT_EQ(ra.antigen, rb.antigen);
     EXPECT_EQ(ra.copies, rb.copies);
     EXPECT_EQ(ra.pamp, rb.pamp);
@@ -141,7 +133,7 @@ TEST(Controller, SameSeedsSameRecords) {
       EXPECT_EQ(ra.presentations[i].origin, rb.presentations[i].origin);
       EXPECT_EQ(ra.presentations[i].context, rb.presentations[i].context);
     }
-    if (ra.presentations.size() != other_dca.last_cycle().presentations.size()) ++differing;
+    if (ra.presentations.size() != other.presentations.size()) ++differing;
   }
   EXPECT_GT(differing, 0U);  // the DCA seed matters
 }
@@ -154,11 +146,11 @@ TEST(Controller, RecoversWhenForwardCommandsDoNotMoveTheWheels) {
     frame.stamp_s = 0.1 * k;
     frame.encoders = EncoderReading{frame.stamp_s, 1000, 1000};
     frame.laser = scan_with(frame.stamp_s, 8.0);
-    controller.step(frame);
-    winners.push_back(controller.last_cycle().behaviour);
+    const CycleRecord r = controller.step(frame);
+    winners.push_back(r.behaviour);
     if (winners.back() == BehaviourId::recovery) {
-      EXPECT_EQ(controller.last_cycle().command.v_mps, 0.0);
-      EXPECT_NE(controller.last_cycle().command.omega_radps, 0.0);
+      EXPECT_EQ(r.command.v_mps, 0.0);
+      EXPECT_NE(r.command.omega_radps, 0.0);
     }
   }
   EXPECT_EQ(winners.front(), BehaviourId::wander);
@@ -181,13 +173,20 @@ TEST(Controller, MissingTrainingImageIsInputError) {
 TEST(ScriptedDevice, ReplaysFramesAndRecordsCommands) {
   ScriptedDevice device({frame_at(0), frame_at(1)});
   Controller controller = make_controller(test_config());
-  while (!device.done()) device.write(controller.step(device.read()));
+  device.activate();
+  EXPECT_TRUE(device.active());
+  CycleRecord last;
+  while (!device.done()) {
+    last = controller.step(device.read());
+    device.write(last.command);
+  }
   EXPECT_THROW(device.read(), std::out_of_range);
   ASSERT_EQ(device.commands().size(), 2U);
-  EXPECT_EQ(device.commands()[1], controller.last_cycle().command);
-  EXPECT_EQ(controller.last_cycle().t_s, 0.1);
-  device.stop();
-  EXPECT_TRUE(device.stopped());
+  EXPECT_EQ(device.commands()[1], last.command);
+  EXPECT_EQ(last.t_s, 0.1);
+  device.deactivate();
+  EXPECT_FALSE(device.active());
+  EXPECT_TRUE(device.deactivated());
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dcabot/common/rng.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::robot::test {
 

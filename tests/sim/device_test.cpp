@@ -46,6 +46,9 @@ TEST(SimDevice, CommandsMoveTheRobotAndTheEncodersCount) {
   for (int i = 0; i < 10; ++i) f = dev.read();
   EXPECT_NEAR(dev.true_pose().x_m, 1.3, 0.003);
   EXPECT_NEAR(dev.time_s(), 1.0, 1e-12);
+  ASSERT_TRUE(f.true_pose.has_value());  // the frame carries the simulator's ground truth
+  EXPECT_EQ(f.true_pose->x_m, dev.true_pose().x_m);
+  EXPECT_EQ(f.true_pose->heading_deg, dev.true_pose().heading_deg);
   const double per_m =
       c.robot.body.ticks_per_rev / (std::numbers::pi * c.robot.body.wheel_diameter_m);
   EXPECT_EQ(f.encoders->left_ticks, static_cast<std::int64_t>(std::floor(0.3 * per_m)));
@@ -53,7 +56,7 @@ TEST(SimDevice, CommandsMoveTheRobotAndTheEncodersCount) {
   dev.write({0.0, 0.5});
   for (int i = 0; i < 10; ++i) f = dev.read();
   EXPECT_NEAR(dev.true_pose().heading_deg, 0.5 / std::numbers::pi * 180, 0.3);
-  dev.stop();
+  dev.deactivate();
   const auto before = dev.true_pose();
   dev.read();
   EXPECT_NEAR(dev.true_pose().heading_deg, before.heading_deg, 1e-4);

@@ -4,11 +4,6 @@ file(GLOB DCABOT_P3DX_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 add_library(dcabot_p3dx ${DCABOT_P3DX_SOURCES})
 add_library(dcabot::p3dx ALIAS dcabot_p3dx)
 target_include_directories(dcabot_p3dx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-if(TARGET dcabot_robot)
-  target_link_libraries(dcabot_p3dx PUBLIC dcabot_robot)
-else()
-  target_include_directories(dcabot_p3dx PUBLIC ${PROJECT_SOURCE_DIR}/robot/include)
-endif()
-target_link_libraries(dcabot_p3dx PUBLIC dcabot::config Threads::Threads
+target_link_libraries(dcabot_p3dx PUBLIC dcabot::config dcabot::robot_io Threads::Threads
                                   PRIVATE opencv_core opencv_videoio)
 dcabot_set_warnings(dcabot_p3dx)

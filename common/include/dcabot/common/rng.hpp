@@ -1,12 +1,19 @@
 #pragma once
-// A small, portable, seedable generator. std::mt19937 is portable but the
-// std distributions are not, so the draws dcabot needs are defined here: the
-// same seed gives the same numbers with any compiler and standard library.
+// A small, seedable generator with the draws written out (the std
+// distributions differ between standard libraries). What is portable: the
+// integer stream, uniform01, uniform and below are pure integer and IEEE
+// arithmetic, the same on any conforming C++20 compiler. What is not: normal()
+// uses the C library's log and cos, which are not correctly rounded, so its
+// last bits (and every result that depends on noise) may differ with another
+// libm. Runs are byte-identical on one platform (Debian 12, glibc 2.36, where
+// the golden hash is pinned), not across platforms.
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
 #include <numbers>
 #include <string_view>
+
+#include "dcabot/common/hash.hpp"
 
 namespace dcabot {
 
@@ -18,20 +25,10 @@ constexpr std::uint64_t splitmix64(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-/// FNV-1a of a purpose tag, so derived seeds of different purposes differ.
-constexpr std::uint64_t tag_hash(std::string_view tag) {
-  std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (char c : tag) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001B3ULL;
-  }
-  return h;
-}
-
 /// Seed for one purpose ("world", "dca", ...) from a base seed and indices.
 constexpr std::uint64_t derive_seed(std::uint64_t base, std::string_view purpose,
                                     std::initializer_list<std::uint64_t> indices = {}) {
-  std::uint64_t state = base ^ tag_hash(purpose);
+  std::uint64_t state = base ^ fnv1a64(purpose);  // purposes give different seeds
   std::uint64_t out = splitmix64(state);
   for (std::uint64_t i : indices) {
     state ^= i + 0x632BE59BD9B4E019ULL;

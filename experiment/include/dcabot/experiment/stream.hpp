@@ -76,7 +76,4 @@ enum class ReplayLevel { stream, sensors };
 /// level lets a replay vary reset to their defaults, as "fnv1a64:<16 hex>".
 std::string stream_config_hash(const config::Config& config, ReplayLevel level);
 
-/// FNV-1a 64 of a text (the hash above is it of the neutralised YAML).
-std::uint64_t fnv1a64(std::string_view text);
-
 }  // namespace dcabot::experiment

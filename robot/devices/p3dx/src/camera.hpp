@@ -9,7 +9,7 @@
 
 #include <opencv2/videoio.hpp>
 
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::p3dx {
 

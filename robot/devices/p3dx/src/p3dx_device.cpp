@@ -75,7 +75,7 @@ void P3dxDevice::safe_stop() noexcept {
   if (client_) client_->disconnect();
 }
 
-void P3dxDevice::stop() { safe_stop(); }
+void P3dxDevice::deactivate() noexcept { safe_stop(); }
 
 robot::SensorFrame P3dxDevice::read() {
   if (stopped_) throw LinkError("the P3-DX device has been stopped");

@@ -11,7 +11,7 @@
 
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/spec.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::robot {
 

@@ -1,17 +1,17 @@
 #pragma once
-// The controller that would run on the real robot: read -> sense -> decide.
-// It sees only SensorFrames and answers DriveCommands; time comes from the frame.
+// The controller that would run on the real robot: one SensorFrame in, one
+// CycleRecord out (the command and everything sensed and classified on the
+// way). Time comes from the frame; the frame's ground truth is never read.
 #include <cstdint>
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/dca/mcav.hpp"
 #include "dcabot/robot/behaviours.hpp"
 #include "dcabot/robot/classifier.hpp"
-#include "dcabot/robot/device.hpp"
 #include "dcabot/robot/odometry.hpp"
 #include "dcabot/robot/signals.hpp"
 #include "dcabot/robot/vision.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::robot {
 
@@ -30,7 +30,7 @@ struct CycleRecord {
   double x_m{0};  ///< dead-reckoned pose, pen frame
   double y_m{0};
   double heading_deg{0};                         ///< [0, 360)
-  DriveCommand command{};                        ///< what step() returned
+  DriveCommand command{};                        ///< what the robot is to drive
   BehaviourId behaviour{BehaviourId::none};      ///< the layer that won
   std::vector<dca::Presentation> presentations;  ///< made in this cycle
 };
@@ -45,22 +45,15 @@ class Controller {
              std::uint64_t dca_seed);
 
   /// One control cycle on the device's latest frame.
-  DriveCommand step(const SensorFrame& frame);
+  CycleRecord step(const SensorFrame& frame);
 
-  /// End of the run: the DCA's final presentations (with flush_at_end), also in mcav().
-  const std::vector<dca::Presentation>& finish(double t_s) { return classifier_.finish(t_s); }
+  /// End of the run: the DCA's final presentations (with flush_at_end).
+  std::vector<dca::Presentation> finish(double t_s) { return classifier_.finish(t_s); }
 
   /// Tele-operation (ControllerSpec.teleop): drive `command` until until_s.
   void set_teleop(const DriveCommand& command, double until_s) {
     behaviours_.set_teleop(command, until_s);
   }
-
-  const CycleRecord& last_cycle() const { return record_; }
-  const dca::McavTable& mcav() const { return classifier_.mcav(); }
-  /// True after the cycle that completes each AnalysisSpec.report_period_s.
-  bool mcav_report_due() const { return classifier_.report_due(); }
-  const DeadReckoning& odometry() const { return odometry_; }
-  const SignalProcessor& signals() const { return signals_; }
 
  private:
   Perception perception(const SensorFrame& frame) const;
@@ -72,7 +65,8 @@ class Controller {
   DeadReckoning odometry_;
   Behaviours behaviours_;
   Classifier classifier_;
-  CycleRecord record_;
+  VisionResult seen_{};      ///< the latest image's, held between camera frames
+  DriveCommand previous_{};  ///< last cycle's command (recovery compares with it)
   std::uint64_t cycle_{0};
 };
 

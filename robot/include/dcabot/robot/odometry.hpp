@@ -6,7 +6,8 @@
 
 #include "dcabot/config/scenario.hpp"
 #include "dcabot/config/spec.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
+#include "dcabot/robot_io/wheel_odometry.hpp"
 
 namespace dcabot::robot {
 
@@ -14,7 +15,7 @@ class DeadReckoning {
  public:
   DeadReckoning(const config::BodySpec& body, const config::Pose2& start);
 
-  /// Integrates the frame's encoder ticks (midpoint rule), or, when the frame
+  /// Integrates the frame's encoder ticks (WheelOdometry), or, when the frame
   /// carries the firmware's own OdometryReading, takes that pose instead. The
   /// first reading of either kind is the start pose (nothing moved before the
   /// controller's first command), so its ticks or pose are only the baseline.
@@ -30,15 +31,12 @@ class DeadReckoning {
   double omega_radps() const { return omega_radps_; }
 
  private:
-  void update_encoders(const EncoderReading& reading);
   void update_odometry(const OdometryReading& reading);
 
-  double metres_per_tick_;
-  double wheel_base_m_;
+  WheelOdometry wheels_;
   config::Pose2 start_;
   double x_m_, y_m_, heading_rad_;
   double v_mps_{0}, omega_radps_{0};
-  std::optional<EncoderReading> last_ticks_;
   std::optional<OdometryReading> odometry_origin_;
 };
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::robot {
 

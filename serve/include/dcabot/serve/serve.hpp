@@ -7,7 +7,7 @@
 
 #include "dcabot/config/spec.hpp"
 #include "dcabot/p3dx/arcos_server.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::serve {
 

@@ -4,7 +4,7 @@
 #include "dcabot/config/scenario.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/render/renderer.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::sim {
 

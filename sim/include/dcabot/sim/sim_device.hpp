@@ -2,10 +2,11 @@
 // The simulated P3-DX as a robot::Device, in lockstep with simulated time.
 // read() first advances the world by one control period (1 / controller
 // rate_hz) applying the last written command, then returns the frame stamped
-// with the new time: the first read() returns t = period, never t = 0.
+// with the new time: the first read() returns t = period, never t = 0. The
+// frame carries the true pose (SensorFrame::true_pose) for the recorder.
 // Encoders come every frame; laser and camera when due at their rates (scan k
 // at t = k / rate); sonar echoes fired since the previous frame, each stamped.
-// What the recorder needs (true pose, collisions, time) is outside Device.
+// Collisions and time are outside Device.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -13,7 +14,7 @@
 
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/spec.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 #include "dcabot/sim/sensors.hpp"
 #include "dcabot/sim/world.hpp"
 
@@ -32,14 +33,12 @@ class SimDevice : public robot::Device {
 
   robot::SensorFrame read() override;
   void write(const robot::DriveCommand& command) override;
-  void stop() override;
+  void deactivate() noexcept override;
 
   config::Pose2 true_pose() const { return world_.pose(); }
   double time_s() const { return world_.time_s(); }
   int collision_count() const { return world_.collision_count(); }
   const std::vector<Contact>& collisions() const { return world_.collisions(); }
-  const World& world() const { return world_; }
-  const Encoders& encoders() const { return encoders_; }
 
  private:
   void physics_step(robot::SensorFrame& frame);

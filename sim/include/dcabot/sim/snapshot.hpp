@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::sim {
 

@@ -10,7 +10,7 @@
 
 #include "dcabot/config/spec.hpp"
 #include "dcabot/p3dx/arcos_client.hpp"
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::p3dx {
 
@@ -47,7 +47,7 @@ class P3dxDevice : public robot::Device {
 
   robot::SensorFrame read() override;
   void write(const robot::DriveCommand& command) override;
-  void stop() override;
+  void deactivate() noexcept override;
   const ArcosClient& client() const { return *client_; }
 
  private:

@@ -1,4 +1,4 @@
-#include "dcabot/robot/scripted_device.hpp"
+#include "dcabot/robot_io/scripted_device.hpp"
 
 #include <stdexcept>
 

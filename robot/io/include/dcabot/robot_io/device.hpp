@@ -6,6 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "dcabot/config/scenario.hpp"
+
 namespace dcabot::robot {
 
 /// Cumulative wheel encoder counts since the device started.
@@ -61,6 +63,9 @@ struct SensorFrame {
   std::vector<SonarEcho> sonar;  ///< echoes new since the last frame
   std::optional<CameraImage> camera;
   bool stalled{false};  ///< a wheel is pushing against something
+  /// Ground truth of a simulator at stamp_s (pen frame), for the recorder and
+  /// the analysis only: the controller never reads it. Empty on a real robot.
+  std::optional<config::Pose2> true_pose;
 };
 
 struct DriveCommand {
@@ -69,15 +74,21 @@ struct DriveCommand {
   bool operator==(const DriveCommand&) const = default;
 };
 
-/// A robot. read() blocks until the next control cycle's frame is ready (a
-/// simulator advances its world by one control period; a real robot waits).
+/// A robot, with the lifecycle of ros2_control's hardware interface: the
+/// constructor connects and configures (a real robot's motors stay off);
+/// activate() when the control loop starts (motors on); then read() and
+/// write() once per control cycle; deactivate() when the loop ends, however it
+/// ends (motors off, the robot stopped); the destructor closes the links.
+/// read() blocks until the next control cycle's frame is ready (a simulator
+/// advances its world by one control period; a real robot waits).
 class Device {
  public:
   virtual ~Device() = default;
+  virtual void activate() {}
   virtual SensorFrame read() = 0;
   virtual void write(const DriveCommand& command) = 0;
-  /// Stop the robot and release it (motors off on a real robot). Idempotent.
-  virtual void stop() {}
+  /// Stops the robot (motors off on a real robot). Idempotent; never throws.
+  virtual void deactivate() noexcept {}
 };
 
 }  // namespace dcabot::robot

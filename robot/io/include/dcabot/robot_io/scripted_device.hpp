@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "dcabot/robot/device.hpp"
+#include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::robot {
 
@@ -16,17 +16,23 @@ class ScriptedDevice : public Device {
   /// The next frame; throws std::out_of_range once all have been read.
   SensorFrame read() override;
   void write(const DriveCommand& command) override { commands_.push_back(command); }
-  void stop() override { stopped_ = true; }
+  void activate() override { active_ = true; }
+  void deactivate() noexcept override {
+    active_ = false;
+    deactivated_ = true;
+  }
 
   bool done() const { return next_ >= frames_.size(); }
   const std::vector<DriveCommand>& commands() const { return commands_; }
-  bool stopped() const { return stopped_; }
+  bool active() const { return active_; }
+  bool deactivated() const { return deactivated_; }
 
  private:
   std::vector<SensorFrame> frames_;
   std::size_t next_{0};
   std::vector<DriveCommand> commands_;
-  bool stopped_{false};
+  bool active_{false};
+  bool deactivated_{false};
 };
 
 }  // namespace dcabot::robot

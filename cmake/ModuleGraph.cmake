@@ -1,0 +1,51 @@
+# The allowed module graph, in one place. Each entry: NAME|FOLDER|MODULES|EXTERNAL
+#   MODULES  the dcabot modules NAME may include (dcabot/<module>/...) and link;
+#   EXTERNAL the third-party include families it may use (see check_module_graph.cmake).
+# Used three ways: CMake refuses a dcabot target link outside MODULES (at configure
+# time); the module_graph test refuses an #include outside MODULES or EXTERNAL; and
+# that test also checks that the README's graph is the one drawn from this table
+# (`cmake -DMODE=mermaid -P cmake/check_module_graph.cmake` prints it).
+set(DCABOT_MODULE_GRAPH
+  "common|common||"
+  "dca|dca|common|"
+  "config|config|common,dca|yaml-cpp,fmt"
+  "robot_io|robot/io|common,config|"
+  "robot|robot|common,config,dca,robot_io|opencv"
+  "p3dx|robot/devices/p3dx|common,config,robot_io|opencv"
+  "render|render|common|gl,opencv"
+  "sim|sim|common,config,render,robot_io|bullet,eigen,opencv"
+  "serve|serve|common,config,p3dx,robot_io,sim|opencv"
+  "analysis|analysis|common,config,dca,robot_io|fmt"
+  "experiment|experiment|analysis,common,config,dca,p3dx,robot,robot_io,sim|fmt,opencv"
+  "cluster|cluster|common,config|fmt"
+  "cli|cli|analysis,cluster,common,config,dca,experiment,p3dx,robot,robot_io,serve,sim|cli11,fmt"
+)
+
+# dcabot_check_module_links(): every dcabot_* library a module's target links
+# must be one of its allowed MODULES.
+function(dcabot_check_module_links)
+  foreach(entry IN LISTS DCABOT_MODULE_GRAPH)
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 name)
+    list(GET parts 2 allowed)
+    string(REPLACE "," ";" allowed "${allowed}")
+    set(target dcabot_${name})
+    if(name STREQUAL "cli")
+      set(target dcabot)
+    endif()
+    if(NOT TARGET ${target})
+      continue()
+    endif()
+    get_target_property(links ${target} LINK_LIBRARIES)
+    get_target_property(interface ${target} INTERFACE_LINK_LIBRARIES)
+    foreach(lib IN LISTS links interface)
+      if(lib MATCHES "^dcabot(_|::)(.+)$")
+        set(dep ${CMAKE_MATCH_2})
+        if(NOT dep IN_LIST allowed)
+          message(FATAL_ERROR "module graph: ${target} links ${lib}, but ${name} may only depend "
+                              "on [${allowed}] (cmake/ModuleGraph.cmake)")
+        endif()
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
