@@ -8,6 +8,7 @@
 set(DCABOT_MODULE_GRAPH
   "common|common||"
   "dca|dca|common|"
+  "classify|classify|common,dca|fuzzylite,opencv"
   "config|config|common,dca|yaml-cpp,fmt"
   "robot_io|robot/io|common,config|"
   "robot|robot|common,config,dca,robot_io|opencv"
