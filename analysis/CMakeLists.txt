@@ -7,5 +7,6 @@ add_library(dcabot::analysis ALIAS dcabot_analysis)
 target_include_directories(dcabot_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dcabot_analysis PUBLIC dcabot::config dcabot::dca dcabot::common
-                                             dcabot::robot_io)
+                                             dcabot::robot_io
+                                      PRIVATE Boost::headers)
 dcabot_set_warnings(dcabot_analysis)

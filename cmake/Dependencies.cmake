@@ -6,6 +6,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# Boost.Math (header-only: distributions and quantiles for the analysis statistics).
+find_package(Boost REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio ml)
 # Debian's BulletConfig.cmake has a relative include path; pkg-config is exact.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)

@@ -16,7 +16,7 @@ set(DCABOT_MODULE_GRAPH
   "render|render|common|gl,opencv"
   "sim|sim|common,config,render,robot_io|bullet,eigen,opencv"
   "serve|serve|common,config,p3dx,robot_io,sim|opencv"
-  "analysis|analysis|common,config,dca,robot_io|fmt"
+  "analysis|analysis|common,config,dca,robot_io|boost,fmt"
   "experiment|experiment|analysis,common,config,dca,p3dx,robot,robot_io,sim|fmt,opencv"
   "cluster|cluster|common,config|fmt"
   "cli|cli|analysis,cluster,common,config,dca,experiment,p3dx,robot,robot_io,serve,sim|cli11,fmt"

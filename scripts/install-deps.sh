@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libbullet-dev libeigen3-dev libopencv-dev libosmesa6-dev mesa-common-dev
+  libbullet-dev libeigen3-dev libboost-math-dev libopencv-dev libosmesa6-dev mesa-common-dev
   libfuzzylite-dev
   gnuplot-nox clang libclang-rt-14-dev
 )
