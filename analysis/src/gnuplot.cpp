@@ -37,6 +37,36 @@ int spawn_and_wait(const std::string& program, const std::vector<std::string>& a
 
 }  // namespace
 
+std::string gnuplot_label(std::string_view text) {
+  std::string out = "\"";
+  for (char ch : text) {
+    switch (ch) {
+      case '_':
+      case '^':
+      case '@':
+      case '&':
+      case '~':
+      case '{':
+      case '}':
+        out += "\\\\";  // the string holds \c, which enhanced text reads as a plain c
+        out += ch;
+        break;
+      case '\\':
+        out += "\\\\\\\\";  // \\ in the string, a plain \ in enhanced text
+        break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      default:
+        out += ch;
+    }
+  }
+  return out + '"';
+}
+
 bool gnuplot_available(const Gnuplot& gnuplot) {
   return spawn_and_wait(gnuplot.program, {"-e", "exit"}, {}) == 0;
 }

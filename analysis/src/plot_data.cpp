@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "dcabot/analysis/plot.hpp"
 #include "dcabot/common/files.hpp"
 
 namespace dcabot::analysis::plotdata {
@@ -94,11 +95,11 @@ std::string arena_commands(const config::ScenarioSpec& scenario,
   const std::string tic = format_fixed(antigen.square_mm / 1000.0, 3);
   out += "set xtics " + tic + " out nomirror\nset ytics " + tic + " out nomirror\n";
   out += "set grid front lc rgb '#bbbbbb' lw 0.5 dt 3\n";
-  out += "set xlabel 'x (m)'\nset ylabel 'y (m)'\n";
+  out += "set xlabel " + gnuplot_label("x (m)") + "\nset ylabel " + gnuplot_label("y (m)") + "\n";
   auto label = [&](const std::string& name, bool anomalous, double x, double y, double r) {
     if (name.empty()) return;
     const std::string text = anomalous ? name + " (anomalous)" : name;
-    out += "set label " + quoted(text) + " at " + format_fixed(x + r + 0.03, 3) + "," +
+    out += "set label " + gnuplot_label(text) + " at " + format_fixed(x + r + 0.03, 3) + "," +
            format_fixed(y + r + 0.03, 3) + " front boxed font ',11' textcolor rgb '#000000'\n";
   };
   for (const auto& c : scenario.cylinders) label(c.name, c.anomalous, c.x_m, c.y_m, c.radius_m);

@@ -64,11 +64,12 @@ Figure4Data scan(const std::string& text, const std::string& name) {
 
 std::string panel(const std::string& csv, const Figure4Data& data, int column,
                   const std::string& ylabel) {
-  std::string out = "set ylabel " + plotdata::quoted(ylabel) + "\nplot ";
+  std::string out = "set ylabel " + gnuplot_label(ylabel) + "\nplot ";
   for (std::size_t i = 0; i < data.medians.size(); ++i) {
     const std::string m = std::to_string(data.medians[i]);
     out += (i ? ", \\\n     " : "") + plotdata::quoted(csv) + " skip 1 using 1:(column(2) == " + m +
-           " ? column(" + std::to_string(column) + ") : NaN) with lines lw 2 title 'M" + m + "'";
+           " ? column(" + std::to_string(column) + ") : NaN) with lines lw 2 title " +
+           gnuplot_label("M" + m);
   }
   if (data.medians.empty()) out += "NaN notitle";
   return out + "\n";
@@ -89,11 +90,12 @@ void plot_figure4(const std::filesystem::path& sweep_dir, bool truepose, const G
   gp += "set datafile separator ','\nset terminal pngcairo size 1200,500 font 'Sans,10'\n";
   gp += "set output 'figure4" + suffix + ".png'\n";
   gp += "set multiplot layout 1,2 title " +
-        plotdata::quoted(std::string("Classification error from the start to t, mean over runs per "
-                                     "migration median (") +
-                         (truepose ? "antigen of the true pose" : "dead-reckoned antigen") + ")") +
+        gnuplot_label(std::string("Classification error from the start to t, mean over runs per "
+                                  "migration median (") +
+                      (truepose ? "antigen of the true pose" : "dead-reckoned antigen") + ")") +
         "\n";
-  gp += "set xlabel 'time (s)'\nset xrange [0:" + format_fixed(std::max(1.0, data.max_t_s), 3) +
+  gp += "set xlabel " + gnuplot_label("time (s)") +
+        "\nset xrange [0:" + format_fixed(std::max(1.0, data.max_t_s), 3) +
         "]\nset yrange [0:" + ymax + "]\nset grid\nset key top left\n";
   gp += panel(csv, data, 3, "false-positive rate");
   gp += panel(csv, data, 4, "false-negative rate");

@@ -24,7 +24,7 @@ long outcome_colour(const dca::McavTable& table, const TruthEntry& e, double thr
 std::string key_entry(long colour, const char* title) {
   char hex[8];
   std::snprintf(hex, sizeof hex, "%06lx", colour);
-  return std::string("keyentry with boxes fc rgb '#") + hex + "' title '" + title + "'";
+  return std::string("keyentry with boxes fc rgb '#") + hex + "' title " + gnuplot_label(title);
 }
 
 }  // namespace
@@ -58,10 +58,10 @@ void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
       "'" +
       name + ".png'\n";
   gp += "set title " +
-        plotdata::quoted("M" + std::to_string(input.median) + ", " +
-                         input.trajectory_csv.parent_path().filename().string() +
-                         ": final class per segment (MCAV of the robot's antigen > " +
-                         format_double(input.mcav_threshold) + ") against the theoretical class") +
+        gnuplot_label("M" + std::to_string(input.median) + ", " +
+                      input.trajectory_csv.parent_path().filename().string() +
+                      ": final class per segment (MCAV of the robot's antigen > " +
+                      format_double(input.mcav_threshold) + ") against the theoretical class") +
         "\n";
   gp += plotdata::arena_commands(*input.scenario, input.antigen);
   gp += "set key outside right top\nset style fill solid 1.0 border lc rgb '#999999'\n";
@@ -69,10 +69,10 @@ void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
         "_sectors.dat' using 1:2:3 with filledcurves closed fc rgb variable notitle, \\\n";
   gp += "     '" + name +
         "_obstacles.dat' using 1:2:3 with filledcurves closed fc rgb variable notitle, \\\n";
-  gp += "     " + trajectory +
-        " skip 1 using 2:3 with lines lc rgb '#000000' lw 1 title 'true path', \\\n";
-  gp += "     " + trajectory +
-        " skip 1 using 5:6 with lines lc rgb '#7b3294' lw 1 dt 2 title 'dead-reckoned path', \\\n";
+  gp += "     " + trajectory + " skip 1 using 2:3 with lines lc rgb '#000000' lw 1 title " +
+        gnuplot_label("true path") + ", \\\n";
+  gp += "     " + trajectory + " skip 1 using 5:6 with lines lc rgb '#7b3294' lw 1 dt 2 title " +
+        gnuplot_label("dead-reckoned path") + ", \\\n";
   gp += "     " + key_entry(kTp, "TP") + ", " + key_entry(kFp, "FP") + ", \\\n     " +
         key_entry(kTn, "TN") + ", " + key_entry(kFn, "FN") + ", " +
         key_entry(kUnseen, "not presented") + "\n";

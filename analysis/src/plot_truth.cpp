@@ -32,13 +32,14 @@ void plot_truth(const std::filesystem::path& dir, const config::ScenarioSpec& sc
       "set datafile separator ','\nset terminal pngcairo size 900,900 font 'Sans,10'\nset output "
       "'truth.png'\n";
   gp += "set title " +
-        plotdata::quoted("Theoretical MCAV per square and heading segment (" +
-                         (scenario.name.empty() ? std::string("scenario") : scenario.name) +
-                         "); outlined: class anomalous") +
+        gnuplot_label("Theoretical MCAV per square and heading segment (" +
+                      (scenario.name.empty() ? std::string("scenario") : scenario.name) +
+                      "); outlined: class anomalous") +
         "\n";
   gp += plotdata::arena_commands(scenario, antigen);
   gp += "set palette defined (0 '#f4f4f4', 0.6 '#f0a040', 1 '#c00000')\nset cbrange [0:1]\n";
-  gp += "set cblabel 'theoretical MCAV'\nset style fill solid 1.0 border lc rgb '#999999'\n";
+  gp += "set cblabel " + gnuplot_label("theoretical MCAV") +
+        "\nset style fill solid 1.0 border lc rgb '#999999'\n";
   gp +=
       "plot 'truth_sectors.dat' index 0 using 1:2:3 with filledcurves closed fc palette notitle, "
       "\\\n"

@@ -73,8 +73,8 @@ TEST(AnalysisPlot, SweepFiguresAndScripts) {
   plot_figure4(dir, true);
   const std::string gp = read_file(dir / "figure4.gp");
   EXPECT_NE(gp.find("\"fpfn_by_median.csv\""), std::string::npos);  // relative data
-  EXPECT_NE(gp.find("title 'M15'"), std::string::npos);
-  EXPECT_NE(gp.find("title 'M30'"), std::string::npos);
+  EXPECT_NE(gp.find("title \"M15\""), std::string::npos);
+  EXPECT_NE(gp.find("title \"M30\""), std::string::npos);
   EXPECT_TRUE(is_png(dir / "figure4.png"));
   EXPECT_TRUE(is_png(dir / "figure4_truepose.png"));
   EXPECT_NE(read_file(dir / "figure4_truepose.gp").find("fpfn_by_median_truepose.csv"),
@@ -119,6 +119,36 @@ TEST(AnalysisPlot, PlotSweepRedrawsFromRunFolders) {
   EXPECT_TRUE(is_png(dir / "map_M060.png"));
   EXPECT_TRUE(is_png(dir / "truth.png"));
   EXPECT_THROW(plot_sweep(testing::fresh_dir("plot_empty")), InputError);
+}
+
+TEST(AnalysisPlot, LabelsAreEscapedForEnhancedText) {
+  // In the .gp file: "P\\_tall" is the string P\_tall, which enhanced text draws as P_tall.
+  EXPECT_EQ(gnuplot_label("P_tall"), R"("P\\_tall")");
+  EXPECT_EQ(gnuplot_label("a^b {c} @d &e ~f"), R"("a\\^b \\{c\\} \\@d \\&e \\~f")");
+  EXPECT_EQ(gnuplot_label(R"(back\slash "q")"), R"("back\\\\slash \"q\"")");
+  EXPECT_EQ(gnuplot_label("M30, robot's (>0.6)"), R"x("M30, robot's (>0.6)")x");
+}
+
+TEST(AnalysisPlot, ObjectNamesInFiguresAreEscaped) {
+  // Issue 11: a cylinder named P_tall was drawn as P with a subscript t.
+  const auto dir = testing::fresh_dir("plot_escape");
+  config::ScenarioSpec scenario = testing::oates2007();
+  scenario.name = "pen_2";
+  scenario.cylinders[1].name = "P_tall";
+  config::AnalysisSpec coarse;
+  coarse.truth_grid_mm = 150.0;
+  coarse.truth_heading_step_deg = 15.0;
+  const config::AntigenSpec antigen;
+  const TruthTable truth = compute_truth(scenario, antigen, coarse);
+  plot_truth(dir, scenario, antigen, truth, Gnuplot{"true"});  // the script only
+  const std::string gp = read_file(dir / "truth.gp");
+  EXPECT_NE(gp.find(R"(set label "P\\_tall" at )"), std::string::npos) << gp;
+  EXPECT_NE(gp.find(R"((pen\\_2); outlined)"), std::string::npos) << gp;
+  EXPECT_EQ(gp.find("\"P_tall\""), std::string::npos);
+  if (gnuplot_available()) {
+    plot_truth(dir, scenario, antigen, truth);
+    EXPECT_TRUE(is_png(dir / "truth.png"));
+  }
 }
 
 TEST(AnalysisPlot, MissingGnuplotIsAClearError) {

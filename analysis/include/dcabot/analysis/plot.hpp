@@ -4,6 +4,7 @@
 // can restyle it and run `gnuplot name.gp` there again.
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dcabot/analysis/run_files.hpp"
@@ -16,6 +17,11 @@ namespace dcabot::analysis {
 struct Gnuplot {
   std::string program{"gnuplot"};
 };
+
+/// `text` as a gnuplot double-quoted string that enhanced text mode draws as
+/// written: _ ^ @ & ~ { } and \ are escaped, so "P_tall" is not drawn as P with
+/// a subscript t. Every title, axis label, key entry and label uses it.
+std::string gnuplot_label(std::string_view text);
 
 /// Whether `program` can be started (found on PATH and executable).
 bool gnuplot_available(const Gnuplot& gnuplot = {});
