@@ -117,6 +117,7 @@ void emit_rest(YAML::Emitter& out, const Config& c) {
   kv(out, "port", p.port), kv(out, "baud", p.baud), kv(out, "max_baud", p.max_baud);
   kv(out, "laser_port", p.laser_port), kv(out, "laser_baud", p.laser_baud),
       kv(out, "camera", p.camera);
+  kv(out, "model", p.model), num(out, "sensor_timeout_s", p.sensor_timeout_s);
   out << YAML::EndMap;
 }
 

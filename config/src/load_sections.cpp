@@ -139,6 +139,8 @@ void read_p3dx(MapReader r, P3dxSpec& p) {
   r.string("laser_port", p.laser_port, true);
   baud("laser_baud", p.laser_baud);
   r.string("camera", p.camera, true);
+  r.string("model", p.model);
+  r.number("sensor_timeout_s", p.sensor_timeout_s, within(0.1, 3600, "a time of 0.1..3600 s"));
   r.finish();
 }
 

@@ -164,6 +164,8 @@ struct P3dxSpec {
   std::string laser_port{"/dev/ttyS1"};  ///< "" or "arcos": take the laser over the ARCOS link
   int laser_baud{38400};
   std::string camera{"/dev/video0"};  ///< any OpenCV VideoCapture source
+  std::string model{"auto"};  ///< "auto": from the robot's SYNC2 subclass; or a Pioneer model name
+  double sensor_timeout_s{2.0};  ///< a configured sensor silent this long fails the run
 };
 
 struct Config {
