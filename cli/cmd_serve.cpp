@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/p3dx/robot_model.hpp"
 #include "dcabot/serve/serve.hpp"
 
 namespace dcabot::cli {
@@ -23,8 +24,11 @@ struct ServeArgs {
   std::string scenario;
   std::string config;
   std::string log;
+  std::string model{p3dx::kDefaultServedModel};
   int port{8101};
   int camera_port{8102};
+  bool no_laser{false};
+  bool log_commands{false};
 };
 
 constexpr const char* kLogHeader =
@@ -47,6 +51,22 @@ void print_ready(int arcos_port, int camera_port) {
   std::cout.flush();
 }
 
+/// "CLOSE 1 CONFIG 1 ENABLE0 1 ..." (name, count; names never hold spaces).
+std::string counts_text(const p3dx::CommandCounts& counts) {
+  std::string out;
+  for (const auto& [name, n] : counts)
+    out += fmt::format("{}{} {}", out.empty() ? "" : " ", name, n);
+  return out;
+}
+
+const p3dx::RobotModel& served_model(const std::string& name) {
+  const p3dx::RobotModel* model = p3dx::find_robot_model(name);
+  if (model == nullptr)
+    throw InputError(fmt::format("--model: unknown robot model '{}' (known: {})", name,
+                                 p3dx::robot_model_names()));
+  return *model;
+}
+
 void run_serve(const ServeArgs& a) {
   // Not a ?: of two Configs: GCC 12 -O2 then warns maybe-uninitialized on its strings.
   config::Config config;
@@ -57,6 +77,8 @@ void run_serve(const ServeArgs& a) {
   options.arcos_port = a.port;
   options.camera_port = a.camera_port;
   options.seed = config.experiment.seed;
+  options.model = served_model(a.model);
+  options.ignore_laser_requests = a.no_laser;
   std::ofstream log;
   if (!a.log.empty()) {
     log.open(a.log, std::ios::trunc);
@@ -65,6 +87,15 @@ void run_serve(const ServeArgs& a) {
   }
   serve::ServeCallbacks callbacks;
   callbacks.on_ready = print_ready;
+  callbacks.on_session_end = [](const p3dx::SessionReport& r) {
+    std::cout << fmt::format("session {}: {:.1f} s, ended: {}; {} SIPs sent; processed {}\n",
+                             r.session, r.duration_s, r.ended, r.sips_sent, counts_text(r.commands))
+              << std::flush;
+  };
+  if (a.log_commands)
+    callbacks.on_command = [](std::uint64_t session, const std::string& name, int argument) {
+      std::cerr << fmt::format("session {}: {} {}\n", session, name, argument);
+    };
   if (log.is_open())
     callbacks.on_status = [&log](const serve::ServeStatus& s) { log << log_line(s) << std::flush; };
   std::signal(SIGINT, on_serve_signal);
@@ -72,10 +103,10 @@ void run_serve(const ServeArgs& a) {
   const p3dx::ServerStats stats = serve::serve(config, options, g_serve_stop, callbacks);
   const p3dx::DecodeStats& d = stats.decode;
   std::cout << fmt::format(
-      "served: sessions {} refused {} watchdog_stops {} sips {} packets {} bad_checksum {} "
-      "bad_length {} unknown_id {}\n",
-      stats.sessions, stats.refused, stats.watchdog_stops, stats.sips_sent, d.packets,
-      d.bad_checksum, d.bad_length, d.unknown_id);
+      "served: sessions {} refused {} sync_timeouts {} watchdog_stops {} sips {} packets {} "
+      "bad_checksum {} bad_length {} unknown_id {} commands {}\n",
+      stats.sessions, stats.refused, stats.sync_timeouts, stats.watchdog_stops, stats.sips_sent,
+      d.packets, d.bad_checksum, d.bad_length, d.unknown_id, counts_text(stats.commands));
 }
 
 Registrar reg{70, [](CLI::App& app) {
@@ -88,6 +119,13 @@ Registrar reg{70, [](CLI::App& app) {
                 sub->add_option("--camera-port", args->camera_port, "MJPEG camera port (-1: none)");
                 sub->add_option("--log", args->log,
                                 "CSV of the true pose and served command, once a simulated second");
+                sub->add_option("--model", args->model,
+                                "Pioneer model to emulate: its SYNC2 subclass and SIP units "
+                                "(default p3dx-sh; p3dx, p3at, ... as in the README)");
+                sub->add_flag("--no-laser", args->no_laser,
+                              "ignore laser requests (commands 35-38, 230-233): no laser packets");
+                sub->add_flag("--log-commands", args->log_commands,
+                              "print every ARCOS command processed on stderr");
                 sub->callback([args] { run_serve(*args); });
               }};
 

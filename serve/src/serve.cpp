@@ -68,9 +68,13 @@ p3dx::ServerStats serve(const config::Config& config, const ServeOptions& option
   server_callbacks.command = [&command](const p3dx::ServedCommand& c) {
     command = {c.v_mps, c.omega_radps};
   };
+  server_callbacks.processed = callbacks.on_command;
+  server_callbacks.session_ended = callbacks.on_session_end;
   p3dx::ServerOptions server_options;
   server_options.port = options.arcos_port;
   server_options.wheel_base_m = wheel_base_m;
+  server_options.model = options.model;
+  server_options.ignore_laser_requests = options.ignore_laser_requests;
   p3dx::ArcosServer server(server_options, server_callbacks);
   std::optional<MjpegServer> camera;
   if (options.camera_port >= 0) camera.emplace(options.camera_port);

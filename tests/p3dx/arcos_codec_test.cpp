@@ -45,6 +45,24 @@ TEST(ArcosCodec, Vel2PacksWheelsAsOneSignedWord) {
   EXPECT_EQ(vel2_wheels_mmps(vel2_argument(120, -40)), (std::pair{120, -40}));
 }
 
+TEST(ArcosCodec, Vel2UsesTheModelsDivisor) {
+  // Divisor 10: left -100 mm/s = -10 = 0xF6, right 200 = 20 = 0x14; word 0xF614 = -2540.
+  EXPECT_EQ(vel2_argument(-100, 200, 10), -2540);
+  EXPECT_EQ(vel2_wheels_mmps(-2540, 10), (std::pair{-100, 200}));
+  // The same word read with the default 20 mm/s is twice as fast.
+  EXPECT_EQ(vel2_wheels_mmps(-2540), (std::pair{-200, 400}));
+}
+
+TEST(ArcosCodec, CommandNamesAfterTheHandshake) {
+  EXPECT_STREQ(command_name(cmd::pulse), "PULSE");
+  EXPECT_STREQ(command_name(cmd::close), "CLOSE");
+  EXPECT_STREQ(command_name(cmd::enable), "ENABLE");
+  EXPECT_STREQ(command_name(cmd::laser_enable_old), "SIM_LASER_ENABLE");
+  EXPECT_EQ(command_name(0x99), nullptr);
+  EXPECT_FALSE(is_client_command_id(0x99));
+  EXPECT_TRUE(is_client_command_id(cmd::laser_resolution));
+}
+
 TEST(ArcosCodec, DecoderReturnsPacketsSplitAcrossFeeds) {
   Decoder decoder(is_robot_packet_id);
   const Bytes pkt = encode_packet(0x32, Bytes{1, 2, 3});

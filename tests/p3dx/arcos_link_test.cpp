@@ -1,15 +1,15 @@
 // Client <-> server over loopback TCP and socketpairs: handshake, motor
-// safety, motion, watchdog, refusal of a second client, link loss, shutdown.
+// safety, motion, watchdog, refusal of a second client, link loss, and the
+// stop sequence.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
-#include <mutex>
 #include <numbers>
 #include <thread>
 
 #include "dcabot/p3dx/arcos_client.hpp"
 #include "dcabot/p3dx/arcos_server.hpp"
+#include "served_robot.hpp"
 
 namespace dcabot::p3dx {
 namespace {
@@ -21,70 +21,18 @@ ClientOptions fast_client() {
   options.sync_timeout_s = 0.2;
   options.sync_attempts = 2;
   options.config_timeout_s = 0.5;
+  options.motors_off_wait_s = 0.3;
+  options.close_drain_s = 0.5;
   return options;
 }
 
-/// A server on a free loopback port, run on its own thread, recording commands.
-class ServedRobot {
- public:
-  explicit ServedRobot(double watchdog_s = 2.0) {
-    ServerOptions options;
-    options.port = 0;
-    options.watchdog_s = watchdog_s;
-    ServerCallbacks callbacks;
-    callbacks.state = [this] {
-      std::lock_guard lock(mutex_);
-      ServedState copy = state_;
-      state_.sonar.clear();  // laser stays: a new scan every cycle
-      return copy;
-    };
-    callbacks.command = [this](const ServedCommand& c) {
-      std::lock_guard lock(mutex_);
-      commands_.push_back(c);
-    };
-    server_ = std::make_unique<ArcosServer>(options, callbacks);
-    thread_ = std::thread([this] { server_->run(stop_); });
-  }
-  ~ServedRobot() {
-    stop_ = true;
-    thread_.join();
-  }
-  std::unique_ptr<ByteStream> connect() { return connect_tcp("127.0.0.1", server_->port(), 1.0); }
-  std::vector<ServedCommand> commands() {
-    std::lock_guard lock(mutex_);
-    return commands_;
-  }
-  void set_state(const ServedState& s) {
-    std::lock_guard lock(mutex_);
-    state_ = s;
-  }
-  ServerStats stats() {
-    stop_ = true;  // stats are read after the loop ends
-    thread_.join();
-    thread_ = std::thread([] {});
-    return server_->stats();
-  }
-  /// Waits up to 2 s for the last command to satisfy pred.
-  template <typename Pred>
-  bool wait_last(Pred pred) {
-    for (int i = 0; i < 200; ++i) {
-      {
-        std::lock_guard lock(mutex_);
-        if (!commands_.empty() && pred(commands_.back())) return true;
-      }
-      std::this_thread::sleep_for(10ms);
-    }
-    return false;
-  }
+using testing::ServedRobot;
 
- private:
-  std::unique_ptr<ArcosServer> server_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-  std::mutex mutex_;
-  ServedState state_;
-  std::vector<ServedCommand> commands_;
-};
+ServerOptions with_watchdog(double watchdog_s) {
+  ServerOptions options;
+  options.watchdog_s = watchdog_s;
+  return options;
+}
 
 /// Every packet the far end of a socketpair has received so far.
 std::vector<Packet> drain(ByteStream& far, double wait_s) {
@@ -105,7 +53,7 @@ std::vector<Packet> drain(ByteStream& far, double wait_s) {
   return packets;
 }
 
-TEST(ArcosLink, HandshakeIdentifiesASimulatorAndEnablesMotors) {
+TEST(ArcosLink, HandshakeIdentifiesASimulatorAndLeavesTheMotorsOff) {
   ServedRobot robot;
   ArcosClient client(robot.connect(), fast_client());
   client.connect();
@@ -113,9 +61,13 @@ TEST(ArcosLink, HandshakeIdentifiesASimulatorAndEnablesMotors) {
   EXPECT_EQ(client.identity()->robot_class, "Pioneer");
   EXPECT_EQ(client.identity()->subclass, "p3dx-sh");
   EXPECT_TRUE(client.simulator());
-  EXPECT_TRUE(robot.wait_last([](const ServedCommand& c) { return c.motors_enabled; }));
   client.service(0.35);  // SIPs arrive every 100 ms
   ASSERT_TRUE(client.latest_sip().has_value());
+  EXPECT_FALSE(client.latest_sip()->flags & kFlagMotorsOn);
+  EXPECT_TRUE(robot.commands().empty());  // nothing the robot would act on
+  client.enable_motors();
+  EXPECT_TRUE(robot.wait_last([](const ServedCommand& c) { return c.motors_enabled; }));
+  client.service(0.25);
   EXPECT_TRUE(client.latest_sip()->flags & kFlagMotorsOn);
 }
 
@@ -144,6 +96,7 @@ TEST(ArcosLink, VelocityAndTurnRateReachTheServer) {
   ServedRobot robot;
   ArcosClient client(robot.connect(), fast_client());
   client.connect();
+  client.enable_motors();
   client.set_motion(250, -20);
   client.service(0.2);
   EXPECT_TRUE(robot.wait_last([](const ServedCommand& c) {
@@ -166,13 +119,14 @@ TEST(ArcosLink, SipsCarryPoseSonarAndLaser) {
   robot.set_state(state);
   ArcosClient client(robot.connect(), fast_client());
   client.connect();
+  client.request_laser();
   client.service(0.35);
   const auto sips = client.take_sips();
   ASSERT_FALSE(sips.empty());
-  EXPECT_EQ(sips.front().x_mm, 1000);
-  EXPECT_EQ(sips.front().y_mm, 2000);
-  EXPECT_EQ(sips.front().th, 1024);
-  EXPECT_EQ(sips.front().right_mmps, 200);
+  EXPECT_EQ(sips.front().x_raw, 1000);  // p3dx-sh: 1 mm per unit
+  EXPECT_EQ(sips.front().y_raw, 2000);
+  EXPECT_EQ(sips.front().th_raw, 1024);
+  EXPECT_EQ(sips.front().right_vel_raw, 200);
   bool saw_sonar = false;
   for (const Sip& s : sips)
     saw_sonar = saw_sonar || (!s.sonar.empty() && s.sonar[0] == SonarReading{3, 1234});
@@ -184,10 +138,11 @@ TEST(ArcosLink, SipsCarryPoseSonarAndLaser) {
 }
 
 TEST(ArcosLink, WatchdogStopsARobotThatHearsNothing) {
-  ServedRobot robot(0.3);
+  ServedRobot robot(with_watchdog(0.3));
   {
     ArcosClient client(robot.connect(), fast_client());
     client.connect();
+    client.enable_motors();
     client.set_motion(300, 0);
     client.service(0.1);
     ASSERT_TRUE(robot.wait_last([](const ServedCommand& c) { return c.v_mps > 0.29; }));
@@ -231,11 +186,76 @@ TEST(ArcosLink, ClientDestructorStopsDisablesAndCloses) {
   EXPECT_EQ(tail[4].id, cmd::close);
 }
 
+TEST(ArcosLink, StopSequenceIsConfirmedByTheRobot) {
+  ServedRobot robot;
+  ArcosClient client(robot.connect(), fast_client());
+  client.connect();
+  client.enable_motors();
+  client.set_motion(300, 10);
+  client.service(0.3);
+  ASSERT_TRUE(robot.wait_last([](const ServedCommand& c) { return c.v_mps > 0.29; }));
+  const CloseReport report = client.disconnect();
+  EXPECT_TRUE(report.sent);
+  // The server's SIPs come every 100 ms: one says motors off within two cycles.
+  ASSERT_TRUE(report.motors_off_s.has_value());
+  EXPECT_LT(*report.motors_off_s, 0.3);
+  // The server closes once it has read our FIN, after everything before it.
+  EXPECT_TRUE(report.delivered);
+  EXPECT_EQ(robot.last(), ServedCommand{});
+  ASSERT_TRUE(robot.wait_sessions(1));
+  const SessionReport session = robot.sessions().at(0);
+  EXPECT_EQ(session.commands.at("ENABLE1"), 1U);
+  EXPECT_EQ(session.commands.at("ENABLE0"), 1U);
+  EXPECT_EQ(session.commands.at("STOP"), 1U);
+  EXPECT_EQ(session.commands.at("CLOSE"), 1U);
+  EXPECT_EQ(session.ended, "the client closed the link");
+  EXPECT_EQ(&client.disconnect(), &client.close_report());  // idempotent
+}
+
+TEST(ArcosLink, StopSequenceOnASilentLinkIsBounded) {
+  // A robot that went quiet but keeps the line open: no SIP can confirm
+  // motors off and nobody closes; the sequence must still end promptly.
+  auto [near, far] = stream_pair();
+  ArcosClient client(std::move(near), fast_client());
+  std::thread robot([&far = *far] {
+    Decoder decoder(is_client_command_id);
+    std::uint8_t buffer[256];
+    for (int step = 0; step < 3;) {
+      decoder.feed(std::span(buffer, far.read(buffer, 1.0)));
+      while (auto p = decoder.next()) {
+        if (p->id == step && step < 2) far.write(encode_packet(p->id));
+        if (p->id == 2 && step == 2) far.write(encode_packet(encode_sync2_reply({})));
+        if (p->id == step) ++step;
+      }
+    }
+  });
+  client.connect();
+  robot.join();
+  EXPECT_THROW(
+      {
+        for (int i = 0; i < 30; ++i) client.service(0.1);
+      },
+      LinkError);
+  const auto start = std::chrono::steady_clock::now();
+  const CloseReport report = client.disconnect();
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_TRUE(report.sent);
+  EXPECT_FALSE(report.motors_off_s.has_value());
+  EXPECT_FALSE(report.delivered);
+  EXPECT_LT(elapsed_s, 0.5);  // no wait for a SIP from a robot known to be silent
+  const auto packets = drain(*far, 0.1);
+  ASSERT_GE(packets.size(), 2U);
+  EXPECT_EQ(encode_packet(packets[packets.size() - 2]), build::enable(false));
+  EXPECT_EQ(packets.back().id, cmd::close);
+}
+
 TEST(ArcosLink, ServerStopsTheRobotWhenTheClientGoes) {
   ServedRobot robot;
   {
     ArcosClient client(robot.connect(), fast_client());
     client.connect();
+    client.enable_motors();
     client.set_motion(300, 10);
     client.service(0.1);
     ASSERT_TRUE(robot.wait_last([](const ServedCommand& c) { return c.v_mps > 0.29; }));

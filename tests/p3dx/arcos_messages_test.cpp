@@ -3,17 +3,16 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 namespace dcabot::p3dx {
 namespace {
 
 // A SIP laid out field by field from ARCOS.md; checksum 0xD66B summed by hand.
-const Bytes kHandSip{0xFA, 0xFB, 28,   0x32, 0xE8, 0x03,  // x 1000 mm
-                     0x23, 0x81,        // y 0x8123: bit 15 unused -> 0x0123 = 291 mm
+// Raw units (robot_model_test converts them per model).
+const Bytes kHandSip{0xFA, 0xFB, 28,   0x32, 0xE8, 0x03,  // x 1000 units
+                     0x23, 0x81,        // y 0x8123: bit 15 unused -> 0x0123 = 291 units
                      0x00, 0xFC,        // th -1024 = -90 deg
-                     0x2C, 0x01,        // left +300 mm/s
-                     0xD4, 0xFE,        // right -300 mm/s
+                     0x2C, 0x01,        // left +300 units
+                     0xD4, 0xFE,        // right -300 units
                      0x7D,              // battery 12.5 V
                      0x01, 0x01,        // both wheels stalled
                      0x00, 0x00,        // control
@@ -32,12 +31,11 @@ TEST(ArcosMessages, ParsesAHandBuiltSip) {
   const auto sip = decode_sip(*packet);
   ASSERT_TRUE(sip.has_value());
   EXPECT_FALSE(sip->moving);
-  EXPECT_EQ(sip->x_mm, 1000);
-  EXPECT_EQ(sip->y_mm, 291);
-  EXPECT_EQ(sip->th, -1024);
-  EXPECT_NEAR(th_to_rad(sip->th), -std::numbers::pi / 2, 1e-12);
-  EXPECT_EQ(sip->left_mmps, 300);
-  EXPECT_EQ(sip->right_mmps, -300);
+  EXPECT_EQ(sip->x_raw, 1000);
+  EXPECT_EQ(sip->y_raw, 291);
+  EXPECT_EQ(sip->th_raw, -1024);
+  EXPECT_EQ(sip->left_vel_raw, 300);
+  EXPECT_EQ(sip->right_vel_raw, -300);
   EXPECT_EQ(sip->battery_dv, 125);
   EXPECT_EQ(sip->stall_bumpers, kStallLeft | kStallRight);
   EXPECT_EQ(sip->flags & kFlagMotorsOn, kFlagMotorsOn);
@@ -50,11 +48,11 @@ TEST(ArcosMessages, ParsesAHandBuiltSip) {
 TEST(ArcosMessages, SipRoundTripsAndRejectsTruncation) {
   Sip sip;
   sip.moving = true;
-  sip.x_mm = 0x7FFF;
-  sip.y_mm = 5;
-  sip.th = 2047;
-  sip.left_mmps = -2200;
-  sip.right_mmps = 2200;
+  sip.x_raw = 0x7FFF;
+  sip.y_raw = 5;
+  sip.th_raw = 2047;
+  sip.left_vel_raw = -2200;
+  sip.right_vel_raw = 2200;
   sip.flags = kFlagMotorsOn | kFlagEstop;
   sip.sonar = {{0, 100}, {15, 5000}};
   sip.optional_tail = {9, 8, 7};
@@ -64,16 +62,6 @@ TEST(ArcosMessages, SipRoundTripsAndRejectsTruncation) {
   Packet truncated = packet;
   truncated.data.resize(20);  // claims 2 readings, holds none
   EXPECT_FALSE(decode_sip(truncated).has_value());
-}
-
-TEST(ArcosMessages, PositionAndHeadingWrap) {
-  EXPECT_EQ(wrap_position_mm(-0.001), 0x7FFF);
-  EXPECT_EQ(wrap_position_mm(32.768), 0);
-  EXPECT_EQ(position_delta_mm(0x7FF0, 0x0010), 0x20);
-  EXPECT_EQ(position_delta_mm(0x0010, 0x7FF0), -0x20);
-  EXPECT_EQ(th_from_rad(std::numbers::pi), -2048);
-  EXPECT_EQ(th_from_rad(std::numbers::pi / 2), 1024);
-  EXPECT_EQ(th_from_rad(-5 * std::numbers::pi / 2), -1024);
 }
 
 TEST(ArcosMessages, Sync2ReplyIsThreeNulTerminatedStrings) {
@@ -116,7 +104,7 @@ TEST(ArcosMessages, LaserPacketsSplitAtThirtyTwoReadings) {
   EXPECT_EQ(last->first_index, 160);
   EXPECT_EQ(last->range_mm.size(), 21U);
   EXPECT_EQ(last->range_mm.front(), 1160);
-  EXPECT_EQ(last->y_mm, -20);
+  EXPECT_EQ(last->y_raw, -20);
   // 0x60 layout: x, y, th, total, first, count, then ranges.
   const Bytes& d = packets[1].data;
   EXPECT_EQ(d[6], 181);

@@ -1,6 +1,7 @@
 #include "dcabot/p3dx/arcos_client.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace dcabot::p3dx {
 namespace {
@@ -66,12 +67,13 @@ void ArcosClient::connect() {
     config_ = decode_config_reply(*reply);
   switch_baud();
   send(build::sonar(true));
-  if (simulator() && options_.laser_over_link) request_laser();
-  // Only a clean handshake gets here: now the motors may come on.
-  send(build::enable(true));
-  motors_on_ = true;
   connected_ = true;
   last_rx_ = Clock::now();
+}
+
+void ArcosClient::enable_motors() {
+  if (!connected_) throw LinkError("not connected");
+  send(build::enable(true));
 }
 
 void ArcosClient::switch_baud() {
@@ -85,6 +87,7 @@ void ArcosClient::switch_baud() {
 }
 
 void ArcosClient::request_laser() {
+  if (!connected_) throw LinkError("not connected");
   send(build::laser_start_old(-90));
   send(build::laser_end_old(90));
   send(build::laser_increment_old(100));
@@ -116,8 +119,10 @@ void ArcosClient::service(double wait_s) {
       const auto now = Clock::now();
       if (seconds(now - last_rx_) > options_.link_timeout_s) {
         link_lost_ = true;
-        throw LinkError("no packet from the robot for " + std::to_string(options_.link_timeout_s) +
-                        " s");
+        char what[64];
+        std::snprintf(what, sizeof what, "no packet from the robot for %.1f s",
+                      options_.link_timeout_s);
+        throw LinkError(what);
       }
       const bool changed =
           !motion_sent_ || want_v_mmps_ != sent_v_mmps_ || want_omega_degps_ != sent_omega_degps_;
@@ -146,30 +151,50 @@ void ArcosClient::set_motion(int v_mmps, int omega_degps) {
   want_omega_degps_ = omega_degps;
 }
 
-void ArcosClient::stop() {
-  want_v_mmps_ = want_omega_degps_ = 0;
-  send(build::stop());
-  send(build::vel(0));
-  send(build::rvel(0));
-  sent_v_mmps_ = sent_omega_degps_ = 0;
-  last_motion_tx_ = Clock::now();
-}
-
 void ArcosClient::estop() {
   want_v_mmps_ = want_omega_degps_ = 0;
   send(build::estop());
 }
 
-void ArcosClient::disconnect() {
-  if (!connected_) return;
+const CloseReport& ArcosClient::disconnect() noexcept {
+  if (!connected_) return close_report_;
   connected_ = false;
+  want_v_mmps_ = want_omega_degps_ = 0;
   try {
-    stop();
-    send(build::enable(false));
-    motors_on_ = false;
-    send(build::close());
-  } catch (const LinkError&) {
+    stop_sequence();
+  } catch (const std::exception&) {
     // The link is gone; the firmware watchdog is the last line of defence.
+  }
+  return close_report_;
+}
+
+void ArcosClient::stop_sequence() {
+  send(build::stop());
+  send(build::vel(0));
+  send(build::rvel(0));
+  send(build::enable(false));
+  link_->drain();
+  // A live robot confirms ENABLE 0 in its next SIPs; a silent one cannot.
+  if (!link_lost_) close_report_.motors_off_s = wait_motors_off(options_.motors_off_wait_s);
+  send(build::close());
+  close_report_.sent = true;
+  const auto closed_at = Clock::now();
+  close_report_.delivered = link_->close_output(link_lost_ ? 0.2 : options_.close_drain_s);
+  close_report_.close_s = seconds(Clock::now() - closed_at);
+}
+
+std::optional<double> ArcosClient::wait_motors_off(double timeout_s) {
+  const auto start = Clock::now();
+  const auto deadline =
+      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  for (;;) {
+    while (auto packet = decoder_.next()) {
+      auto sip = decode_sip(*packet);
+      if (sip && (sip->flags & kFlagMotorsOn) == 0) return seconds(Clock::now() - start);
+    }
+    const double left_s = seconds(deadline - Clock::now());
+    if (left_s <= 0) return std::nullopt;
+    pump(std::min(left_s, 0.05));
   }
 }
 

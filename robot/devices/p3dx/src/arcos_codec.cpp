@@ -66,21 +66,21 @@ std::optional<std::string> command_string(const Packet& packet) {
   return std::string(packet.data.begin() + 2, packet.data.begin() + 2 + static_cast<long>(len));
 }
 
-int vel2_argument(int left_mmps, int right_mmps) {
-  const int left = std::clamp(left_mmps / 20, -128, 127);
-  const int right = std::clamp(right_mmps / 20, -128, 127);
+int vel2_argument(int left_mmps, int right_mmps, int divisor_mmps) {
+  const int left = std::clamp(left_mmps / divisor_mmps, -128, 127);
+  const int right = std::clamp(right_mmps / divisor_mmps, -128, 127);
   const unsigned packed =
       ((static_cast<unsigned>(left) & 0xFFU) << 8U) | (static_cast<unsigned>(right) & 0xFFU);
   // The 16-bit word is sent as a signed int, so a negative left wheel makes it negative.
   return packed >= 0x8000U ? static_cast<int>(packed) - 0x10000 : static_cast<int>(packed);
 }
 
-std::pair<int, int> vel2_wheels_mmps(int argument) {
+std::pair<int, int> vel2_wheels_mmps(int argument, int divisor_mmps) {
   const unsigned packed = static_cast<unsigned>(argument) & 0xFFFFU;
   auto as_signed = [](unsigned byte) {
     return byte >= 0x80U ? static_cast<int>(byte) - 0x100 : static_cast<int>(byte);
   };
-  return {as_signed(packed >> 8U) * 20, as_signed(packed & 0xFFU) * 20};
+  return {as_signed(packed >> 8U) * divisor_mmps, as_signed(packed & 0xFFU) * divisor_mmps};
 }
 
 namespace build {
@@ -93,8 +93,8 @@ Bytes pulse() { return encode_packet(cmd::pulse); }
 Bytes enable(bool motors_on) { return encode_int_command(cmd::enable, motors_on ? 1 : 0); }
 Bytes vel(int mmps) { return encode_int_command(cmd::vel, mmps); }
 Bytes rvel(int degps) { return encode_int_command(cmd::rvel, degps); }
-Bytes vel2(int left_mmps, int right_mmps) {
-  return encode_int_command(cmd::vel2, vel2_argument(left_mmps, right_mmps));
+Bytes vel2(int left_mmps, int right_mmps, int divisor_mmps) {
+  return encode_int_command(cmd::vel2, vel2_argument(left_mmps, right_mmps, divisor_mmps));
 }
 Bytes sonar(bool on) { return encode_int_command(cmd::sonar, on ? 1 : 0); }
 Bytes config() { return encode_int_command(cmd::config, 1); }
@@ -183,48 +183,85 @@ bool is_robot_packet_id(std::uint8_t id) {
   }
 }
 
-bool is_client_command_id(std::uint8_t id) {
+const char* command_name(std::uint8_t id) {
   switch (id) {
     case cmd::pulse:
+      return "PULSE";
     case cmd::open:
+      return "OPEN";
     case cmd::close:
+      return "CLOSE";
     case cmd::polling:
+      return "POLLING";
     case cmd::enable:
+      return "ENABLE";
     case cmd::seta:
+      return "SETA";
     case cmd::setv:
+      return "SETV";
     case cmd::seto:
+      return "SETO";
     case cmd::move:
+      return "MOVE";
     case cmd::rotate:
+      return "ROTATE";
     case cmd::setrv:
+      return "SETRV";
     case cmd::vel:
+      return "VEL";
     case cmd::head:
+      return "HEAD";
     case cmd::dhead:
+      return "DHEAD";
     case cmd::config:
+      return "CONFIG";
     case cmd::encoder:
+      return "ENCODER";
     case cmd::rvel:
+      return "RVEL";
     case cmd::setra:
+      return "SETRA";
     case cmd::sonar:
+      return "SONAR";
     case cmd::stop:
+      return "STOP";
     case cmd::laser_legacy:
+      return "SIM_LASER_POWER";
     case cmd::vel2:
+      return "VEL2";
     case cmd::laser_enable_old:
+      return "SIM_LASER_ENABLE";
     case cmd::laser_start_old:
+      return "SIM_LASER_START";
     case cmd::laser_end_old:
+      return "SIM_LASER_END";
     case cmd::laser_incr_old:
+      return "SIM_LASER_INCREMENT";
     case cmd::tty2:
+      return "TTY2";
     case cmd::getaux:
+      return "GETAUX";
     case cmd::bumpstall:
+      return "BUMPSTALL";
     case cmd::hostbaud:
+      return "HOSTBAUD";
     case cmd::estop:
+      return "ESTOP";
     case cmd::batteryinfo:
+      return "BATTERYINFO";
     case cmd::laser_enable:
+      return "LASER_ENABLE";
     case cmd::laser_start:
+      return "LASER_FOV_START";
     case cmd::laser_end:
+      return "LASER_FOV_END";
     case cmd::laser_resolution:
-      return true;
+      return "LASER_RESOLUTION";
     default:
-      return false;
+      return nullptr;
   }
 }
+
+bool is_client_command_id(std::uint8_t id) { return command_name(id) != nullptr; }
 
 }  // namespace dcabot::p3dx

@@ -1,8 +1,6 @@
 #include "dcabot/p3dx/arcos_messages.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <numbers>
 
 namespace dcabot::p3dx {
 
@@ -24,11 +22,11 @@ std::optional<Sync2Reply> decode_sync2_reply(const Packet& packet) {
 
 Packet encode_sip(const Sip& sip) {
   ByteWriter w;
-  w.u16(static_cast<unsigned>(sip.x_mm) & 0x7FFFU);
-  w.u16(static_cast<unsigned>(sip.y_mm) & 0x7FFFU);
-  w.i16(sip.th);
-  w.i16(sip.left_mmps);
-  w.i16(sip.right_mmps);
+  w.u16(static_cast<unsigned>(sip.x_raw) & 0x7FFFU);
+  w.u16(static_cast<unsigned>(sip.y_raw) & 0x7FFFU);
+  w.i16(sip.th_raw);
+  w.i16(sip.left_vel_raw);
+  w.i16(sip.right_vel_raw);
   w.u8(static_cast<unsigned>(std::clamp(sip.battery_dv, 0, 255)));
   w.u16(sip.stall_bumpers);
   w.i16(sip.control);
@@ -39,7 +37,7 @@ Packet encode_sip(const Sip& sip) {
   w.u8(static_cast<unsigned>(count));
   for (std::size_t i = 0; i < count; ++i) {
     w.u8(static_cast<unsigned>(sip.sonar[i].index));
-    w.u16(static_cast<unsigned>(std::clamp(sip.sonar[i].range_mm, 0, 0xFFFF)));
+    w.u16(static_cast<unsigned>(std::clamp(sip.sonar[i].range_raw, 0, 0xFFFF)));
   }
   if (w.data().size() + sip.optional_tail.size() <= kMaxDataBytes) w.bytes(sip.optional_tail);
   return {sip.moving ? sip_id::moving : sip_id::standard, w.take()};
@@ -50,11 +48,11 @@ std::optional<Sip> decode_sip(const Packet& packet) {
   ByteReader r(packet.data);
   Sip sip;
   sip.moving = packet.id == sip_id::moving;
-  sip.x_mm = static_cast<int>(r.u16() & 0x7FFFU);
-  sip.y_mm = static_cast<int>(r.u16() & 0x7FFFU);
-  sip.th = r.i16();
-  sip.left_mmps = r.i16();
-  sip.right_mmps = r.i16();
+  sip.x_raw = static_cast<int>(r.u16() & 0x7FFFU);
+  sip.y_raw = static_cast<int>(r.u16() & 0x7FFFU);
+  sip.th_raw = r.i16();
+  sip.left_vel_raw = r.i16();
+  sip.right_vel_raw = r.i16();
   sip.battery_dv = static_cast<int>(r.u8());
   sip.stall_bumpers = r.u16();
   sip.control = r.i16();
@@ -69,28 +67,6 @@ std::optional<Sip> decode_sip(const Packet& packet) {
   const std::size_t used = packet.data.size() - r.remaining();
   sip.optional_tail.assign(packet.data.begin() + static_cast<long>(used), packet.data.end());
   return sip;
-}
-
-int th_from_rad(double heading_rad) {
-  const double units = heading_rad * kThUnitsPerRev / (2.0 * std::numbers::pi);
-  long value = std::lround(units) % kThUnitsPerRev;
-  if (value >= kThUnitsPerRev / 2) value -= kThUnitsPerRev;
-  if (value < -kThUnitsPerRev / 2) value += kThUnitsPerRev;
-  return static_cast<int>(value);
-}
-
-double th_to_rad(int th) { return th * 2.0 * std::numbers::pi / kThUnitsPerRev; }
-
-int wrap_position_mm(double pos_m) {
-  const long mm = std::lround(pos_m * 1000.0);
-  return static_cast<int>(((mm % 0x8000) + 0x8000) % 0x8000);
-}
-
-int position_delta_mm(int from_mm, int to_mm) {
-  int d = (to_mm - from_mm) % 0x8000;
-  if (d >= 0x4000) d -= 0x8000;
-  if (d < -0x4000) d += 0x8000;
-  return d;
 }
 
 namespace {
@@ -186,9 +162,9 @@ std::optional<ConfigReply> decode_config_reply(const Packet& packet) {
 Packet encode_laser(const LaserPacket& laser) {
   ByteWriter w;
   if (!laser.extended) {
-    w.i16(laser.x_mm);
-    w.i16(laser.y_mm);
-    w.i16(laser.th);
+    w.i16(laser.x_raw);
+    w.i16(laser.y_raw);
+    w.i16(laser.th_raw);
   }
   w.u16(static_cast<unsigned>(laser.total));
   w.u16(static_cast<unsigned>(laser.first_index));
@@ -211,9 +187,9 @@ std::optional<LaserPacket> decode_laser(const Packet& packet) {
   LaserPacket laser;
   laser.extended = packet.id == sip_id::laser_extended;
   if (!laser.extended) {
-    laser.x_mm = r.i16();
-    laser.y_mm = r.i16();
-    laser.th = r.i16();
+    laser.x_raw = r.i16();
+    laser.y_raw = r.i16();
+    laser.th_raw = r.i16();
   }
   laser.total = static_cast<int>(r.u16());
   laser.first_index = static_cast<int>(r.u16());
@@ -232,12 +208,12 @@ std::optional<LaserPacket> decode_laser(const Packet& packet) {
   return laser;
 }
 
-std::vector<Packet> encode_laser_scan(const std::vector<int>& range_mm, bool extended, int x_mm,
-                                      int y_mm, int th) {
+std::vector<Packet> encode_laser_scan(const std::vector<int>& range_mm, bool extended, int x_raw,
+                                      int y_raw, int th_raw) {
   std::vector<Packet> packets;
   const int total = static_cast<int>(range_mm.size());
   for (int first = 0; first < total; first += kLaserReadingsPerPacket) {
-    LaserPacket part{extended, x_mm, y_mm, th, total, first, {}, {}};
+    LaserPacket part{extended, x_raw, y_raw, th_raw, total, first, {}, {}};
     const int last = std::min(total, first + kLaserReadingsPerPacket);
     part.range_mm.assign(range_mm.begin() + first, range_mm.begin() + last);
     if (extended) part.reflectance.assign(part.range_mm.size(), 0);

@@ -2,34 +2,48 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+#include <cstdio>
+
+#include "dcabot/common/units.hpp"
 
 namespace dcabot::p3dx {
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+double seconds(std::chrono::steady_clock::duration d) {
+  return std::chrono::duration<double>(d).count();
 }
+
+void add(DecodeStats& to, const DecodeStats& from) {
+  to.packets += from.packets;
+  to.bad_checksum += from.bad_checksum;
+  to.bad_length += from.bad_length;
+  to.unknown_id += from.unknown_id;
+  to.garbage_bytes += from.garbage_bytes;
+}
+
+}  // namespace
 
 ArcosServer::ArcosServer(ServerOptions options, ServerCallbacks callbacks)
     : options_(std::move(options)),
       callbacks_(std::move(callbacks)),
-      listener_(options_.host, options_.port) {}
+      listener_(options_.host, options_.port) {
+  options_.identity.subclass = std::string(options_.model.name);
+  options_.config.subtype = std::string(options_.model.name);
+}
 
-ArcosServer::~ArcosServer() { drop_client(); }
+ArcosServer::~ArcosServer() { drop_client("the server stopped"); }
 
 ServerStats ArcosServer::stats() const {
   ServerStats out = stats_;
-  const DecodeStats& live = decoder_.stats();
-  out.decode.packets += live.packets;
-  out.decode.bad_checksum += live.bad_checksum;
-  out.decode.bad_length += live.bad_length;
-  out.decode.unknown_id += live.unknown_id;
-  out.decode.garbage_bytes += live.garbage_bytes;
+  add(out.decode, decoder_.stats());
+  if (client_)
+    for (const auto& [name, n] : session_.commands) out.commands[name] += n;
   return out;
 }
 
 void ArcosServer::run(const std::atomic<bool>& stop) {
   while (!stop.load()) poll(0.05);
-  drop_client();
+  drop_client("the server stopped");
 }
 
 void ArcosServer::accept_clients() {
@@ -38,51 +52,47 @@ void ArcosServer::accept_clients() {
       ++stats_.refused;  // one client at a time: close the newcomer at once
       continue;
     }
-    client_ = std::move(incoming);
-    ++stats_.sessions;
-    decoder_ = Decoder(is_client_command_id);
-    phase_ = Phase::unsynced;
-    last_packet_ = Clock::now();
-    watchdog_tripped_ = false;
+    start_session(std::move(incoming));
   }
 }
 
-void ArcosServer::drop_client() {
+void ArcosServer::start_session(std::unique_ptr<FdStream> client) {
+  client_ = std::move(client);
+  ++stats_.sessions;
+  decoder_ = Decoder(is_client_command_id);
+  phase_ = Phase::unsynced;
+  session_start_ = last_packet_ = unsynced_since_ = Clock::now();
+  watchdog_tripped_ = false;
+  session_ = SessionReport{};
+  session_.session = stats_.sessions;
+}
+
+void ArcosServer::drop_client(const std::string& why) {
   if (!client_) return;
-  const DecodeStats& s = decoder_.stats();
-  stats_.decode.packets += s.packets;
-  stats_.decode.bad_checksum += s.bad_checksum;
-  stats_.decode.bad_length += s.bad_length;
-  stats_.decode.unknown_id += s.unknown_id;
-  stats_.decode.garbage_bytes += s.garbage_bytes;
+  add(stats_.decode, decoder_.stats());
   decoder_ = Decoder(is_client_command_id);
   client_.reset();
   phase_ = Phase::unsynced;
   laser_mode_ = 0;
   estop_ = false;
   set_command({});  // a client that vanishes stops the robot
+  for (const auto& [name, n] : session_.commands) stats_.commands[name] += n;
+  session_.duration_s = seconds(Clock::now() - session_start_);
+  session_.ended = why;
+  if (callbacks_.session_ended) callbacks_.session_ended(session_);
 }
 
 void ArcosServer::poll(double max_wait_s) {
   accept_clients();
   if (!client_) {
     // Nobody connected: wait for one, but keep the robot stopped.
-    if (auto incoming = listener_.accept(max_wait_s)) {
-      client_ = std::move(incoming);
-      ++stats_.sessions;
-      decoder_ = Decoder(is_client_command_id);
-      phase_ = Phase::unsynced;
-      last_packet_ = Clock::now();
-      watchdog_tripped_ = false;
-    }
+    if (auto incoming = listener_.accept(max_wait_s)) start_session(std::move(incoming));
     return;
   }
   try {
     const auto now = Clock::now();
     double wait_s = max_wait_s;
-    if (phase_ == Phase::open) {
-      wait_s = std::clamp(std::chrono::duration<double>(next_sip_ - now).count(), 0.0, max_wait_s);
-    }
+    if (phase_ == Phase::open) wait_s = std::clamp(seconds(next_sip_ - now), 0.0, max_wait_s);
     std::uint8_t buffer[512];
     const std::size_t n = client_->read(buffer, wait_s);
     decoder_.feed(std::span(buffer, n));
@@ -93,10 +103,19 @@ void ArcosServer::poll(double max_wait_s) {
       handle(*packet);
     }
     if (!client_) return;
+    if (!synced() && seconds(Clock::now() - unsynced_since_) > options_.sync_timeout_s) {
+      ++stats_.sync_timeouts;  // a silent connection must not hold the only client slot
+      char why[64];
+      std::snprintf(why, sizeof why, "no sync within %.1f s", options_.sync_timeout_s);
+      drop_client(why);
+      return;
+    }
     check_watchdog(Clock::now());
     if (phase_ == Phase::open && Clock::now() >= next_sip_) send_sip();
-  } catch (const LinkError&) {
-    drop_client();
+  } catch (const LinkClosed&) {
+    drop_client("the client closed the link");
+  } catch (const LinkError& e) {
+    drop_client(e.what());
   }
 }
 
@@ -104,10 +123,22 @@ void ArcosServer::send(const Bytes& bytes) {
   if (client_) client_->write(bytes);
 }
 
+void ArcosServer::count(const Packet& packet, const char* name, bool as_command) {
+  std::string key = name;
+  if (packet.id == cmd::enable && as_command)
+    key += command_int(packet).value_or(0) != 0 ? "1" : "0";
+  ++session_.commands[key];
+  if (callbacks_.processed)
+    callbacks_.processed(session_.session, key, command_int(packet).value_or(0));
+}
+
 void ArcosServer::handle(const Packet& packet) {
   if (phase_ == Phase::open || (phase_ == Phase::synced && packet.id != cmd::sync0)) {
+    count(packet, command_name(packet.id), true);
     handle_command(packet);
   } else {
+    static const char* const kSync[] = {"SYNC0", "SYNC1", "SYNC2"};
+    count(packet, packet.id <= 2 ? kSync[packet.id] : command_name(packet.id), false);
     handle_handshake(packet);
   }
 }
@@ -138,6 +169,7 @@ void ArcosServer::handle_command(const Packet& packet) {
       break;
     case cmd::close:
       phase_ = Phase::unsynced;
+      unsynced_since_ = Clock::now();
       laser_mode_ = 0;
       next = {};
       break;
@@ -149,10 +181,10 @@ void ArcosServer::handle_command(const Packet& packet) {
       next.v_mps = arg / 1000.0;
       break;
     case cmd::rvel:
-      next.omega_radps = arg * kDegToRad;
+      next.omega_radps = deg_to_rad(arg);
       break;
     case cmd::vel2: {
-      const auto [left, right] = vel2_wheels_mmps(arg);
+      const auto [left, right] = vel2_wheels_mmps(arg, options_.model.vel2_divisor_mmps);
       next.v_mps = (left + right) / 2000.0;
       next.omega_radps = (right - left) / 1000.0 / options_.wheel_base_m;
       break;
@@ -172,7 +204,7 @@ void ArcosServer::handle_command(const Packet& packet) {
       break;
     case cmd::laser_enable_old:
     case cmd::laser_enable:
-      laser_mode_ = std::clamp(arg, 0, 2);
+      if (!options_.ignore_laser_requests) laser_mode_ = std::clamp(arg, 0, 2);
       break;
     default:
       break;  // PULSE, HOSTBAUD (no line rate on TCP), limits, ...: accepted, nothing to do
@@ -192,7 +224,7 @@ void ArcosServer::set_command(const ServedCommand& command) {
 }
 
 void ArcosServer::check_watchdog(Clock::time_point now) {
-  const double silent_s = std::chrono::duration<double>(now - last_packet_).count();
+  const double silent_s = seconds(now - last_packet_);
   if (silent_s < options_.watchdog_s || watchdog_tripped_) return;
   watchdog_tripped_ = true;
   if (command_.v_mps != 0 || command_.omega_radps != 0) {
@@ -208,24 +240,28 @@ void ArcosServer::send_sip() {
       std::chrono::duration<double>(options_.sip_period_s));
   if (next_sip_ < Clock::now()) next_sip_ = Clock::now();  // never burst to catch up
   ServedState state = callbacks_.state ? callbacks_.state() : ServedState{};
+  const RobotModel& m = options_.model;
   Sip sip;
-  sip.x_mm = wrap_position_mm(state.x_m);
-  sip.y_mm = wrap_position_mm(state.y_m);
-  sip.th = th_from_rad(state.heading_rad);
-  sip.left_mmps = static_cast<int>(std::lround(state.left_mps * 1000.0));
-  sip.right_mmps = static_cast<int>(std::lround(state.right_mps * 1000.0));
-  sip.moving = sip.left_mmps != 0 || sip.right_mmps != 0;
+  sip.x_raw = m.position_raw(state.x_m);
+  sip.y_raw = m.position_raw(state.y_m);
+  sip.th_raw = m.heading_raw(state.heading_rad);
+  sip.left_vel_raw = m.velocity_raw(state.left_mps);
+  sip.right_vel_raw = m.velocity_raw(state.right_mps);
+  sip.moving = sip.left_vel_raw != 0 || sip.right_vel_raw != 0;
   sip.battery_dv = static_cast<int>(std::lround(state.battery_v * 10.0));
   sip.stall_bumpers =
       (state.stalled_left ? kStallLeft : 0U) | (state.stalled_right ? kStallRight : 0U);
   sip.flags = (command_.motors_enabled ? kFlagMotorsOn : 0U) | (sonar_on_ ? kFlagSonarArrays : 0U) |
               (estop_ ? kFlagEstop : 0U);
-  if (sonar_on_) sip.sonar = std::move(state.sonar);
+  if (sonar_on_)
+    for (const ServedSonar& s : state.sonar)
+      sip.sonar.push_back({s.index, m.range_raw(s.range_mm)});
   send(encode_packet(encode_sip(sip)));
   ++stats_.sips_sent;
+  ++session_.sips_sent;
   if (laser_mode_ != 0 && !state.laser_mm.empty()) {
     for (const Packet& p :
-         encode_laser_scan(state.laser_mm, laser_mode_ == 2, sip.x_mm, sip.y_mm, sip.th))
+         encode_laser_scan(state.laser_mm, laser_mode_ == 2, sip.x_raw, sip.y_raw, sip.th_raw))
       send(encode_packet(p));
   }
 }

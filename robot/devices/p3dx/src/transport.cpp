@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -76,7 +77,7 @@ std::size_t FdStream::read(std::span<std::uint8_t> out, double timeout_s) {
   const ssize_t n = ::read(fd_, out.data(), out.size());
   if (n < 0 && (errno == EINTR || errno == EAGAIN)) return 0;
   if (n < 0) fail("read");
-  if (n == 0) throw LinkError("link closed by the other end");
+  if (n == 0) throw LinkClosed();
   return static_cast<std::size_t>(n);
 }
 
@@ -87,6 +88,34 @@ void FdStream::set_baud(int baud) {
   ::cfsetispeed(&tio, speed_for(baud));
   ::cfsetospeed(&tio, speed_for(baud));
   if (::tcsetattr(fd_, TCSADRAIN, &tio) != 0) fail("tcsetattr");
+}
+
+void FdStream::drain() {
+  if (is_tty_ && ::tcdrain(fd_) != 0) fail("tcdrain");
+}
+
+bool FdStream::close_output(double drain_s) {
+  if (is_tty_) return ::tcdrain(fd_) == 0;
+  // close() with unread input would send a reset, and a peer that sees the
+  // reset first may drop commands it has not read yet; so: FIN after the data,
+  // then keep reading until the peer closes (it has read everything) or drain_s.
+  if (::shutdown(fd_, SHUT_WR) != 0) return false;
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(drain_s));
+  std::uint8_t sink[1024];
+  for (;;) {
+    const double left_s =
+        std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left_s <= 0) return false;
+    pollfd p{fd_, POLLIN, 0};
+    const int ready = ::poll(&p, 1, timeout_ms(left_s));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) return false;
+    const ssize_t n = ::read(fd_, sink, sizeof sink);
+    if (n == 0) return true;
+    if (n < 0 && errno != EINTR && errno != EAGAIN) return false;
+  }
 }
 
 std::unique_ptr<ByteStream> open_serial(const std::string& path, int baud) {

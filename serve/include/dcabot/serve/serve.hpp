@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "dcabot/config/spec.hpp"
 #include "dcabot/p3dx/arcos_server.hpp"
@@ -16,6 +17,9 @@ struct ServeOptions {
   int camera_port{8102};        ///< 0 picks a free port; -1 = no camera stream
   std::uint64_t seed{2007};     ///< world seed (sensor noise)
   double status_period_s{1.0};  ///< simulated seconds between on_status calls
+  /// The Pioneer model emulated (SYNC2 subclass, units of every SIP field).
+  p3dx::RobotModel model{*p3dx::find_robot_model(p3dx::kDefaultServedModel)};
+  bool ignore_laser_requests{false};  ///< --no-laser: a simulator whose laser never answers
 };
 
 /// What the served world is doing, for logs and tests (the client never sees it).
@@ -34,6 +38,9 @@ struct ServeCallbacks {
   std::function<void(int arcos_port, int camera_port)> on_ready;
   /// Called every status_period_s of simulated time.
   std::function<void(const ServeStatus&)> on_status;
+  /// Each ARCOS command as it is processed, and each session as it ends.
+  std::function<void(std::uint64_t session, const std::string& name, int argument)> on_command;
+  std::function<void(const p3dx::SessionReport&)> on_session_end;
 };
 
 /// Runs until `stop` is set; the robot is stopped first. Returns the final counters.

@@ -1,7 +1,8 @@
 #pragma once
-// The client side of ARCOS: handshake, OPEN, CONFIG, motors on only after a
-// clean handshake, motion commands with refresh, PULSE keep-alive, SIPs and
-// laser packets in, link-loss detection, and a safe disconnect.
+// The client side of ARCOS: handshake, OPEN, CONFIG, motors on only when asked
+// (after a clean handshake), motion commands with refresh, PULSE keep-alive,
+// SIPs and laser packets in, link-loss detection, and a stop sequence that is
+// known to have arrived before the link goes.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -17,14 +18,23 @@ namespace dcabot::p3dx {
 struct ClientOptions {
   double sync_timeout_s{0.5};  ///< wait per handshake step
   int sync_attempts{5};
-  double config_timeout_s{1.0};  ///< CONFIG reply wait (a robot without one is not a simulator)
-  double link_timeout_s{1.0};    ///< no packet this long: link lost
-  double motion_refresh_s{0.5};  ///< resend VEL/RVEL at least this often
-  double pulse_idle_s{0.5};      ///< PULSE when nothing went out this long
-  int start_baud{9600};          ///< serial only
-  int max_baud{38400};           ///< serial only: HOSTBAUD up to this after the handshake
-  bool serial{false};            ///< the stream is a serial line (HOSTBAUD applies)
-  bool laser_over_link{true};    ///< ask a simulator for its laser
+  double config_timeout_s{1.0};   ///< CONFIG reply wait (a robot without one is not a simulator)
+  double link_timeout_s{1.0};     ///< no packet this long: link lost
+  double motion_refresh_s{0.5};   ///< resend VEL/RVEL at least this often
+  double pulse_idle_s{0.5};       ///< PULSE when nothing went out this long
+  int start_baud{9600};           ///< serial only
+  int max_baud{38400};            ///< serial only: HOSTBAUD up to this after the handshake
+  bool serial{false};             ///< the stream is a serial line (HOSTBAUD applies)
+  double motors_off_wait_s{0.5};  ///< stop sequence: wait this long for a SIP saying motors off
+  double close_drain_s{1.0};      ///< stop sequence: wait this long for the robot to close
+};
+
+/// How the stop sequence went, for the log.
+struct CloseReport {
+  bool sent{false};                    ///< STOP, VEL 0, RVEL 0, ENABLE 0 and CLOSE all written
+  std::optional<double> motors_off_s;  ///< a SIP said motors off this long after ENABLE 0
+  bool delivered{false};               ///< ByteStream::close_output confirmed delivery
+  double close_s{0};                   ///< time from CLOSE to the end of close_output
 };
 
 /// A scan assembled from 0x60/0x61 packets; beam i at -90 + i deg.
@@ -39,17 +49,22 @@ class ArcosClient {
   ArcosClient(const ArcosClient&) = delete;
   ArcosClient& operator=(const ArcosClient&) = delete;
 
-  /// Handshake, OPEN, CONFIG, baud switch, SONAR on, then motors on. Throws LinkError.
+  /// Handshake, OPEN, CONFIG, baud switch, SONAR on; motors stay off. Throws LinkError.
   void connect();
+  /// Old simulator laser commands 36, 37, 38 (-90..90 deg at 1 deg), 35 (0x60 packets).
+  void request_laser();
+  /// ENABLE 1. Throws LinkError.
+  void enable_motors();
   /// Read and answer traffic for wait_s. Throws LinkError if the link is lost.
   void service(double wait_s);
   /// Desired motion; sent on change and refreshed by service().
   void set_motion(int v_mmps, int omega_degps);
-  /// STOP plus zero velocities, now.
-  void stop();
   void estop();
-  /// stop, ENABLE 0, CLOSE. Idempotent and never throws.
-  void disconnect();
+  /// The stop sequence: STOP, VEL 0, RVEL 0, ENABLE 0, a wait for a SIP that
+  /// says motors off (Aria pauses 100 ms here), CLOSE, then
+  /// ByteStream::close_output (a TCP half-close and drain; tcdrain on a
+  /// serial line). Idempotent and never throws; the first call's report stays.
+  const CloseReport& disconnect() noexcept;
 
   bool connected() const { return connected_; }
   bool link_lost() const { return link_lost_; }
@@ -60,7 +75,7 @@ class ArcosClient {
   const std::optional<Sip>& latest_sip() const { return latest_sip_; }
   std::vector<Sip> take_sips();
   std::vector<LinkLaserScan> take_laser();
-  const DecodeStats& decode_stats() const { return decoder_.stats(); }
+  const CloseReport& close_report() const { return close_report_; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -68,8 +83,8 @@ class ArcosClient {
   ClientOptions options_;
   Decoder decoder_{is_robot_packet_id};
   bool connected_{false};
-  bool motors_on_{false};
   bool link_lost_{false};
+  CloseReport close_report_;
   std::optional<Sync2Reply> identity_;
   std::optional<ConfigReply> config_;
   std::optional<Sip> latest_sip_;
@@ -90,7 +105,8 @@ class ArcosClient {
   void absorb(const Packet& packet);
   void absorb_laser(const LaserPacket& laser);
   void switch_baud();
-  void request_laser();
+  void stop_sequence();
+  std::optional<double> wait_motors_off(double timeout_s);
 };
 
 }  // namespace dcabot::p3dx

@@ -67,10 +67,11 @@ std::optional<int> command_int(const Packet& packet);
 /// String argument of a command packet.
 std::optional<std::string> command_string(const Packet& packet);
 
-/// VEL2's packed argument: high byte left, low byte right, each in 20 mm/s.
-int vel2_argument(int left_mmps, int right_mmps);
+/// VEL2's packed argument: high byte left, low byte right, each in units of
+/// the model's Vel2Divisor (20 mm/s on every Pioneer in RobotModel's table).
+int vel2_argument(int left_mmps, int right_mmps, int divisor_mmps = 20);
 /// Inverse of vel2_argument: {left_mmps, right_mmps}.
-std::pair<int, int> vel2_wheels_mmps(int argument);
+std::pair<int, int> vel2_wheels_mmps(int argument, int divisor_mmps = 20);
 
 /// Builders for every command the client sends.
 namespace build {
@@ -83,7 +84,7 @@ Bytes pulse();
 Bytes enable(bool motors_on);
 Bytes vel(int mmps);
 Bytes rvel(int degps);
-Bytes vel2(int left_mmps, int right_mmps);
+Bytes vel2(int left_mmps, int right_mmps, int divisor_mmps = 20);
 Bytes sonar(bool on);
 Bytes config();
 Bytes estop();
@@ -135,5 +136,8 @@ class Decoder {
 /// Ids a client knows arriving from the robot; ids a robot knows from a client.
 bool is_robot_packet_id(std::uint8_t id);
 bool is_client_command_id(std::uint8_t id);
+/// A client command's name after the handshake (0 PULSE, 1 OPEN, 2 CLOSE, 4 ENABLE, ...);
+/// nullptr for an id no robot knows.
+const char* command_name(std::uint8_t id);
 
 }  // namespace dcabot::p3dx

@@ -20,8 +20,8 @@ Packet encode_sync2_reply(const Sync2Reply& reply);
 std::optional<Sync2Reply> decode_sync2_reply(const Packet& packet);
 
 struct SonarReading {
-  int index{0};  ///< transducer number, 0-based
-  int range_mm{0};
+  int index{0};      ///< transducer number, 0-based
+  int range_raw{0};  ///< sonar units: mm = range_raw x RangeConvFactor; 0 = no echo
   bool operator==(const SonarReading&) const = default;
 };
 
@@ -33,14 +33,15 @@ inline constexpr unsigned kStallLeft = 0x0001;
 inline constexpr unsigned kStallRight = 0x0100;
 inline constexpr int kThUnitsPerRev = 4096;
 
-/// The standard SIP, field for field (raw protocol units).
+/// The standard SIP, field for field, in the robot's own units (RobotModel
+/// converts them: the factors differ by model).
 struct Sip {
-  bool moving{false};  ///< id 0x33 instead of 0x32
-  int x_mm{0};         ///< 15 bits used, wraps mod 0x8000
-  int y_mm{0};         ///< 15 bits used, wraps mod 0x8000
-  int th{0};           ///< 4096 units per revolution, -2048..2047
-  int left_mmps{0};
-  int right_mmps{0};
+  bool moving{false};         ///< id 0x33 instead of 0x32
+  int x_raw{0};               ///< distance units (x DistConvFactor = mm), 15 bits, wraps mod 0x8000
+  int y_raw{0};               ///< distance units, 15 bits, wraps mod 0x8000
+  int th_raw{0};              ///< 4096 units per revolution (AngleConvFactor), -2048..2047
+  int left_vel_raw{0};        ///< velocity units (x VelConvFactor = mm/s)
+  int right_vel_raw{0};       ///< velocity units
   int battery_dv{130};        ///< 0.1 V
   unsigned stall_bumpers{0};  ///< bit0 left stall, bit8 right stall
   int control{0};
@@ -53,14 +54,6 @@ struct Sip {
 /// Encodes at most the sonar readings that fit one packet.
 Packet encode_sip(const Sip& sip);
 std::optional<Sip> decode_sip(const Packet& packet);
-
-/// Heading helpers: radians <-> SIP th units (wrapped to -2048..2047).
-int th_from_rad(double heading_rad);
-double th_to_rad(int th);
-/// Position wrap: metres -> 15-bit mm field.
-int wrap_position_mm(double pos_m);
-/// Smallest signed difference of two 15-bit positions (handles the wrap).
-int position_delta_mm(int from_mm, int to_mm);
 
 /// CONFIG reply 0x20: the fields dcabot uses; the rest are encoded as zero.
 struct ConfigReply {
@@ -90,9 +83,9 @@ inline bool is_simulator(const ConfigReply& reply) { return reply.serial == "SIM
 /// One laser packet (0x60 with pose, 0x61 extended with reflectance).
 struct LaserPacket {
   bool extended{false};
-  int x_mm{0}, y_mm{0}, th{0};  ///< robot pose (0x60 only), SIP units
-  int total{0};                 ///< readings in the whole scan
-  int first_index{0};           ///< index of this packet's first reading
+  int x_raw{0}, y_raw{0}, th_raw{0};  ///< robot pose (0x60 only), SIP units
+  int total{0};                       ///< readings in the whole scan
+  int first_index{0};                 ///< index of this packet's first reading
   std::vector<int> range_mm;
   std::vector<int> reflectance;  ///< 0x61 only, one per range
   bool operator==(const LaserPacket&) const = default;
@@ -101,7 +94,7 @@ inline constexpr int kLaserReadingsPerPacket = 32;
 Packet encode_laser(const LaserPacket& laser);
 std::optional<LaserPacket> decode_laser(const Packet& packet);
 /// Split a whole scan into packets of at most 32 readings.
-std::vector<Packet> encode_laser_scan(const std::vector<int>& range_mm, bool extended, int x_mm,
-                                      int y_mm, int th);
+std::vector<Packet> encode_laser_scan(const std::vector<int>& range_mm, bool extended, int x_raw,
+                                      int y_raw, int th_raw);
 
 }  // namespace dcabot::p3dx

@@ -18,6 +18,12 @@ class LinkError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The other end closed the link (end of stream).
+class LinkClosed : public LinkError {
+ public:
+  LinkClosed() : LinkError("link closed by the other end") {}
+};
+
 class ByteStream {
  public:
   virtual ~ByteStream() = default;
@@ -28,6 +34,15 @@ class ByteStream {
   virtual std::size_t read(std::span<std::uint8_t> out, double timeout_s) = 0;
   /// Change the line rate (serial only; a no-op elsewhere).
   virtual void set_baud(int /*baud*/) {}
+  /// Waits until everything written has left this end (serial: tcdrain). Throws LinkError.
+  virtual void drain() {}
+  /// The last write: afterwards nothing more can be written. Makes sure what was
+  /// written reaches the other end before the link goes: a serial line drains; a
+  /// socket half-closes (FIN after the data) and reads and drops what the other
+  /// end still sends until it closes too, or drain_s passes. Never throws.
+  /// Returns true if the other end is known to have it all (serial: drained;
+  /// socket: it closed after reading up to our FIN).
+  virtual bool close_output(double /*drain_s*/) { return false; }
 };
 
 /// Owns a file descriptor (socket, pipe or tty).
@@ -40,6 +55,8 @@ class FdStream : public ByteStream {
   void write(std::span<const std::uint8_t> bytes) override;
   std::size_t read(std::span<std::uint8_t> out, double timeout_s) override;
   void set_baud(int baud) override;
+  void drain() override;
+  bool close_output(double drain_s) override;
   int fd() const { return fd_; }
 
  private:
