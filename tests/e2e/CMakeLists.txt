@@ -1,7 +1,13 @@
-# End-to-end tests: shell scripts that drive the built dcabot binary.
+# End-to-end tests: shell scripts that drive the built dcabot binary, serial,
+# since a loaded machine would disturb their real-time pacing.
 if(TARGET dcabot)
-  # The p3dx device against `dcabot serve`, about 25 s of wall time (real-time
-  # run); serial, since a loaded machine would disturb its real-time pacing.
+  # The p3dx device against `dcabot serve --model p3dx`, about 25 s of wall
+  # time (a real-time run): motion, sensors, units, replay.
   add_test(NAME p3dx_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/p3dx_e2e.sh $<TARGET_FILE:dcabot>)
   set_tests_properties(p3dx_e2e PROPERTIES LABELS e2e TIMEOUT 120 RUN_SERIAL TRUE)
+  # How a p3dx run ends: sync timeout, 20 stop sequences, SIGTERM, silent laser;
+  # about 60 s.
+  add_test(NAME p3dx_stop_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/p3dx_stop_e2e.sh
+                                      $<TARGET_FILE:dcabot>)
+  set_tests_properties(p3dx_stop_e2e PROPERTIES LABELS e2e TIMEOUT 180 RUN_SERIAL TRUE)
 endif()

@@ -1,61 +1,34 @@
 #!/usr/bin/env bash
 # End to end: the real-robot code path (device: p3dx) against the simulator
 # served over the P3-DX protocol. Usage: tests/e2e/p3dx_e2e.sh PATH/TO/dcabot
-#  1. `dcabot serve` on free ports (it binds port 0 and prints the ports it got),
-#     with a once-a-second log of the true pose and the served command;
+#  1. `dcabot serve --model p3dx` on free ports (it binds port 0 and prints the
+#     ports it got), with a once-a-second log of the true pose and the served
+#     command; a p3dx reports positions in units of 0.485 mm;
 #  2. the MJPEG camera stream delivers a JPEG frame;
 #  3. `dcabot run` with device: p3dx for 20 s of wall time; meanwhile a second
 #     ARCOS client is refused;
 #  4. the run's files exist, antigen were presented, the laser and sonar came
 #     over the link, the robot moved in the served world, and it stopped (and
-#     stays stopped) once the client had gone;
-#  5. SIGTERM stops the server cleanly (exit status 0).
+#     stays stopped) once the client had gone; the client's odometric path and
+#     the served true path agree (the units round-trip);
+#  5. SIGTERM stops the server cleanly (exit status 0), and its count shows the
+#     run's ENABLE 0 and CLOSE processed;
+#  6. the recording replays for every median.
 set -euo pipefail
 
 dcabot=$(realpath "${1:?usage: p3dx_e2e.sh PATH/TO/dcabot}")
 root=$(cd "$(dirname "$0")/../.." && pwd)
 duration_s=${P3DX_E2E_DURATION_S:-20}
 work=$(mktemp -d "${TMPDIR:-/tmp}/dcabot-e2e.XXXXXX")
-server_pid=""
-run_pid=""
+e2e_name=p3dx_e2e
+# shellcheck source=e2e_lib.sh
+. "$(dirname "$0")/e2e_lib.sh"
 
-cleanup() {
-  for pid in $run_pid $server_pid; do
-    if kill -0 "$pid" 2>/dev/null; then kill -KILL "$pid" 2>/dev/null || true; fi
-  done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-
-fail() {
-  echo "p3dx_e2e: FAIL: $*" >&2
-  for f in serve.out serve.err run.out run.err serve_log.csv; do
-    if [ -s "$work/$f" ]; then
-      echo "--- $f (last lines)" >&2
-      tail -n 15 "$work/$f" >&2
-    fi
-  done
-  exit 1
-}
-step() { echo "p3dx_e2e: [${SECONDS}s] $*"; }
-
-# Waits up to $2 seconds for the shell condition $1.
-wait_for() {
-  local deadline=$((SECONDS + $2))
-  until eval "$1"; do
-    [ "$SECONDS" -lt "$deadline" ] || return 1
-    sleep 0.2
-  done
-}
-
-# --- 1. the server -------------------------------------------------------
-"$dcabot" serve --scenario "$root/scenarios/oates2007.yaml" --port 0 --camera-port 0 \
-  --log "$work/serve_log.csv" >"$work/serve.out" 2>"$work/serve.err" &
-server_pid=$!
-wait_for 'grep -q "^camera:" "$work/serve.out"' 30 || fail "dcabot serve did not come up"
-arcos_port=$(sed -n 's|^arcos: tcp://127.0.0.1:\([0-9]*\)$|\1|p' "$work/serve.out")
+# --- 1. the server, emulating a p3dx: 0.485 mm per SIP position unit --------
+start_serve serve --camera-port 0 --model p3dx --log "$work/serve_log.csv"
+server_pid=$serve_pid
 camera_port=$(sed -n 's|^camera: http://127.0.0.1:\([0-9]*\)/$|\1|p' "$work/serve.out")
-[ -n "$arcos_port" ] && [ -n "$camera_port" ] || fail "no ports in the serve output"
+[ -n "$camera_port" ] || fail "no camera port in the serve output"
 step "serve pid $server_pid, ARCOS on $arcos_port, camera on $camera_port"
 
 # --- 2. one second of the MJPEG stream -----------------------------------
@@ -69,19 +42,7 @@ LC_ALL=C grep -qaP '^\xff\xd8\xff' "$work/camera.bin" || fail "no JPEG start of 
 step "MJPEG stream: $(grep -ca "Content-Type: image/jpeg" "$work/camera.bin") frame(s) in 1 s"
 
 # --- 3. the run, device: p3dx ----------------------------------------------
-cat >"$work/e2e.yaml" <<EOF
-experiment:
-  name: p3dx_e2e
-  duration_s: $duration_s
-  seed: 2007
-  output: $work/results
-scenario: $root/scenarios/oates2007.yaml
-device: p3dx
-p3dx:
-  port: "tcp://127.0.0.1:$arcos_port"
-  laser_port: ""
-  camera: "http://127.0.0.1:$camera_port/"
-EOF
+p3dx_yaml "$work/e2e.yaml" "$duration_s" "$arcos_port" "http://127.0.0.1:$camera_port/"
 "$dcabot" run "$work/e2e.yaml" --median 30 --run 0 --out "$work/run" \
   >"$work/run.out" 2>"$work/run.err" &
 run_pid=$!
@@ -107,6 +68,8 @@ set -e
 run_pid=""
 [ "$run_status" -eq 0 ] || fail "dcabot run exited with $run_status"
 step "run: $(cat "$work/run.out")"
+grep -q "^p3dx: connected to .*; model p3dx (from its SYNC2 subclass; 0.485 mm per position unit" \
+  "$work/run.err" || fail "the run's log does not name the model p3dx"
 
 # --- 4. what the run wrote and what the served world saw -------------------
 for f in config.yaml signals.csv trajectory.csv presentations.csv mcav.csv fpfn.csv run.done; do
@@ -148,16 +111,27 @@ awk -F, -v min_path_m=0.5 '
     }
   }' "$work/serve_log.csv" || fail "served-world checks (see the line above)"
 
+# The units round-trip: the client's odometric path (trajectory.csv, from the
+# SIPs, 10 Hz) against the served true path (serve_log.csv, 1 Hz) and final
+# pose. Read as millimetres, 0.485 mm units would make the first 2.06x the second.
+awk -F, '
+  FNR == 1 { file++; next }
+  file == 1 { if (FNR > 2) odo += sqrt(($5 - ox)^2 + ($6 - oy)^2); ox = $5; oy = $6 }
+  file == 2 { if (FNR > 2) tru += sqrt(($2 - tx)^2 + ($3 - ty)^2); tx = $2; ty = $3 }
+  END {
+    ratio = odo / tru
+    gap = sqrt((ox - tx)^2 + (oy - ty)^2)
+    printf "p3dx_e2e: odometric path %.2f m, true path %.2f m (ratio %.3f); final poses %.3f m apart\n", odo, tru, ratio, gap
+    if (tru < 0.5) { print "the served robot hardly moved"; exit 1 }
+    if (ratio < 0.9 || ratio > 1.1) { print "odometric and true paths disagree"; exit 1 }
+    if (gap > 0.15) { print "odometric and true final poses disagree"; exit 1 }
+  }' "$work/run/trajectory.csv" "$work/serve_log.csv" || fail "units did not round-trip (see above)"
+
 # --- 5. SIGTERM ------------------------------------------------------------
-kill -TERM "$server_pid"
-set +e
-timeout 10 tail --pid="$server_pid" -f /dev/null
-wait "$server_pid"
-server_status=$?
-set -e
-server_pid=""
-[ "$server_status" -eq 0 ] || fail "dcabot serve exited with $server_status after SIGTERM"
-grep -q "^served: sessions" "$work/serve.out" || fail "no final counters from dcabot serve"
+stop_serve "$server_pid" serve
+server_pids=""
+grep -q "^session 1: .*processed .*CLOSE 1 .*ENABLE0 1 " "$work/serve.out" ||
+  fail "the server did not process the run's ENABLE 0 and CLOSE"
 step "$(grep '^served:' "$work/serve.out")"
 
 # --- 6. the real-robot-style recording replayed for every median -----------
