@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <mutex>
 #include <numbers>
 #include <thread>
@@ -271,6 +272,21 @@ TEST(P3dxDevice, StopSignalEndsTheRunAndStopsTheRobot) {
   EXPECT_EQ(robot.last().v_mps, 0.0);
   ASSERT_TRUE(robot.wait_sessions(1));
   EXPECT_EQ(robot.sessions()[0].commands.at("CLOSE"), 1U);
+}
+
+TEST(P3dxDevice, SignalHandlersLiveFromConnectToDeactivate) {
+  auto handler = [] {
+    struct sigaction current {};
+    sigaction(SIGTERM, nullptr, &current);
+    return current.sa_handler;
+  };
+  ASSERT_EQ(handler(), SIG_DFL);
+  ServedRobot robot(ServerOptions{}, moving_state());
+  auto device = make(robot, test_config(), true);
+  EXPECT_NE(handler(), SIG_DFL);  // a signal during the set-up is seen by activate()
+  device->activate();
+  device->deactivate();
+  EXPECT_EQ(handler(), SIG_DFL);  // after the stop, SIGTERM ends the process again
 }
 
 TEST(P3dxDevice, ASignalBeforeActivateKeepsTheMotorsOff) {

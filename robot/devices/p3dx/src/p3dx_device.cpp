@@ -178,6 +178,8 @@ void P3dxDevice::stop_robot(const std::string& why) noexcept {
   if (stopped_ || !client_) return;
   stopped_ = true;
   const CloseReport& report = client_->disconnect();
+  // The robot is stopped: a signal from now on is the caller's (by default it ends the process).
+  signals_.reset();
   try {
     log("stopped (" + why + "): " + describe(report));
   } catch (...) {  // a log sink that throws must not turn a stop into a crash

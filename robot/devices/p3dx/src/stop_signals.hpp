@@ -1,7 +1,8 @@
 #pragma once
 // SIGINT/SIGTERM handlers that only record the signal (async-signal-safe),
-// installed while a P3dxDevice lives and restored after it. A handler that
-// was installed before (a function, not SIG_DFL/SIG_IGN) is still called.
+// installed from a P3dxDevice's constructor until its stop sequence, then the
+// previous ones are restored. A handler that was installed before (a
+// function, not SIG_DFL/SIG_IGN) is still called.
 #include <csignal>
 
 namespace dcabot::p3dx {

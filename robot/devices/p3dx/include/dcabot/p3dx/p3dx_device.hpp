@@ -46,8 +46,8 @@ void set_stop_signal_for_test(bool raised);
 
 struct P3dxDeviceOptions {
   ClientOptions client{};
-  bool use_signal_flag{
-      true};  ///< honour SIGINT/SIGTERM (handlers installed while the device lives)
+  /// Honour SIGINT/SIGTERM: handlers from the constructor until the stop sequence.
+  bool use_signal_flag{true};
   /// Receives the device's log lines (connection, model, stop); empty: "p3dx: ..." on stderr.
   std::function<void(const std::string& line)> log;
 };
