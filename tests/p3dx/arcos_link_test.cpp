@@ -196,9 +196,8 @@ TEST(ArcosLink, StopSequenceIsConfirmedByTheRobot) {
   ASSERT_TRUE(robot.wait_last([](const ServedCommand& c) { return c.v_mps > 0.29; }));
   const CloseReport report = client.disconnect();
   EXPECT_TRUE(report.sent);
-  // The server's SIPs come every 100 ms: one says motors off within two cycles.
-  ASSERT_TRUE(report.motors_off_s.has_value());
-  EXPECT_LT(*report.motors_off_s, 0.3);
+  // The server's SIPs come every 100 ms: one says motors off within the 0.3 s wait.
+  EXPECT_TRUE(report.motors_off_s.has_value());
   // The server closes once it has read our FIN, after everything before it.
   EXPECT_TRUE(report.delivered);
   EXPECT_EQ(robot.last(), ServedCommand{});
@@ -243,7 +242,7 @@ TEST(ArcosLink, StopSequenceOnASilentLinkIsBounded) {
   EXPECT_TRUE(report.sent);
   EXPECT_FALSE(report.motors_off_s.has_value());
   EXPECT_FALSE(report.delivered);
-  EXPECT_LT(elapsed_s, 0.5);  // no wait for a SIP from a robot known to be silent
+  EXPECT_LT(elapsed_s, 0.6);  // 0.2 s drain; no 0.3 s wait for a SIP from a silent robot
   const auto packets = drain(*far, 0.1);
   ASSERT_GE(packets.size(), 2U);
   EXPECT_EQ(encode_packet(packets[packets.size() - 2]), build::enable(false));

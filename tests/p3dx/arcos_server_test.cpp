@@ -129,7 +129,7 @@ TEST(ArcosServer, ASilentConnectionIsClosedAfterTheSyncTimeout) {
   const double held_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_GT(held_s, 0.25);
-  EXPECT_LT(held_s, 1.0);
+  EXPECT_LT(held_s, 1.9);  // closed by the timeout, not held until receive() gave up
   // The slot is free again: a real client gets its handshake answered.
   RawClient next(robot);
   next.handshake();

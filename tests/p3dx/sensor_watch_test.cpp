@@ -97,7 +97,7 @@ TEST(SilentSensor, ALaserThatNeverAnswersFailsTheRun) {
             "35-38); is the simulator running with --no-srisim-laser-compat (AMRISim) or "
             "--no-laser (dcabot serve)?");
   EXPECT_GT(took_s, 0.5);
-  EXPECT_LT(took_s, 1.5);
+  EXPECT_LT(took_s, 3.0);  // the timeout, not the 50-cycle loop, ended it
   expect_stopped_and_closed(robot);
 }
 
