@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "command.hpp"
+#include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/experiment/replay.hpp"
 
@@ -18,6 +19,7 @@ struct ReplayCliOptions {
   std::vector<std::string> overrides;
   std::optional<std::uint64_t> dca_seed;
   std::string source{"auto"};
+  bool partial{false};
 };
 
 experiment::ReplaySource parse_source(const std::string& s) {
@@ -41,13 +43,14 @@ void replay_command(const ReplayCliOptions& o) {
   options.overrides = o.overrides;
   options.dca_seed = o.dca_seed;
   options.source = parse_source(o.source);
-  const auto s = experiment::replay(run_dir, out, options);
-  auto rate = [](double r) { return r < 0 ? std::string("undefined") : fmt::format("{:.3f}", r); };
+  options.partial = o.partial;
+  const auto s = experiment::replay_run(run_dir, out, options);
   fmt::print(
-      "{}: replayed {} cycles: {} presentations of {} antigen types; final FP rate {}, "
+      "{}: replayed {} cycles{}: {} presentations of {} antigen types; final FP rate {}, "
       "FN rate {}\n",
-      out.string(), s.cycles, s.presentations, s.antigen_types, rate(s.final_fp_rate),
-      rate(s.final_fn_rate));
+      out.string(), s.cycles, o.partial ? " (partial: see run.partial)" : "", s.presentations,
+      s.antigen_types, analysis::rate_text(s.final_fp_rate, 3),
+      analysis::rate_text(s.final_fn_rate, 3));
 }
 
 const Registrar reg{
@@ -62,7 +65,10 @@ const Registrar reg{
           "same files as a run into OUT. The DCA seed is the one a run of the replay's median and "
           "the "
           "recorded run index has, so --set dca.migration.median=60 gives a paired run at 60");
-      sub->add_option("run_dir", opts->run_dir, "a complete run folder")->required();
+      sub->add_option("run_dir", opts->run_dir,
+                      "a complete run folder (or, with --partial, an "
+                      "interrupted one)")
+          ->required();
       sub->add_option("--set", opts->overrides,
                       "override a key of RUN_DIR/config.yaml (repeatable): dca.*, analysis.*, "
                       "robot.antigen.*, robot.vision.pamp_scale; with raw sensors also "
@@ -72,6 +78,10 @@ const Registrar reg{
       sub->add_option("--out", opts->out, "output folder (default: RUN_DIR-replay beside it)");
       sub->add_option("--dca-seed", opts->dca_seed, "the DCA's seed instead of the derived one");
       sub->add_option("--from", opts->source, "auto (sensors if kept), stream or sensors");
+      sub->add_flag("--partial", opts->partial,
+                    "RUN_DIR is an interrupted run (error.txt, no run.done): replay the cycles "
+                    "its stream holds, up to its last whole block, and mark OUT run.partial "
+                    "(partial: true) instead of run.done");
       sub->callback([opts] { replay_command(*opts); });
     }};
 

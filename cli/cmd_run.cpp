@@ -3,18 +3,34 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
 #include "command.hpp"
-#include "dcabot/analysis/truth.hpp"
+#include "dcabot/analysis/fpfn.hpp"
+#include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/run.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {
 namespace {
 
-struct RunOptions {
+// A signal handler can reach nothing else: the run polls this once a cycle.
+volatile std::sig_atomic_t g_run_stop = 0;
+extern "C" void on_run_signal(int /*signal*/) { g_run_stop = 1; }
+
+/// SIGINT and SIGTERM stop the run at the next cycle; its recording is kept.
+/// (A p3dx device installs its own handlers, which stop the robot first.)
+void install_run_signal_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_run_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+struct RunCli {
   ExperimentOptions experiment;
   int median{30};
   int run{0};
@@ -22,18 +38,19 @@ struct RunOptions {
   bool record_sensors{false};
 };
 
-void run_command(const RunOptions& o) {
-  const config::Config config = load(o.experiment);
+void run_command(const RunCli& o) {
+  const experiment::RunModel model(load(o.experiment));  // before the run folder exists
+  const config::Config& config = model.config();
   const experiment::RunKey key{o.median, o.run};
   const std::filesystem::path dir =
       o.out.empty() ? std::filesystem::path(config.experiment.output) / experiment::run_folder(key)
                     : std::filesystem::path(o.out);
   const bool tty = isatty(STDERR_FILENO);
-  const auto truth =
-      analysis::compute_truth(config.scenario, config.robot.antigen, config.analysis);
   const auto start = std::chrono::steady_clock::now();
+  experiment::RunOptions options;
+  options.record_sensors = o.record_sensors;
   experiment::RunHooks hooks;
-  hooks.record_sensors = o.record_sensors;
+  hooks.stop_requested = [] { return g_run_stop != 0; };
   const double duration_s = config.experiment.duration_s;
   if (tty) {
     hooks.on_second = [&](double t_s) {
@@ -43,24 +60,35 @@ void run_command(const RunOptions& o) {
                    experiment::run_folder(key).c_str(), t_s, duration_s, t_s / wall_s);
     };
   }
-  const auto s = experiment::run_one(config, key, dir, truth, hooks);
+  install_run_signal_handlers();
+  experiment::RunSummary s;
+  try {
+    s = experiment::run_one(model, key, dir, options, hooks);
+  } catch (const std::exception&) {
+    if (tty) std::fprintf(stderr, "\n");
+    if (std::filesystem::exists(dir / experiment::kErrorFile))
+      std::fprintf(stderr, "dcabot: the run is incomplete; see %s\n",
+                   (dir / experiment::kErrorFile).c_str());
+    throw;
+  }
   if (tty) std::fprintf(stderr, "\n");
-  auto rate = [](double r) { return r < 0 ? std::string("undefined") : fmt::format("{:.3f}", r); };
   fmt::print(
       "{}: {} cycles, {} presentations of {} antigen types, {} collisions; final FP rate {}, "
       "FN rate {}\n",
-      dir.string(), s.cycles, s.presentations, s.antigen_types, s.collisions, rate(s.final_fp_rate),
-      rate(s.final_fn_rate));
+      dir.string(), s.cycles, s.presentations, s.antigen_types, s.collisions,
+      analysis::rate_text(s.final_fp_rate, 3), analysis::rate_text(s.final_fn_rate, 3));
 }
 
 const Registrar reg{
     20, [](CLI::App& app) {
-      auto opts = std::make_shared<RunOptions>();
+      auto opts = std::make_shared<RunCli>();
       auto* sub = app.add_subcommand(
           "run",
           "One run of the experiment: the robot wanders, the DCA classifies, files are written "
-          "to OUT (default <experiment.output>/M030/run0): config.yaml, signals.csv, "
-          "trajectory.csv, presentations.csv, mcav.csv, fpfn.csv, fpfn_truepose.csv, run.done");
+          "to OUT (default <experiment.output>/M030/run0) as the run goes: config.yaml, "
+          "signals.csv, trajectory.csv, presentations.csv, mcav.csv, stream.bin, then "
+          "fpfn.csv, fpfn_truepose.csv and run.done. SIGINT or SIGTERM stops the run and keeps "
+          "what it recorded (error.txt, no run.done; see `dcabot replay --partial`)");
       add_experiment_options(sub, opts->experiment);
       sub->add_option("--median", opts->median, "migration threshold median (default 30)")
           ->check(CLI::Range(1, 99999));

@@ -6,7 +6,7 @@
 
 #include "command.hpp"
 #include "dcabot/analysis/plot.hpp"
-#include "dcabot/analysis/truth.hpp"
+#include "dcabot/analysis/theory.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
@@ -27,16 +27,16 @@ void truth_command(const TruthCli& o) {
   config::Config cfg;  // defaults: 300 mm x 30 deg antigen, +-22 deg, 1200 mm, 0.6
   if (!o.config.empty()) cfg = config::load_config(o.config);
   if (!o.scenario.empty()) cfg.scenario = config::load_scenario(o.scenario);
-  const analysis::TruthTable truth =
-      analysis::compute_truth(cfg.scenario, cfg.robot.antigen, cfg.analysis);
+  const analysis::TheoreticalModel theory =
+      analysis::compute_theory(cfg.scenario, cfg.robot.antigen, cfg.analysis);
   const std::filesystem::path dir(o.out);
-  write_file_atomic(dir / "truth.csv", analysis::truth_csv(truth));
+  write_file_atomic(dir / "truth.csv", analysis::theory_csv(theory));
   std::size_t anomalous = 0;
-  for (const auto& e : truth.entries) anomalous += static_cast<std::size_t>(e.anomalous);
+  for (const auto& e : theory.entries) anomalous += static_cast<std::size_t>(e.anomalous);
   std::cout << fmt::format("truth: {} antigen types, {} anomalous (MCAV > {}); {}\n",
-                           truth.entries.size(), anomalous, cfg.analysis.mcav_threshold,
+                           theory.entries.size(), anomalous, cfg.analysis.mcav_threshold,
                            (dir / "truth.csv").string());
-  analysis::plot_truth(dir, cfg.scenario, cfg.robot.antigen, truth);
+  analysis::plot_truth(dir, cfg.scenario, cfg.robot.antigen, theory);
   std::cout << fmt::format("truth: {} (script {})\n", (dir / "truth.png").string(),
                            (dir / "truth.gp").string());
 }

@@ -162,20 +162,20 @@ std::optional<double> AntigenCoverage::fraction_anomalous_presented() const {
 }
 
 AntigenCoverage antigen_coverage(std::span<const PresentationRecord> presentations,
-                                 AntigenSource source, const TruthTable& truth) {
+                                 AntigenSource source, const TheoreticalModel& theory) {
   std::unordered_set<std::uint64_t> presented;
   for (const auto& p : presentations) {
     presented.insert(source == AntigenSource::robot ? p.antigen : p.true_antigen);
   }
   AntigenCoverage out;
-  out.model_types = truth.entries.size();
-  for (const auto& e : truth.entries) {
+  out.model_types = theory.entries.size();
+  for (const auto& e : theory.entries) {
     const bool seen = presented.count(e.antigen) > 0;
     out.presented_types += seen ? 1 : 0;
     out.anomalous_types += e.anomalous == 1 ? 1 : 0;
     out.presented_anomalous += seen && e.anomalous == 1 ? 1 : 0;
   }
-  for (std::uint64_t id : presented) out.outside_types += truth.find(id) == nullptr ? 1 : 0;
+  for (std::uint64_t id : presented) out.outside_types += theory.find(id) == nullptr ? 1 : 0;
   return out;
 }
 

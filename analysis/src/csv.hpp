@@ -1,11 +1,13 @@
 #pragma once
-// A strict reader for the small CSV files the runner writes: an exact header,
-// a fixed number of comma-separated fields, numbers that parse whole. Every
-// error is an InputError naming the file and line.
+// A strict reader for the CSV files the runner writes: an exact header, a
+// fixed number of comma-separated fields, numbers that parse whole. Every
+// error is an InputError naming the file and line. It reads a whole text, or
+// a stream line by line (memory of one line, for files that grow with a run).
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <istream>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -19,10 +21,12 @@ class Reader {
  public:
   Reader(std::string_view text, std::string name, std::string_view header)
       : text_(text), name_(std::move(name)) {
-    if (!next_line() || line_text_ != header) {
-      fail("expected header '" + std::string(header) + "', got '" + std::string(line_text_) + "'");
-    }
-    columns_ = split(header).size();
+    expect_header(header);
+  }
+  /// Reads `in` one line at a time; `in` must outlive the reader.
+  Reader(std::istream& in, std::string name, std::string_view header)
+      : in_(&in), name_(std::move(name)) {
+    expect_header(header);
   }
 
   /// Moves to the next data row (blank lines are skipped); false at the end.
@@ -69,7 +73,24 @@ class Reader {
   }
 
  private:
+  void expect_header(std::string_view header) {
+    if (!next_line() || line_text_ != header) {
+      fail("expected header '" + std::string(header) + "', got '" + std::string(line_text_) + "'");
+    }
+    columns_ = split(header).size();
+  }
+
   bool next_line() {
+    if (in_ != nullptr) {
+      if (!std::getline(*in_, line_buffer_)) {
+        if (in_->bad()) fail("read error");
+        return false;
+      }
+      line_text_ = line_buffer_;
+      if (!line_text_.empty() && line_text_.back() == '\r') line_text_.remove_suffix(1);
+      ++line_;
+      return true;
+    }
     if (pos_ >= text_.size()) return false;
     const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
     line_text_ = text_.substr(pos_, end - pos_);
@@ -101,6 +122,8 @@ class Reader {
   }
 
   std::string_view text_;
+  std::istream* in_{nullptr};
+  std::string line_buffer_;
   std::string name_;
   std::size_t pos_{0};
   int line_{0};

@@ -14,7 +14,7 @@ namespace {
 // Sector colours (0xRRGGBB): the run's final class against the theoretical class.
 constexpr long kTp = 0x2ca02c, kFp = 0xff7f0e, kTn = 0x9ecae1, kFn = 0xd62728, kUnseen = 0xe8e8e8;
 
-long outcome_colour(const dca::McavTable& table, const TruthEntry& e, double threshold) {
+long outcome_colour(const dca::McavTable& table, const TheoreticalEntry& e, double threshold) {
   if (table.entries().count(e.antigen) == 0) return kUnseen;
   const bool predicted = table.anomalous(e.antigen, threshold);
   if (e.anomalous == 1) return predicted ? kTp : kFn;
@@ -31,8 +31,8 @@ std::string key_entry(long colour, const char* title) {
 
 void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
               const Gnuplot& gnuplot) {
-  if (input.scenario == nullptr || input.truth == nullptr) {
-    throw std::invalid_argument("plot_map needs a scenario and a truth table");
+  if (input.scenario == nullptr || input.theory == nullptr) {
+    throw std::invalid_argument("plot_map needs a scenario and a theoretical model");
   }
   const std::string name = "map_" + median_folder(input.median);
   dca::McavTable table;
@@ -40,7 +40,7 @@ void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
   const double segment_deg = 360.0 / robot::segment_count(input.antigen);
   const double radius_m = 0.46 * input.antigen.square_mm / 1000.0;
   std::string sectors = "# x_m,y_m,rgb: segment colour = final class vs theoretical class\n";
-  for (const auto& e : input.truth->entries) {
+  for (const auto& e : input.theory->entries) {
     const double a0 = e.segment * segment_deg;
     sectors += plotdata::sector_block(
         plotdata::square_centre_m(e.square_x, input.antigen),

@@ -6,14 +6,14 @@
 namespace dcabot::analysis {
 
 void plot_truth(const std::filesystem::path& dir, const config::ScenarioSpec& scenario,
-                const config::AntigenSpec& antigen, const TruthTable& truth,
+                const config::AntigenSpec& antigen, const TheoreticalModel& theory,
                 const Gnuplot& gnuplot) {
   const double segment_deg = 360.0 / robot::segment_count(antigen);
   const double radius_m = 0.46 * antigen.square_mm / 1000.0;
   // index 0: every sector with its MCAV; index 1: the anomalous ones, outlined.
   std::string all = "# x_m,y_m,mcav: one closed sector per antigen type\n";
   std::string anomalous = "# x_m,y_m: sectors of theoretical class 1\n";
-  for (const auto& e : truth.entries) {
+  for (const auto& e : theory.entries) {
     const double cx = plotdata::square_centre_m(e.square_x, antigen);
     const double cy = plotdata::square_centre_m(e.square_y, antigen);
     const double a0 = e.segment * segment_deg;

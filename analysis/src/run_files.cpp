@@ -1,5 +1,7 @@
 #include "dcabot/analysis/run_files.hpp"
 
+#include <fstream>
+
 #include "csv.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
@@ -20,6 +22,19 @@ std::string file_text(const std::filesystem::path& file) {
   return read_file(file);
 }
 
+PresentationRecord presentation_of(const csv::Reader& reader, double& last_t_s) {
+  PresentationRecord r;
+  r.t_s = reader.number(0);
+  check_time_order(reader, r.t_s, last_t_s);
+  r.cell = static_cast<int>(reader.unsigned_int(1));
+  r.antigen = reader.unsigned_int(2);
+  const std::uint64_t context = reader.unsigned_int(3);
+  if (context > 1) reader.fail("column 4: context must be 0 or 1, got " + std::to_string(context));
+  r.context = static_cast<int>(context);
+  r.true_antigen = reader.unsigned_int(4);
+  return r;
+}
+
 }  // namespace
 
 std::vector<PresentationRecord> parse_presentations(std::string_view text,
@@ -27,19 +42,7 @@ std::vector<PresentationRecord> parse_presentations(std::string_view text,
   csv::Reader reader(text, name, kPresentationsHeader);
   std::vector<PresentationRecord> out;
   double last_t_s = -1e300;
-  while (reader.next()) {
-    PresentationRecord r;
-    r.t_s = reader.number(0);
-    check_time_order(reader, r.t_s, last_t_s);
-    r.cell = static_cast<int>(reader.unsigned_int(1));
-    r.antigen = reader.unsigned_int(2);
-    const std::uint64_t context = reader.unsigned_int(3);
-    if (context > 1)
-      reader.fail("column 4: context must be 0 or 1, got " + std::to_string(context));
-    r.context = static_cast<int>(context);
-    r.true_antigen = reader.unsigned_int(4);
-    out.push_back(r);
-  }
+  while (reader.next()) out.push_back(presentation_of(reader, last_t_s));
   return out;
 }
 
@@ -47,13 +50,33 @@ std::vector<PresentationRecord> read_presentations(const std::filesystem::path& 
   return parse_presentations(file_text(file), file.string());
 }
 
-std::string presentations_csv(std::span<const PresentationRecord> records) {
+void for_each_presentation(const std::filesystem::path& file,
+                           const std::function<void(const PresentationRecord&)>& each) {
+  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot read");
+  csv::Reader reader(in, file.string(), kPresentationsHeader);
+  double last_t_s = -1e300;
+  while (reader.next()) each(presentation_of(reader, last_t_s));
+}
+
+void append_presentation_row(std::string& out, const PresentationRecord& r) {
+  out += format_double(r.t_s);
+  out += ',';
+  out += std::to_string(r.cell);
+  out += ',';
+  out += std::to_string(r.antigen);
+  out += ',';
+  out += std::to_string(r.context);
+  out += ',';
+  out += std::to_string(r.true_antigen);
+  out += '\n';
+}
+
+std::string presentation_records_csv(std::span<const PresentationRecord> records) {
   std::string out(kPresentationsHeader);
   out += '\n';
-  for (const auto& r : records) {
-    out += format_double(r.t_s) + ',' + std::to_string(r.cell) + ',' + std::to_string(r.antigen) +
-           ',' + std::to_string(r.context) + ',' + std::to_string(r.true_antigen) + '\n';
-  }
+  for (const auto& r : records) append_presentation_row(out, r);
   return out;
 }
 
@@ -80,15 +103,21 @@ std::vector<TrajectoryRecord> read_trajectory(const std::filesystem::path& file)
   return parse_trajectory(file_text(file), file.string());
 }
 
+void append_trajectory_row(std::string& out, const TrajectoryRecord& r) {
+  bool first = true;
+  for (double v :
+       {r.t_s, r.true_x_m, r.true_y_m, r.true_heading_deg, r.dr_x_m, r.dr_y_m, r.dr_heading_deg}) {
+    if (!first) out += ',';
+    out += format_double(v);
+    first = false;
+  }
+  out += '\n';
+}
+
 std::string trajectory_csv(std::span<const TrajectoryRecord> records) {
   std::string out(kTrajectoryHeader);
   out += '\n';
-  for (const auto& r : records) {
-    out += format_double(r.t_s) + ',' + format_double(r.true_x_m) + ',' +
-           format_double(r.true_y_m) + ',' + format_double(r.true_heading_deg) + ',' +
-           format_double(r.dr_x_m) + ',' + format_double(r.dr_y_m) + ',' +
-           format_double(r.dr_heading_deg) + '\n';
-  }
+  for (const auto& r : records) append_trajectory_row(out, r);
   return out;
 }
 

@@ -40,14 +40,14 @@ void plot_sweep(const fs::path& sweep_dir, const Gnuplot& gnuplot) {
   }
   if (!aggregates_present(sweep_dir)) write_aggregates(sweep_dir);
   const config::Config config = sweep_config(sweep_dir, runs);
-  TruthTable truth;
+  TheoreticalModel theory;
   if (fs::is_regular_file(sweep_dir / "truth.csv")) {
-    truth = read_truth_csv(sweep_dir / "truth.csv");
+    theory = read_theory_csv(sweep_dir / "truth.csv");
   } else {
-    truth = compute_truth(config.scenario, config.robot.antigen, config.analysis);
-    write_file_atomic(sweep_dir / "truth.csv", truth_csv(truth));
+    theory = compute_theory(config.scenario, config.robot.antigen, config.analysis);
+    write_file_atomic(sweep_dir / "truth.csv", theory_csv(theory));
   }
-  plot_truth(sweep_dir, config.scenario, config.robot.antigen, truth, gnuplot);
+  plot_truth(sweep_dir, config.scenario, config.robot.antigen, theory, gnuplot);
   plot_figure4(sweep_dir, false, gnuplot);
   plot_figure4(sweep_dir, true, gnuplot);
   int last_median = -1;
@@ -61,7 +61,7 @@ void plot_sweep(const fs::path& sweep_dir, const Gnuplot& gnuplot) {
     input.median = run.median;
     input.scenario = &config.scenario;
     input.antigen = config.robot.antigen;
-    input.truth = &truth;
+    input.theory = &theory;
     input.mcav_threshold = config.analysis.mcav_threshold;
     input.trajectory_csv = fs::relative(run.dir / "trajectory.csv", sweep_dir);
     input.presentations = read_presentations(run.dir / "presentations.csv");

@@ -38,14 +38,16 @@ Calibration calibrate(const config::Config& c, double duration_s,
   std::vector<double> areas;
   const auto cycles =
       static_cast<std::uint64_t>(std::llround(duration_s * c.robot.controller.rate_hz));
+  RunHooks hooks;
+  hooks.on_second = on_second;
   run_loop(
-      *handle.device, controller, cycles,
+      *handle.device, controller_step(controller), cycles,
       [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
         if (!frame.camera) return;
         ++out.frames;
         if (record.area_px > 0) areas.push_back(record.area_px);
       },
-      on_second);
+      hooks);
   out.frames_with_pink = static_cast<int>(areas.size());
   if (areas.empty())
     throw std::runtime_error(fmt::format(

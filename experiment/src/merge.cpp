@@ -1,11 +1,14 @@
 // merge(): the sweep-level results from the complete run folders only.
 #include <fmt/format.h>
 
+#include <optional>
+
 #include "dcabot/analysis/aggregate.hpp"
 #include "dcabot/analysis/plot.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/sweep.hpp"
 
 namespace dcabot::experiment {
@@ -18,7 +21,7 @@ namespace {
 /// The sweep's configuration, rebuilt from the first complete run folder.
 config::Config base_from_runs(const fs::path& dir) {
   for (const auto& folder : analysis::find_run_folders(dir)) {
-    if (!fs::is_regular_file(folder.dir / kRunDoneFile)) continue;
+    if (!verify_run(folder.dir)) continue;
     const fs::path file = folder.dir / "config.yaml";
     return sweep_base(config::parse_config(read_file(file), file.string(), folder.dir));
   }
@@ -26,14 +29,27 @@ config::Config base_from_runs(const fs::path& dir) {
                                kRunDoneFile));
 }
 
+/// Why a run folder cannot be merged, or "" when it can.
+std::string merge_problem(const fs::path& run_dir, const config::Config& base, int median) {
+  if (!fs::exists(run_dir)) return "missing";
+  if (const RunCheck check = verify_run(run_dir); !check) return check.problem;
+  if (read_file(run_dir / "config.yaml") != config::to_yaml(run_config(base, median)))
+    return "config.yaml: made with a different configuration";
+  return {};
+}
+
 std::vector<analysis::MedianSeries> complete_series(const fs::path& dir, const config::Config& base,
                                                     const char* fpfn_file,
-                                                    std::vector<RunKey>* missing) {
+                                                    std::vector<RunKey>* missing,
+                                                    std::ostream* log) {
   std::vector<analysis::MedianSeries> series;
   for (const RunKey& key : run_list(base)) {
     const fs::path run_dir = dir / run_folder(key);
-    if (!run_complete(run_dir, config::to_yaml(run_config(base, key.median)))) {
+    if (const std::string problem = merge_problem(run_dir, base, key.median); !problem.empty()) {
       if (missing) missing->push_back(key);
+      if (log)
+        *log << fmt::format("merge: {}: {}\n", run_folder(key).generic_string(),
+                            problem == "missing" ? problem : problem + ": refused");
       continue;
     }
     if (series.empty() || series.back().median != key.median) series.push_back({key.median, {}});
@@ -45,25 +61,23 @@ std::vector<analysis::MedianSeries> complete_series(const fs::path& dir, const c
 
 }  // namespace
 
-MergeResult merge(const fs::path& dir, bool figures, std::ostream& log,
-                  const config::Config* config, const analysis::TruthTable* truth) {
-  const config::Config base = config ? *config : base_from_runs(dir);
+MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const RunModel* model) {
+  std::optional<RunModel> own;  // no vision: merge sees no image
+  if (!model) own.emplace(base_from_runs(dir), ModelOptions{.vision = false});
+  const RunModel& m = model ? *model : *own;
+  const config::Config& base = m.config();
   MergeResult result;
   write_file_atomic(dir / "config.yaml", config::to_yaml(base));
-  const analysis::TruthTable computed =
-      truth ? analysis::TruthTable{}
-            : analysis::compute_truth(base.scenario, base.robot.antigen, base.analysis);
-  write_file_atomic(dir / "truth.csv", analysis::truth_csv(truth ? *truth : computed));
+  write_file_atomic(dir / "truth.csv", analysis::theory_csv(m.theory()));
   for (const bool truepose : {false, true}) {
-    const auto series = complete_series(dir, base, truepose ? "fpfn_truepose.csv" : "fpfn.csv",
-                                        truepose ? nullptr : &result.missing);
+    const auto series =
+        complete_series(dir, base, truepose ? "fpfn_truepose.csv" : "fpfn.csv",
+                        truepose ? nullptr : &result.missing, truepose ? nullptr : &log);
     const std::string suffix = truepose ? "_truepose" : "";
     write_file_atomic(dir / fmt::format("fpfn_by_median{}.csv", suffix),
                       analysis::fpfn_by_median_csv(series));
     write_file_atomic(dir / fmt::format("summary{}.csv", suffix), analysis::summary_csv(series));
   }
-  for (const RunKey& key : result.missing)
-    log << fmt::format("merge: {} is missing or incomplete\n", run_folder(key).generic_string());
   if (figures) analysis::plot_sweep(dir);
   log << fmt::format("merge: {} of {} runs complete; results in {}\n",
                      run_list(base).size() - result.missing.size(), run_list(base).size(),

@@ -13,10 +13,11 @@
 #include <thread>
 #include <utility>
 
+#include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/experiment/cycle_stream.hpp"
 #include "dcabot/experiment/replay.hpp"
-#include "dcabot/experiment/stream.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -35,38 +36,31 @@ void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)
   for (auto& t : pool) t.join();
 }
 
-/// A complete folder of run index `run` (any median not to be redone) whose stream can be reused.
-std::optional<std::pair<fs::path, Stream>> reusable_stream(const config::Config& base, int run,
-                                                           const std::vector<RunKey>& todo,
-                                                           const fs::path& dir) {
+/// The stream of a complete folder of run index `run` (any median not to be
+/// redone): verify_run has checked it against its run.done.
+std::optional<fs::path> reusable_stream(const config::Config& base, int run,
+                                        const std::vector<RunKey>& todo, const fs::path& dir) {
   for (double m : base.experiment.medians) {
     const RunKey key{static_cast<int>(m), run};
     if (std::find(todo.begin(), todo.end(), key) != todo.end()) continue;
     const fs::path folder = dir / run_folder(key);
-    if (!fs::is_regular_file(folder / kStreamFile) ||
-        !run_complete(folder, config::to_yaml(run_config(base, key.median))))
-      continue;
-    try {
-      return std::make_optional(std::make_pair(folder, read_stream(folder / kStreamFile)));
-    } catch (const std::exception&) {  // a damaged stream: simulate again instead
-    }
+    if (run_complete(folder, config::to_yaml(run_config(base, key.median))))
+      return folder / kStreamFile;
   }
   return std::nullopt;
 }
 
 std::string done_line(const RunKey& key, const RunSummary& s, const char* how, double wall_s) {
-  auto rate = [](double r) { return r < 0 ? std::string("-") : fmt::format("{:.3f}", r); };
   return fmt::format(
       "{} done ({}): {} presentations, {} antigen types, final FP {} FN {} ({:.2f} s)",
       run_folder(key).generic_string(), how, s.presentations, s.antigen_types,
-      rate(s.final_fp_rate), rate(s.final_fn_rate), wall_s);
+      analysis::rate_text(s.final_fp_rate, 3), analysis::rate_text(s.final_fn_rate, 3), wall_s);
 }
 
 class PairedSweep {
  public:
-  PairedSweep(const config::Config& base, const fs::path& dir, const analysis::TruthTable& truth,
-              Progress& progress)
-      : base_(base), dir_(dir), truth_(truth), progress_(progress) {}
+  PairedSweep(const RunModel& model, const fs::path& dir, Progress& progress)
+      : model_(model), base_(model.config()), dir_(dir), progress_(progress) {}
 
   /// Runs `key` by simulation (hooks feed the progress); its stream is kept for the others.
   void simulate(const RunKey& key) {
@@ -77,35 +71,36 @@ class PairedSweep {
         progress_.add_sim_seconds(t_s - sim_s);
         sim_s = t_s;
       };
-      const RunSummary s = run_one(base_, key, run_dir, truth_, hooks);
-      keep_stream(key.run, read_stream(run_dir / kStreamFile));
+      const RunSummary s = run_one(model_, key, run_dir, {}, hooks);
+      keep_stream(key.run, run_dir / kStreamFile);
       return s;
     });
     progress_.add_sim_seconds(base_.experiment.duration_s - sim_s);
   }
 
   void replay(const RunKey& key) {
-    const std::shared_ptr<const Stream> stream = stream_of(key.run);
+    const std::optional<fs::path> stream = stream_of(key.run);
     attempt(key, "replayed", [&](const fs::path& run_dir) {
       if (!stream) throw std::runtime_error(fmt::format("run {} was not simulated", key.run));
       const config::Config c = run_config(base_, key.median);
-      return replay_stream(*stream, c, replay_seeds(c, stream->header, std::nullopt), run_dir,
-                           truth_);
+      const StreamHeader header = CycleStreamReader(*stream).header();
+      return replay_stream(model_, c, *stream, replay_seeds(c, header, std::nullopt), run_dir);
     });
     progress_.add_sim_seconds(base_.experiment.duration_s);
   }
 
-  void keep_stream(int run, Stream stream) {
+  /// The stream run index `run`'s replays read (a complete folder's stream.bin).
+  void keep_stream(int run, fs::path stream) {
     std::lock_guard lock(mutex_);
-    streams_[run] = std::make_shared<const Stream>(std::move(stream));
+    streams_[run] = std::move(stream);
   }
   std::vector<RunFailure> failures() const { return failures_; }
 
  private:
-  std::shared_ptr<const Stream> stream_of(int run) {
+  std::optional<fs::path> stream_of(int run) {
     std::lock_guard lock(mutex_);
     const auto it = streams_.find(run);
-    return it == streams_.end() ? nullptr : it->second;
+    return it == streams_.end() ? std::nullopt : std::optional(it->second);
   }
 
   void attempt(const RunKey& key, const char* how,
@@ -122,7 +117,8 @@ class PairedSweep {
       std::error_code ec;
       fs::create_directories(run_dir, ec);
       try {
-        write_file_atomic(run_dir / "error.txt", std::string(e.what()) + "\n");
+        if (!fs::exists(run_dir / kErrorFile))  // run_one wrote a fuller one
+          write_file_atomic(run_dir / kErrorFile, std::string(e.what()) + "\n");
       } catch (...) {  // the failure is still reported below
       }
       progress_.run_finished(
@@ -132,21 +128,21 @@ class PairedSweep {
     }
   }
 
+  const RunModel& model_;
   const config::Config& base_;
   const fs::path& dir_;
-  const analysis::TruthTable& truth_;
   Progress& progress_;
   std::mutex mutex_;
-  std::map<int, std::shared_ptr<const Stream>> streams_;
+  std::map<int, fs::path> streams_;
   std::vector<RunFailure> failures_;
 };
 
 }  // namespace
 
-PairedResult run_paired(const config::Config& base, const std::vector<RunKey>& todo,
-                        const fs::path& dir, const analysis::TruthTable& truth, int jobs,
-                        Progress& progress) {
-  PairedSweep sweep(base, dir, truth, progress);
+PairedResult run_paired(const RunModel& model, const std::vector<RunKey>& todo, const fs::path& dir,
+                        int jobs, Progress& progress) {
+  const config::Config& base = model.config();
+  PairedSweep sweep(model, dir, progress);
   // Phase 1: one simulation per run index, unless a complete folder has its stream.
   std::vector<RunKey> simulate, replay;
   for (const RunKey& key : todo) {
@@ -157,7 +153,7 @@ PairedResult run_paired(const config::Config& base, const std::vector<RunKey>& t
     if (run_seen) {
       replay.push_back(key);
     } else if (auto found = reusable_stream(base, key.run, todo, dir)) {
-      sweep.keep_stream(key.run, std::move(found->second));
+      sweep.keep_stream(key.run, std::move(*found));
       replay.push_back(key);
     } else {
       simulate.push_back(key);

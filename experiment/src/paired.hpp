@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "dcabot/analysis/truth.hpp"
 #include "dcabot/config/spec.hpp"
+#include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/run.hpp"
 #include "dcabot/experiment/sweep.hpp"
 #include "progress.hpp"
@@ -20,13 +20,13 @@ struct PairedResult {
   int replayed{0};   ///< runs made by replaying a stream
 };
 
-/// Makes every run of `todo` in `dir` (folders as run_one writes them), `jobs`
+/// Makes every run of `todo` in `dir` (folders as run_one writes them) from the
+/// sweep's model (its configuration is the sweep's base), `jobs`
 /// at a time: first one simulation per run index that has no complete folder
 /// to take the stream from, then a stream replay for every other median.
 /// One failure is reported and spoils nothing else (a failed simulation fails
 /// its run index's medians).
-PairedResult run_paired(const config::Config& base, const std::vector<RunKey>& todo,
-                        const std::filesystem::path& dir, const analysis::TruthTable& truth,
-                        int jobs, Progress& progress);
+PairedResult run_paired(const RunModel& model, const std::vector<RunKey>& todo,
+                        const std::filesystem::path& dir, int jobs, Progress& progress);
 
 }  // namespace dcabot::experiment

@@ -2,10 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <set>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
-#include "dcabot/analysis/fpfn.hpp"
+#include "dcabot/analysis/run_files.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/units.hpp"
 #include "dcabot/robot_io/antigen.hpp"
@@ -24,92 +25,119 @@ bool ReportClock::tick(double t_s) {
   return due;
 }
 
-Recorder::Recorder(const config::Config& config, bool ground_truth)
-    : config_(config), ground_truth_(ground_truth), report_clock_(config.analysis.report_period_s) {
-  signals_ = std::string(kSignalsHeader) + "\n";
-  mcav_ = std::string(kMcavHeader) + "\n";
+Recorder::Recorder(const config::Config& config, const fs::path& dir, const StreamHeader& header)
+    : config_(config),
+      signals_(dir / "signals.csv"),
+      trajectory_(dir / "trajectory.csv"),
+      presentations_(dir / "presentations.csv"),
+      mcav_(dir / "mcav.csv"),
+      stream_(dir / kStreamFile, header),
+      report_clock_(config.analysis.report_period_s) {
+  signals_.append(std::string(kSignalsHeader) + "\n");
+  trajectory_.append(std::string(analysis::kTrajectoryHeader) + "\n");
+  presentations_.append(std::string(analysis::kPresentationsHeader) + "\n");
+  mcav_.append(std::string(kMcavHeader) + "\n");
 }
 
-void Recorder::cycle(const robot::CycleRecord& r, const std::optional<config::Pose2>& true_pose) {
-  const config::Pose2 truth = true_pose ? *true_pose : config::Pose2{r.x_m, r.y_m, r.heading_deg};
+Recorder::~Recorder() {
+  if (!closed_) abandon();
+}
+
+void Recorder::cycle(const robot::SensorFrame& frame, const robot::CycleRecord& r) {
+  const config::Pose2 true_pose =
+      frame.true_pose.value_or(config::Pose2{r.x_m, r.y_m, r.heading_deg});
   const std::uint64_t true_antigen =
-      robot::antigen_id(config_.robot.antigen, truth.x_m, truth.y_m, truth.heading_deg);
-  if (true_antigen_by_cycle_.size() <= r.cycle) true_antigen_by_cycle_.resize(r.cycle + 1);
-  true_antigen_by_cycle_[r.cycle] = true_antigen;
-  trajectory_.push_back(
-      {r.t_s, truth.x_m, truth.y_m, wrap_deg_360(truth.heading_deg), r.x_m, r.y_m, r.heading_deg});
-  signals_ +=
-      fmt::format("{},{},{},{},{},{},{},{},{},{}\n", format_fixed(r.t_s, 3),
-                  format_fixed(r.pamp, 4), format_fixed(r.danger, 4), format_fixed(r.safe, 4),
-                  format_fixed(r.v_mps, 4), format_fixed(r.omega_radps, 4), r.copies, r.antigen,
-                  true_antigen, robot::behaviour_name(r.behaviour));
+      robot::antigen_id(config_.robot.antigen, true_pose.x_m, true_pose.y_m, true_pose.heading_deg);
+  // This cycle's copies enter the tissue before its cells migrate (Dca::cycle).
+  if (r.copies > 0) in_tissue_[r.cycle] = {true_antigen, static_cast<std::uint64_t>(r.copies)};
+  row_.clear();
+  analysis::append_trajectory_row(
+      row_, {r.t_s, true_pose.x_m, true_pose.y_m, wrap_deg_360(true_pose.heading_deg), r.x_m, r.y_m,
+             r.heading_deg});
+  trajectory_.append(row_);
+  signals_.append(fmt::format("{},{},{},{},{},{},{},{},{},{}\n", format_fixed(r.t_s, 3),
+                              format_fixed(r.pamp, 4), format_fixed(r.danger, 4),
+                              format_fixed(r.safe, 4), format_fixed(r.v_mps, 4),
+                              format_fixed(r.omega_radps, 4), r.copies, r.antigen, true_antigen,
+                              robot::behaviour_name(r.behaviour)));
   add_presentations(r.presentations);
-  stream_.push_back({r.t_s, r.pamp, r.danger, r.safe, r.area_px, r.v_mps, r.omega_radps, r.x_m,
-                     r.y_m, r.heading_deg, truth.x_m, truth.y_m, truth.heading_deg, r.antigen,
-                     r.copies, static_cast<std::int32_t>(r.behaviour), 0});
-  if (report_clock_.tick(r.t_s)) mcav_snapshot(r.t_s);
-}
-
-void Recorder::add_presentations(const std::vector<dca::Presentation>& presentations) {
-  for (const auto& p : presentations) {
-    const std::uint64_t true_antigen =
-        p.origin < true_antigen_by_cycle_.size() ? true_antigen_by_cycle_[p.origin] : p.antigen;
-    presentations_.push_back({p.t_s, p.cell, p.antigen, p.context, true_antigen});
-    mcav_table_.add(p);
+  stream_.add({r.t_s, r.pamp, r.danger, r.safe, r.area_px, r.v_mps, r.omega_radps, r.x_m, r.y_m,
+               r.heading_deg, true_pose.x_m, true_pose.y_m, true_pose.heading_deg, r.antigen,
+               r.copies, static_cast<std::int32_t>(r.behaviour), 0});
+  ++recording_.cycles;
+  recording_.last_t_s = r.t_s;
+  if (report_clock_.tick(r.t_s)) write_mcav_changes(r.t_s);
+  if (r.t_s >= next_flush_s_) {  // at least once a second of the run's time
+    flush();
+    next_flush_s_ = std::floor(r.t_s) + 1.0;
   }
 }
 
-void Recorder::mcav_snapshot(double t_s) {
+void Recorder::add_presentations(const std::vector<dca::Presentation>& presentations) {
+  row_.clear();
+  for (const auto& p : presentations) {
+    std::uint64_t true_antigen = p.antigen;
+    if (const auto it = in_tissue_.find(p.origin); it != in_tissue_.end()) {
+      true_antigen = it->second.true_antigen;
+      if (--it->second.copies == 0) in_tissue_.erase(it);  // its cycle's last copy left
+    }
+    analysis::append_presentation_row(row_, {p.t_s, p.cell, p.antigen, p.context, true_antigen});
+    mcav_table_.add(p);
+    changed_.push_back(p.antigen);
+  }
+  presentations_.append(row_);
+  recording_.presentations += presentations.size();
+}
+
+void Recorder::write_mcav_changes(double t_s) {
+  std::sort(changed_.begin(), changed_.end());
+  changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
   const std::string t = format_fixed(t_s, 3);
-  for (const auto& [antigen, entry] : mcav_table_.entries())
-    mcav_ += fmt::format("{},{},{},{}\n", t, antigen, format_fixed(entry.mcav(), 6),
-                         entry.presentations);
+  row_.clear();
+  for (const std::uint64_t antigen : changed_) {
+    const dca::McavEntry& entry = mcav_table_.entries().at(antigen);
+    row_ += t;
+    row_ += ',';
+    row_ += std::to_string(antigen);
+    row_ += ',';
+    row_ += format_fixed(entry.mcav(), 6);
+    row_ += ',';
+    row_ += std::to_string(entry.presentations);
+    row_ += '\n';
+  }
+  mcav_.append(row_);
+  changed_.clear();
 }
 
 void Recorder::final_presentations(const std::vector<dca::Presentation>& presentations) {
   add_presentations(presentations);
 }
 
-RunSummary Recorder::write(const fs::path& dir, const analysis::TruthTable& truth,
-                           const std::string& config_yaml, const StreamHeader& header) const {
-  const auto& a = config_.analysis;
-  const double duration_s = config_.experiment.duration_s;
-  write_file_atomic(dir / "config.yaml", config_yaml);
-  write_file_atomic(dir / "signals.csv", signals_);
-  write_file_atomic(dir / "trajectory.csv", analysis::trajectory_csv(trajectory_));
-  write_file_atomic(dir / "presentations.csv", analysis::presentations_csv(presentations_));
-  write_file_atomic(dir / "mcav.csv", mcav_);
-  write_file_atomic(dir / kStreamFile, encode_stream({header, stream_}));
-  const auto rows = analysis::compute_fpfn(presentations_, analysis::AntigenSource::robot, truth,
-                                           a.mcav_threshold, a.report_period_s, duration_s);
-  write_file_atomic(dir / "fpfn.csv", analysis::fpfn_csv(rows));
-  if (ground_truth_) {
-    const auto true_rows =
-        analysis::compute_fpfn(presentations_, analysis::AntigenSource::true_pose, truth,
-                               a.mcav_threshold, a.report_period_s, duration_s);
-    write_file_atomic(dir / "fpfn_truepose.csv", analysis::fpfn_csv(true_rows));
-  }
-  RunSummary summary;
-  summary.presentations = presentations_.size();
-  std::set<std::uint64_t> types;
-  for (const auto& p : presentations_) types.insert(p.antigen);
-  summary.antigen_types = types.size();
-  if (!rows.empty()) {
-    summary.final_fp_rate = rows.back().fp_rate.value_or(-1);
-    summary.final_fn_rate = rows.back().fn_rate.value_or(-1);
-  }
-  return summary;
+void Recorder::flush() {
+  for (PartFile* f : {&signals_, &trajectory_, &presentations_, &mcav_}) f->flush();
+  stream_.flush();
 }
 
-std::string Recorder::done_text(const RunSummary& s, const RunSeeds& seeds) const {
-  auto rate = [](double r) { return r < 0 ? std::string("~") : format_fixed(r, 6); };
-  return fmt::format(
-      "# a complete run: every other file in this folder was written before this one\n"
-      "cycles: {}\npresentations: {}\nantigen_types: {}\ncollisions: {}\nground_truth: {}\n"
-      "final_fp_rate: {}\nfinal_fn_rate: {}\n"
-      "seeds: {{world: {}, behaviour: {}, dca: {}}}\n",
-      s.cycles, s.presentations, s.antigen_types, s.collisions, ground_truth_ ? "true" : "false",
-      rate(s.final_fp_rate), rate(s.final_fn_rate), seeds.world, seeds.behaviour, seeds.dca);
+Recording Recorder::finish(int collisions) {
+  closed_ = true;
+  for (PartFile* f : {&signals_, &trajectory_, &presentations_, &mcav_}) f->commit();
+  stream_.finish(collisions);
+  recording_.antigen_types = mcav_table_.entries().size();
+  return recording_;
+}
+
+void Recorder::abandon() noexcept {
+  closed_ = true;
+  for (PartFile* f : {&signals_, &trajectory_, &presentations_, &mcav_}) {
+    try {
+      f->commit();
+    } catch (...) {  // best effort: the run is failing already
+    }
+  }
+  try {
+    stream_.abandon();
+  } catch (...) {
+  }
 }
 
 StreamHeader stream_header(const config::Config& c, const RunKey& key, const RunSeeds& seeds,
@@ -126,16 +154,9 @@ StreamHeader stream_header(const config::Config& c, const RunKey& key, const Run
   return h;
 }
 
-RunSummary finish_run(Recorder& recorder, const std::vector<dca::Presentation>& final,
-                      const fs::path& dir, const analysis::TruthTable& truth,
-                      const std::string& config_yaml, const StreamHeader& header,
-                      std::uint64_t cycles) {
-  recorder.final_presentations(final);
-  RunSummary summary = recorder.write(dir, truth, config_yaml, header);
-  summary.cycles = cycles;
-  summary.collisions = header.collisions;
-  write_file_atomic(dir / kRunDoneFile, recorder.done_text(summary, header.seeds));
-  return summary;
+std::uint64_t run_cycles(const config::Config& c) {
+  const double period_s = 1.0 / c.robot.controller.rate_hz;
+  return static_cast<std::uint64_t>(std::llround(c.experiment.duration_s / period_s));
 }
 
 }  // namespace dcabot::experiment

@@ -1,24 +1,35 @@
 #pragma once
-// Collects a run's per-cycle records and writes the run folder's files.
+// Records a run as it goes: each cycle's (frame, record) from the run loop
+// becomes a row of signals.csv and trajectory.csv, a record of stream.bin,
+// its presentations rows of presentations.csv, and, at each report time, the
+// MCAVs that changed in mcav.csv. Files are NAME.part until finish() (or
+// abandon()) renames them, and are flushed at least once a second of run time.
+// Memory is O(antigen types + antigen in the tissue), whatever the duration.
+// The recorder scores nothing: the analysis does that from presentations.csv.
+#include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
-#include "dcabot/analysis/run_files.hpp"
-#include "dcabot/analysis/truth.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/dca/mcav.hpp"
-#include "dcabot/experiment/run.hpp"
-#include "dcabot/experiment/stream.hpp"
+#include "dcabot/experiment/cycle_stream.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/robot_io/device.hpp"
+#include "part_file.hpp"
 
 namespace dcabot::experiment {
 
 inline constexpr const char* kSignalsHeader =
     "t_s,pamp,danger,safe,v_mps,omega_radps,copies,antigen,true_antigen,behaviour";
 inline constexpr const char* kMcavHeader = "t_s,antigen,mcav,presentations";
+
+/// The files a recorder writes, in the order run.done lists them.
+inline constexpr const char* kRecordedFiles[] = {"signals.csv", "trajectory.csv",
+                                                 "presentations.csv", "mcav.csv", kStreamFile};
 
 /// "MCAVs about once a second": a report falls due after the first cycle at or
 /// after (first cycle's time + period), then on that grid; whole periods are
@@ -34,50 +45,65 @@ class ReportClock {
   std::optional<double> next_s_;
 };
 
+/// Counts of what was recorded.
+struct Recording {
+  std::uint64_t cycles{0};
+  std::uint64_t presentations{0};
+  std::uint64_t antigen_types{0};  ///< distinct antigen presented (the robot's)
+  double last_t_s{0};              ///< time of the last cycle recorded
+};
+
 class Recorder {
  public:
-  /// Without ground truth (a real robot) the "true" columns repeat the
-  /// dead-reckoned ones and fpfn_truepose.csv is not written.
-  Recorder(const config::Config& config, bool ground_truth);
+  /// Opens the files in `dir` (which exists) as NAME.part and writes their
+  /// headers; the stream's header is `header` (its ground_truth says whether
+  /// frames carry the simulator's pose). `config` must outlive the recorder.
+  Recorder(const config::Config& config, const std::filesystem::path& dir,
+           const StreamHeader& header);
+  /// Abandons the files if neither finish() nor abandon() was called.
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
 
-  /// One classified cycle (its presentations made), the same whether a
-  /// Controller (run) or a bare Classifier (replay) made it, with the frame's
-  /// ground truth (none on a real robot).
-  void cycle(const robot::CycleRecord& record, const std::optional<config::Pose2>& true_pose);
+  /// One classified cycle, the same whether a Controller (run) or a bare
+  /// Classifier (replay) made it; the true pose comes from the frame (none on
+  /// a real robot: the dead-reckoned pose stands in).
+  void cycle(const robot::SensorFrame& frame, const robot::CycleRecord& record);
+  /// The DCA's presentations at the end of the run (flush_at_end).
   void final_presentations(const std::vector<dca::Presentation>& presentations);
-
-  /// Writes every file but run.done (stream.bin with `header`); returns the summary.
-  RunSummary write(const std::filesystem::path& dir, const analysis::TruthTable& truth,
-                   const std::string& config_yaml, const StreamHeader& header) const;
-  std::string done_text(const RunSummary& summary, const RunSeeds& seeds) const;
-  const std::vector<StreamRecord>& stream() const { return stream_; }
+  /// Every file flushed and renamed, stream.bin with its end block.
+  Recording finish(int collisions);
+  /// After an error or a stop: what was recorded, flushed and renamed, and
+  /// stream.bin without its end block (so it reads as cut short). Never throws.
+  void abandon() noexcept;
+  const Recording& recording() const { return recording_; }
 
  private:
+  /// A copy's true antigen and how many copies of its cycle are still in the tissue.
+  struct InTissue {
+    std::uint64_t true_antigen{0};
+    std::uint64_t copies{0};
+  };
   void add_presentations(const std::vector<dca::Presentation>& presentations);
-  void mcav_snapshot(double t_s);
+  void write_mcav_changes(double t_s);
+  void flush();
 
-  config::Config config_;
-  bool ground_truth_;
-  std::string signals_;
-  std::string mcav_;
-  std::vector<analysis::TrajectoryRecord> trajectory_;
-  std::vector<analysis::PresentationRecord> presentations_;
-  std::vector<std::uint64_t> true_antigen_by_cycle_;
-  std::vector<StreamRecord> stream_;
-  dca::McavTable mcav_table_;  ///< every presentation so far
+  const config::Config& config_;
+  PartFile signals_, trajectory_, presentations_, mcav_;
+  CycleStreamWriter stream_;
+  std::string row_;  ///< reused row buffer
+  dca::McavTable mcav_table_;
+  std::vector<std::uint64_t> changed_;  ///< antigen presented since the last report
+  std::unordered_map<std::uint64_t, InTissue> in_tissue_;  ///< by cycle (the copies' origin)
   ReportClock report_clock_;
+  double next_flush_s_{1.0};
+  Recording recording_;
+  bool closed_{false};
 };
 
 /// The header of a run's stream (everything but the collision count).
 StreamHeader stream_header(const config::Config& config, const RunKey& key, const RunSeeds& seeds,
                            bool ground_truth);
-
-/// The end both a run and a replay share: the DCA's final presentations, every
-/// file, then run.done last.
-RunSummary finish_run(Recorder& recorder, const std::vector<dca::Presentation>& final,
-                      const std::filesystem::path& dir, const analysis::TruthTable& truth,
-                      const std::string& config_yaml, const StreamHeader& header,
-                      std::uint64_t cycles);
 
 /// Control cycles in a run of the configuration's duration.
 std::uint64_t run_cycles(const config::Config& config);

@@ -1,5 +1,6 @@
 // Replays of a recorded run: the stream through a bare Classifier, or the raw
-// sensors through a Controller; both feed the Recorder a run uses.
+// sensors through a Controller; both go through the run loop into the
+// Recorder a run uses.
 #include "dcabot/experiment/replay.hpp"
 
 #include <fmt/format.h>
@@ -14,7 +15,9 @@
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/robot/vision.hpp"
 #include "dcabot/robot_io/antigen.hpp"
+#include "part_file.hpp"
 #include "recorder.hpp"
+#include "run_done.hpp"
 #include "run_loop.hpp"
 #include "stream_sensors.hpp"
 
@@ -32,11 +35,32 @@ void check_hash(const std::string& recorded, const config::Config& config, Repla
       what, level == ReplayLevel::sensors ? ", robot.vision.*, robot.signals.*" : ""));
 }
 
-void check_length(const Stream& stream, const config::Config& config) {
-  if (stream.records.size() != run_cycles(config))
-    throw InputError(fmt::format("the stream holds {} cycles, a run of {} s has {}",
-                                 stream.records.size(), config.experiment.duration_s,
-                                 run_cycles(config)));
+/// A stream read through once: every block and record checked before any output exists.
+struct StreamInfo {
+  StreamHeader header;
+  std::uint64_t records{0};
+  bool complete{false};
+  double last_t_s{0};
+};
+
+StreamInfo scan_stream(const fs::path& file, bool partial) {
+  CycleStreamReader reader(file, partial);
+  StreamInfo info;
+  StreamRecord r;
+  while (reader.next(r)) info.last_t_s = r.t_s;
+  info.header = reader.header();
+  info.records = reader.records_read();
+  info.complete = reader.complete();
+  return info;
+}
+
+void check_length(const fs::path& file, const StreamInfo& info, const config::Config& config,
+                  bool partial) {
+  const std::uint64_t planned = run_cycles(config);
+  if (partial ? (info.records == 0 || info.records > planned) : info.records != planned)
+    throw InputError(fmt::format("{}: the stream holds {} cycles, a run of {} s has {}{}",
+                                 file.string(), info.records, config.experiment.duration_s, planned,
+                                 partial ? " (a partial replay needs 1 to that many)" : ""));
 }
 
 RunKey replay_key(const config::Config& config, const StreamHeader& header) {
@@ -66,22 +90,48 @@ robot::CycleRecord cycle_record(const StreamRecord& s, std::uint64_t cycle,
   return r;
 }
 
-/// The simulator's pose recorded with cycle k (none from a real robot).
-std::optional<config::Pose2> recorded_true_pose(const Stream& stream, std::uint64_t k) {
-  if (!stream.header.ground_truth) return std::nullopt;
-  const StreamRecord& s = stream.records.at(k);
-  return config::Pose2{s.true_x_m, s.true_y_m, s.true_heading_deg};
+/// The recorded stream as a device: each read() is the next recorded cycle's
+/// frame (its time, and the simulator's pose when there was one); commands
+/// are ignored, since the recorded path is fixed.
+class StreamDevice : public robot::Device {
+ public:
+  explicit StreamDevice(CycleStreamReader& reader) : reader_(reader) {}
+  robot::SensorFrame read() override {
+    if (!reader_.next(current_)) throw std::out_of_range("the stream has no more cycles");
+    robot::SensorFrame frame;
+    frame.stamp_s = current_.t_s;
+    if (reader_.header().ground_truth)
+      frame.true_pose =
+          config::Pose2{current_.true_x_m, current_.true_y_m, current_.true_heading_deg};
+    return frame;
+  }
+  void write(const robot::DriveCommand&) override {}
+  const StreamRecord& current() const { return current_; }
+
+ private:
+  CycleStreamReader& reader_;
+  StreamRecord current_;
+};
+
+StreamHeader output_header(const config::Config& config, const StreamHeader& recorded,
+                           const RunSeeds& seeds) {
+  return stream_header(config, replay_key(config, recorded), seeds, recorded.ground_truth);
 }
 
-StreamHeader output_header(const config::Config& config, const Stream& stream,
-                           const RunSeeds& seeds) {
-  StreamHeader h =
-      stream_header(config, replay_key(config, stream.header), seeds, stream.header.ground_truth);
-  h.collisions = stream.header.collisions;
-  return h;
+/// An empty output folder holding the replay's config.yaml.
+void prepare_output(const fs::path& out, const config::Config& config) {
+  fs::create_directories(out);
+  clear_run_folder(out);
+  write_file_atomic(out / "config.yaml", config::to_yaml(config));
 }
 
 }  // namespace
+
+fs::path recorded_stream(const fs::path& run_dir) {
+  const fs::path whole = run_dir / kStreamFile;
+  if (!fs::exists(whole) && fs::is_regular_file(part_path(whole))) return part_path(whole);
+  return whole;
+}
 
 RunSeeds replay_seeds(const config::Config& config, const StreamHeader& header,
                       std::optional<std::uint64_t> dca_seed) {
@@ -100,66 +150,88 @@ RunSeeds replay_seeds(const config::Config& config, const StreamHeader& header,
   return seeds;
 }
 
-RunSummary replay_stream(const Stream& stream, const config::Config& config, const RunSeeds& seeds,
-                         const fs::path& out, const analysis::TruthTable& truth) {
-  check_hash(stream.header.config_hash, config, ReplayLevel::stream, "stream");
-  check_length(stream, config);
-  fs::create_directories(out);
-  fs::remove(out / kRunDoneFile);
+RunSummary replay_stream(const RunModel& model, const config::Config& config,
+                         const fs::path& stream_file, const RunSeeds& seeds, const fs::path& out,
+                         bool partial) {
+  const StreamInfo info = scan_stream(stream_file, partial);
+  check_hash(info.header.config_hash, config, ReplayLevel::stream, "stream");
+  check_length(stream_file, info, config, partial);
+  prepare_output(out, config);
+  CycleStreamReader reader(stream_file, partial);
+  StreamDevice device(reader);
   robot::Classifier classifier(config.dca, seeds.dca);
-  Recorder recorder(config, stream.header.ground_truth);
-  for (std::uint64_t k = 0; k < stream.records.size(); ++k) {
-    const StreamRecord& s = stream.records[k];
-    robot::CycleRecord r = cycle_record(s, k, config);
+  Recorder recorder(config, out, output_header(config, info.header, seeds));
+  std::uint64_t cycle = 0;
+  const CycleStep step = [&](const robot::SensorFrame&) {
+    robot::CycleRecord r = cycle_record(device.current(), cycle++, config);
     // As Controller::step: this cycle's signals and antigen, tagged with the cycle index.
     r.presentations =
         classifier.cycle(r.t_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, r.cycle);
-    recorder.cycle(r, recorded_true_pose(stream, k));
-  }
-  return finish_run(recorder, classifier.finish(config.experiment.duration_s), out, truth,
-                    config::to_yaml(config), output_header(config, stream, seeds),
-                    stream.records.size());
+    return r;
+  };
+  run_loop(device, step, info.records,
+           [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
+             recorder.cycle(frame, record);
+           });
+  recorder.final_presentations(
+      classifier.finish(partial ? info.last_t_s : config.experiment.duration_s));
+  const Recording recording = recorder.finish(info.header.collisions);
+  return score_and_mark(out, model.theory(), config, recording, info.header.collisions, seeds,
+                        info.header.ground_truth, false,
+                        partial ? std::optional(PartialRun{run_cycles(config)}) : std::nullopt);
 }
 
-RunSummary replay_sensors(const fs::path& run_dir, const Stream& stream,
-                          const config::Config& config, const RunSeeds& seeds, const fs::path& out,
-                          const analysis::TruthTable& truth) {
-  if (stream.header.sensors_hash.empty())
+RunSummary replay_sensors(const RunModel& model, const config::Config& config,
+                          const fs::path& run_dir, const RunSeeds& seeds, const fs::path& out) {
+  const fs::path stream_file = run_dir / kStreamFile;
+  const StreamInfo info = scan_stream(stream_file, false);
+  if (info.header.sensors_hash.empty())
     throw InputError(run_dir.string() +
                      ": the run kept no raw sensors (dcabot run --record-sensors)");
-  check_hash(stream.header.sensors_hash, config, ReplayLevel::sensors, "sensors");
-  check_length(stream, config);
+  check_hash(info.header.sensors_hash, config, ReplayLevel::sensors, "sensors");
+  check_length(stream_file, info, config, false);
   cv::setNumThreads(1);
-  RecordedDevice device(run_dir, stream.header.sensors_hash);
-  fs::create_directories(out);
-  fs::remove(out / kRunDoneFile);
-  robot::Controller controller(config, seeds.behaviour, seeds.dca);
-  Recorder recorder(config, stream.header.ground_truth);
-  run_loop(device, controller, stream.records.size(),
-           [&](const robot::SensorFrame&, const robot::CycleRecord& record) {
-             recorder.cycle(record, recorded_true_pose(stream, record.cycle));
+  RecordedDevice device(run_dir, info.header.sensors_hash);
+  prepare_output(out, config);
+  robot::Controller controller(config, model.vision(), seeds.behaviour, seeds.dca);
+  Recorder recorder(config, out, output_header(config, info.header, seeds));
+  run_loop(device, controller_step(controller), info.records,
+           [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
+             recorder.cycle(frame, record);
            });
-  return finish_run(recorder, controller.finish(config.experiment.duration_s), out, truth,
-                    config::to_yaml(config), output_header(config, stream, seeds),
-                    stream.records.size());
+  recorder.final_presentations(controller.finish(config.experiment.duration_s));
+  const Recording recording = recorder.finish(info.header.collisions);
+  return score_and_mark(out, model.theory(), config, recording, info.header.collisions, seeds,
+                        info.header.ground_truth, false);
 }
 
-RunSummary replay(const fs::path& run_dir, const fs::path& out, const ReplayOptions& options) {
+RunSummary replay_run(const fs::path& run_dir, const fs::path& out, const ReplayOptions& options) {
   std::error_code ec;
   if (fs::equivalent(run_dir, out, ec))
     throw InputError(out.string() + ": a replay must not overwrite the run it replays");
-  if (!fs::is_regular_file(run_dir / kRunDoneFile))
-    throw InputError(run_dir.string() + ": not a complete run folder (no run.done)");
+  if (!options.partial) {
+    if (const RunCheck check = verify_run(run_dir); !check)
+      throw InputError(fmt::format(
+          "{}: not a complete run folder ({}){}", run_dir.string(), check.problem,
+          fs::exists(run_dir / kRunDoneFile) ? ""
+                                             : "; an interrupted run's recording replays with "
+                                               "--partial"));
+  } else if (options.source == ReplaySource::sensors) {
+    throw InputError("--partial replays the stream only (--from stream)");
+  }
+  if (!fs::is_regular_file(run_dir / "config.yaml"))
+    throw InputError((run_dir / "config.yaml").string() + ": missing: not a run folder");
   const config::Config config = config::load_config(run_dir / "config.yaml", options.overrides);
-  const Stream stream = read_stream(run_dir / kStreamFile);
-  const RunSeeds seeds = replay_seeds(config, stream.header, options.dca_seed);
-  const auto truth =
-      analysis::compute_truth(config.scenario, config.robot.antigen, config.analysis);
+  const fs::path stream_file = recorded_stream(run_dir);
+  const StreamHeader header = CycleStreamReader(stream_file, options.partial).header();
+  const RunSeeds seeds = replay_seeds(config, header, options.dca_seed);
   const bool sensors =
-      options.source == ReplaySource::sensors ||
-      (options.source == ReplaySource::automatic && !stream.header.sensors_hash.empty());
-  return sensors ? replay_sensors(run_dir, stream, config, seeds, out, truth)
-                 : replay_stream(stream, config, seeds, out, truth);
+      !options.partial &&
+      (options.source == ReplaySource::sensors ||
+       (options.source == ReplaySource::automatic && !header.sensors_hash.empty()));
+  const RunModel model(config, {.vision = sensors});  // before any output folder exists
+  return sensors ? replay_sensors(model, model.config(), run_dir, seeds, out)
+                 : replay_stream(model, model.config(), stream_file, seeds, out, options.partial);
 }
 
 }  // namespace dcabot::experiment

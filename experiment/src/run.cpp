@@ -1,7 +1,8 @@
-// One run: device -> controller -> recorder, cycle by cycle, then the files.
+// One run: device -> controller -> recorder, cycle by cycle, then the score.
 #include "dcabot/experiment/run.hpp"
 
 #include <fmt/format.h>
+#include <malloc.h>
 
 #include <cmath>
 #include <memory>
@@ -11,10 +12,12 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/experiment/model.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/sim/sim_device.hpp"
 #include "device.hpp"
 #include "recorder.hpp"
+#include "run_done.hpp"
 #include "run_loop.hpp"
 #include "stream_sensors.hpp"
 
@@ -45,49 +48,64 @@ fs::path run_folder(const RunKey& key) {
   return fs::path(fmt::format("M{:03d}", key.median)) / fmt::format("run{}", key.run);
 }
 
-bool run_complete(const fs::path& dir, const std::string& config_yaml) {
-  std::error_code ec;
-  if (!fs::is_regular_file(dir / kRunDoneFile, ec) || !fs::is_regular_file(dir / "config.yaml", ec))
-    return false;
-  try {
-    return read_file(dir / "config.yaml") == config_yaml;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+namespace {
 
-std::uint64_t run_cycles(const config::Config& c) {
-  const double period_s = 1.0 / c.robot.controller.rate_hz;
-  return static_cast<std::uint64_t>(std::llround(c.experiment.duration_s / period_s));
-}
-
-RunSummary run_one(const config::Config& base, const RunKey& key, const fs::path& dir,
-                   const analysis::TruthTable& truth, const RunHooks& hooks) {
-  cv::setNumThreads(1);  // parallel runs, not parallel pixels
-  const config::Config c = run_config(base, key.median);
+/// The recording of a run that is going or was cut short: the files and the stop.
+RunSummary record_and_score(const RunModel& model, const config::Config& c, const RunKey& key,
+                            const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
   const RunSeeds seeds = run_seeds(c, key);
-  fs::create_directories(dir);
-  fs::remove(dir / kRunDoneFile);
-
   DeviceHandle handle = make_device(c, seeds.world);
-  robot::Controller controller(c, seeds.behaviour, seeds.dca);
-  Recorder recorder(c, handle.sim != nullptr);
-  std::optional<SensorRecorder> sensors;
-  if (hooks.record_sensors) sensors.emplace(dir);
-  const std::uint64_t cycles = run_cycles(c);
-  run_loop(
-      *handle.device, controller, cycles,
-      [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
-        if (sensors) sensors->frame(frame);
-        recorder.cycle(record, frame.true_pose);
-      },
-      hooks.on_second);
-
+  robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca);
   StreamHeader header = stream_header(c, key, seeds, handle.sim != nullptr);
-  header.collisions = handle.sim ? handle.sim->collision_count() : 0;
-  if (sensors) header.sensors_hash = sensors->finish(stream_config_hash(c, ReplayLevel::sensors));
-  return finish_run(recorder, controller.finish(c.experiment.duration_s), dir, truth,
-                    config::to_yaml(c), header, cycles);
+  std::optional<SensorRecorder> sensors;
+  if (options.record_sensors) {
+    header.sensors_hash = stream_config_hash(c, ReplayLevel::sensors);
+    sensors.emplace(dir, header.sensors_hash);
+  }
+  Recorder recorder(c, dir, header);
+  const std::uint64_t cycles = run_cycles(c);
+  try {
+    run_loop(
+        *handle.device, controller_step(controller), cycles,
+        [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
+          if (sensors) sensors->frame(frame);
+          recorder.cycle(frame, record);
+        },
+        hooks);
+  } catch (const std::exception& e) {
+    if (sensors) sensors->abandon();
+    recorder.abandon();
+    write_error(dir, e.what(), recorder.recording(), cycles);
+    throw;
+  }
+  recorder.final_presentations(controller.finish(c.experiment.duration_s));
+  const int collisions = handle.sim ? handle.sim->collision_count() : 0;
+  const Recording recording = recorder.finish(collisions);
+  if (sensors) sensors->finish();
+  return score_and_mark(dir, model.theory(), c, recording, collisions, seeds, header.ground_truth,
+                        options.record_sensors);
+}
+
+}  // namespace
+
+RunSummary run_one(const RunModel& model, const RunKey& key, const fs::path& dir,
+                   const RunOptions& options, const RunHooks& hooks) {
+  cv::setNumThreads(1);  // parallel runs, not parallel pixels
+  // Every camera frame allocates and frees image-sized buffers (vision): keep
+  // them in the heap instead of mapping fresh pages each frame (glibc's
+  // dynamic thresholds otherwise cost about a quarter of a run in page faults).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  const config::Config c = run_config(model.config(), key.median);  // referred to, not copied
+  fs::create_directories(dir);
+  clear_run_folder(dir);
+  write_file_atomic(dir / "config.yaml", config::to_yaml(c));  // first: a cut run keeps it
+  try {
+    return record_and_score(model, c, key, dir, options, hooks);
+  } catch (const std::exception& e) {
+    if (!fs::exists(dir / kErrorFile)) write_error(dir, e.what(), {}, run_cycles(c));
+    throw;
+  }
 }
 
 }  // namespace dcabot::experiment

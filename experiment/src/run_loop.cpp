@@ -1,5 +1,7 @@
 #include "run_loop.hpp"
 
+#include <fmt/format.h>
+
 namespace dcabot::experiment {
 namespace {
 
@@ -14,17 +16,23 @@ struct ActiveDevice {
 
 }  // namespace
 
-void run_loop(robot::Device& device, robot::Controller& controller, std::uint64_t cycles,
-              const CycleSink& each, const std::function<void(double t_s)>& on_second) {
+CycleStep controller_step(robot::Controller& controller) {
+  return [&controller](const robot::SensorFrame& frame) { return controller.step(frame); };
+}
+
+void run_loop(robot::Device& device, const CycleStep& step, std::uint64_t cycles,
+              const CycleSink& each, const RunHooks& hooks) {
   const ActiveDevice active(device);
   double next_second_s = 1.0;
   for (std::uint64_t k = 0; k < cycles; ++k) {
+    if (hooks.stop_requested && hooks.stop_requested())
+      throw RunStopped(fmt::format("stopped by a signal after {} of {} cycles", k, cycles));
     const robot::SensorFrame frame = device.read();
-    const robot::CycleRecord record = controller.step(frame);
+    const robot::CycleRecord record = step(frame);
     each(frame, record);
     device.write(record.command);
-    if (on_second && frame.stamp_s + 1e-9 >= next_second_s) {
-      on_second(frame.stamp_s);
+    if (hooks.on_second && frame.stamp_s + 1e-9 >= next_second_s) {
+      hooks.on_second(frame.stamp_s);
       next_second_s += 1.0;
     }
   }

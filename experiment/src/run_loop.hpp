@@ -1,23 +1,31 @@
 #pragma once
 // The one control loop of dcabot (DESIGN.md section 10), shared by a run, a
-// sensors replay and a calibration walk:
-//   device.read -> controller.step -> each(frame, record) -> device.write(command)
+// paired or stream replay, a sensors replay and a calibration walk:
+//   device.read -> step(frame) -> each(frame, record) -> device.write(command)
 // with the device activated before the first cycle and deactivated after the
-// last, however the loop ends.
+// last, however the loop ends. `step` is the Controller, or a replay's
+// classifier on the recorded cycle.
 #include <cstdint>
 #include <functional>
 
+#include "dcabot/experiment/run.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::experiment {
 
+/// What decides a cycle from its frame.
+using CycleStep = std::function<robot::CycleRecord(const robot::SensorFrame&)>;
 /// What the loop hands on every cycle (recorders, calibration).
 using CycleSink = std::function<void(const robot::SensorFrame&, const robot::CycleRecord&)>;
 
-/// Runs `cycles` control cycles. `on_second` (optional) is called after every
-/// whole second of the frames' time.
-void run_loop(robot::Device& device, robot::Controller& controller, std::uint64_t cycles,
-              const CycleSink& each, const std::function<void(double t_s)>& on_second = {});
+/// The Controller as a CycleStep.
+CycleStep controller_step(robot::Controller& controller);
+
+/// Runs `cycles` control cycles. hooks.on_second (optional) is called after
+/// every whole second of the frames' time; hooks.stop_requested is polled
+/// before each cycle and ends the loop with RunStopped.
+void run_loop(robot::Device& device, const CycleStep& step, std::uint64_t cycles,
+              const CycleSink& each, const RunHooks& hooks = {});
 
 }  // namespace dcabot::experiment

@@ -1,15 +1,19 @@
-// sensors.bin: magic, version, text header, then one length-prefixed record
-// per SensorFrame (experiment/STREAM-FORMAT.md); images go to camera.avi.
+// sensors.bin (version 2): a checked text header, then one length-prefixed
+// record per SensorFrame in checked blocks (experiment/STREAM-FORMAT.md);
+// images go to camera.avi.
 #include "stream_sensors.hpp"
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
 
+#include "blocks.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
+#include "part_file.hpp"
 #include "stream_binary.hpp"
 #include "stream_header.hpp"
 
@@ -19,8 +23,15 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::string_view kMagic{"DCASENS\n", 8};
-constexpr const char* kTempVideo = "camera.tmp.avi";  // the extension picks the container
-enum Flags : std::uint32_t { kEncoders = 1, kOdometry = 2, kLaser = 4, kCamera = 8, kStalled = 16 };
+constexpr const char* kTempVideo = "camera.part.avi";  // the extension picks the container
+enum Flags : std::uint32_t {
+  kEncoders = 1,
+  kOdometry = 2,
+  kLaser = 4,
+  kCamera = 8,
+  kStalled = 16,
+  kTruePose = 32,  ///< the simulator's pose (the recorder's, never the controller's)
+};
 
 std::uint32_t flags_of(const robot::SensorFrame& f) {
   std::uint32_t flags = 0;
@@ -29,6 +40,7 @@ std::uint32_t flags_of(const robot::SensorFrame& f) {
   if (f.laser) flags |= kLaser;
   if (f.camera) flags |= kCamera;
   if (f.stalled) flags |= kStalled;
+  if (f.true_pose) flags |= kTruePose;
   return flags;
 }
 
@@ -62,56 +74,101 @@ void put_frame(std::string& out, const robot::SensorFrame& f, std::uint64_t imag
     put_i32(out, f.camera->height_px);
     put_u64(out, image_index);
   }
+  if (const auto& p = f.true_pose)
+    for (double v : {p->x_m, p->y_m, p->heading_deg}) put_f64(out, v);
+}
+
+/// Throws (through `in`) unless v is finite.
+double finite(binary::Reader& in, const char* what) {
+  const double v = in.f64();
+  if (!std::isfinite(v)) in.fail(std::string(what) + " is not a finite number");
+  return v;
+}
+
+/// A count of items of `item_bytes` each that must fit in what is left of the record.
+std::uint32_t count_of(binary::Reader& in, std::size_t item_bytes, const char* what) {
+  const std::uint32_t n = in.u32();
+  if (std::size_t{n} * item_bytes > in.remaining())
+    in.fail(fmt::format("{} count {} does not fit in the frame record", what, n));
+  return n;
 }
 
 robot::SensorFrame get_frame(binary::Reader& in) {
   robot::SensorFrame f;
-  f.stamp_s = in.f64();
+  f.stamp_s = finite(in, "stamp_s");
   const std::uint32_t flags = in.u32();
-  if (flags & kEncoders) f.encoders = robot::EncoderReading{in.f64(), in.i64(), in.i64()};
+  if (flags >= 2 * kTruePose) in.fail(fmt::format("unknown frame flags {}", flags));
+  if (flags & kEncoders) {
+    const double stamp_s = finite(in, "encoder stamp_s");
+    const std::int64_t left = in.i64();
+    f.encoders = robot::EncoderReading{stamp_s, left, in.i64()};
+  }
   if (flags & kOdometry) {
     robot::OdometryReading o;
     for (double* v : {&o.stamp_s, &o.x_m, &o.y_m, &o.heading_rad, &o.v_mps, &o.omega_radps})
-      *v = in.f64();
+      *v = finite(in, "odometry");
     f.odometry = o;
   }
   if (flags & kLaser) {
     robot::LaserScan l;
     for (double* v : {&l.stamp_s, &l.angle_min_rad, &l.angle_increment_rad, &l.range_max_m})
-      *v = in.f64();
-    l.range_m.resize(in.u32());
-    for (float& r : l.range_m) r = in.f32();
+      *v = finite(in, "laser");
+    l.range_m.resize(count_of(in, 4, "laser range"));
+    for (float& r : l.range_m) {
+      r = in.f32();
+      if (!std::isfinite(r) || r < 0) in.fail("a laser range is not a finite distance");
+    }
     f.laser = std::move(l);
   }
-  f.sonar.resize(in.u32());
+  f.sonar.resize(count_of(in, 20, "sonar echo"));
   for (robot::SonarEcho& e : f.sonar) {
-    e.stamp_s = in.f64();
+    e.stamp_s = finite(in, "sonar stamp_s");
     e.index = in.i32();
-    e.range_m = in.f64();
+    e.range_m = finite(in, "sonar range_m");
   }
   if (flags & kCamera) {
     robot::CameraImage image;
-    image.stamp_s = in.f64();
+    image.stamp_s = finite(in, "camera stamp_s");
     image.width_px = in.i32();
     image.height_px = in.i32();
+    if (image.width_px < 1 || image.height_px < 1 || image.width_px > 10000 ||
+        image.height_px > 10000)
+      in.fail(fmt::format("camera image size {}x{} out of range", image.width_px, image.height_px));
     in.u64();  // image index: images are in camera.avi in frame order
     f.camera = std::move(image);
   }
   f.stalled = (flags & kStalled) != 0;
+  if (flags & kTruePose) {
+    const double x_m = finite(in, "true x_m"), y_m = finite(in, "true y_m");
+    f.true_pose = config::Pose2{x_m, y_m, finite(in, "true heading_deg")};
+  }
   return f;
 }
 
 }  // namespace
 
-SensorRecorder::SensorRecorder(fs::path dir) : dir_(std::move(dir)) {}
+SensorRecorder::SensorRecorder(fs::path dir, const std::string& sensors_hash)
+    : dir_(std::move(dir)),
+      part_(std::make_unique<PartFile>(dir_ / kSensorsFile)),
+      blocks_(std::make_unique<BlockWriter>(*part_, kMagic, kSensorsVersion,
+                                            fmt::format("sensors_hash: {}\n", sensors_hash))),
+      sensors_hash_(sensors_hash) {}
+
 SensorRecorder::~SensorRecorder() = default;
 
 void SensorRecorder::frame(const robot::SensorFrame& f) {
-  std::string record;
-  put_frame(record, f, images_);
-  binary::put_u32(records_, static_cast<std::uint32_t>(record.size()));
-  records_ += record;
+  record_.clear();
+  binary::put_u32(record_, 0);  // the frame's length, filled in below
+  put_frame(record_, f, images_);
+  const auto length = static_cast<std::uint32_t>(record_.size() - 4);
+  for (int i = 0; i < 4; ++i)
+    record_[static_cast<std::size_t>(i)] = static_cast<char>(length >> (8 * i));
+  blocks_->add(record_);
   ++frames_;
+  if (f.stamp_s >= next_flush_s_) {  // at least once a second of the run's time
+    blocks_->flush();
+    next_flush_s_ = std::floor(f.stamp_s) + 1.0;
+  }
   if (!f.camera) return;
   const robot::CameraImage& image = *f.camera;
   if (!video_) {
@@ -128,52 +185,59 @@ void SensorRecorder::frame(const robot::SensorFrame& f) {
   // The CameraImage is RGB; cv::Mat over its bytes without a copy, then BGR for the writer.
   const cv::Mat rgb(image.height_px, image.width_px, CV_8UC3,
                     const_cast<std::uint8_t*>(image.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  video_->write(bgr);
+  cv::cvtColor(rgb, bgr_, cv::COLOR_RGB2BGR);
+  video_->write(bgr_);
   ++images_;
 }
 
-std::string SensorRecorder::finish(const std::string& sensors_hash) {
-  if (video_) {
-    video_->release();
-    fs::rename(dir_ / kTempVideo, dir_ / kCameraFile);
-  }
-  const std::string header = fmt::format(
-      "sensors_hash: {}\nframes: {}\ncamera: {}\nimages: {}\n", sensors_hash, frames_,
+void SensorRecorder::close_video() {
+  if (!video_) return;
+  video_->release();
+  video_.reset();
+  fs::rename(dir_ / kTempVideo, dir_ / kCameraFile);
+}
+
+std::string SensorRecorder::finish() {
+  close_video();
+  blocks_->finish(fmt::format(
+      "frames: {}\ncamera: {}\nimages: {}\n", frames_,
       images_ > 0 ? fmt::format("{} FFV1 {}x{} RGB8 as BGR", kCameraFile, width_px_, height_px_)
                   : std::string("none"),
-      images_);
-  std::string out(kMagic);
-  binary::put_u32(out, kSensorsVersion);
-  binary::put_u32(out, static_cast<std::uint32_t>(header.size()));
-  out += header;
-  binary::put_u64(out, frames_);
-  out += records_;
-  write_file_atomic(dir_ / kSensorsFile, out);
-  return sensors_hash;
+      images_));
+  part_->commit();
+  return sensors_hash_;
+}
+
+void SensorRecorder::abandon() noexcept {
+  try {
+    close_video();
+    blocks_->flush();
+    part_->commit();
+  } catch (...) {  // best effort: the run is failing already
+  }
 }
 
 RecordedDevice::RecordedDevice(const fs::path& dir, const std::string& sensors_hash) : dir_(dir) {
   const fs::path file = dir / kSensorsFile;
   if (!fs::is_regular_file(file))
     throw InputError(file.string() + ": no raw sensors (record with dcabot run --record-sensors)");
-  const std::string bytes = read_file(file);
-  binary::Reader in(bytes, file.string());
-  if (in.bytes(kMagic.size()) != kMagic) in.fail("not a dcabot sensor recording (bad magic)");
-  if (in.u32() != kSensorsVersion) in.fail("unknown sensors.bin version");
-  const HeaderFields header(in.bytes(in.u32()), file.string());
-  if (header.text("sensors_hash") != sensors_hash)
-    in.fail("recorded with another configuration than its stream.bin names");
-  const std::uint64_t count = in.u64();
-  for (std::uint64_t k = 0; k < count; ++k) {
-    const std::uint32_t size = in.u32();
-    binary::Reader record(in.bytes(size), file.string());
-    frames_.push_back(get_frame(record));
-    if (record.remaining() != 0) record.fail("frame record longer than its fields");
+  {
+    // A first pass checks every block and reads the trailer before a frame is used.
+    BlockReader check(file, kMagic, kSensorsVersion, false);
+    Block block;
+    while (check.next(block)) {
+    }
+    frames_ = check.records();
+    const HeaderFields trailer(check.trailer(), file.string());
+    if (trailer.u64("frames") != frames_)
+      check.fail(check.offset(), "the end block's frame count differs from the blocks'");
+    images_ = trailer.u64("images");
   }
-  if (in.remaining() != 0) in.fail("bytes after the last frame");
-  if (header.u64("images") > 0) {
+  reader_ = std::make_unique<BlockReader>(file, kMagic, kSensorsVersion, false);
+  const HeaderFields header(reader_->header_text(), file.string());
+  if (header.text("sensors_hash") != sensors_hash)
+    reader_->fail(0, "recorded with another configuration than its stream.bin names");
+  if (images_ > 0) {
     video_ = std::make_unique<cv::VideoCapture>((dir / kCameraFile).string(), cv::CAP_FFMPEG);
     if (!video_->isOpened()) throw InputError((dir / kCameraFile).string() + ": cannot open");
   }
@@ -181,9 +245,25 @@ RecordedDevice::RecordedDevice(const fs::path& dir, const std::string& sensors_h
 
 RecordedDevice::~RecordedDevice() = default;
 
+robot::SensorFrame RecordedDevice::next_frame() {
+  while (in_block_ >= block_.count) {
+    if (!reader_->next(block_)) throw std::out_of_range("RecordedDevice: no more recorded frames");
+    in_block_ = 0;
+    at_ = 0;
+  }
+  binary::Reader in(block_.payload, reader_->name());
+  in.bytes(at_);
+  const std::uint32_t size = in.u32();
+  binary::Reader record(in.bytes(size), reader_->name());
+  robot::SensorFrame f = get_frame(record);
+  if (record.remaining() != 0) record.fail("frame record longer than its fields");
+  at_ += 4 + size;
+  ++in_block_;
+  return f;
+}
+
 robot::SensorFrame RecordedDevice::read() {
-  if (next_ >= frames_.size()) throw std::out_of_range("RecordedDevice: no more recorded frames");
-  robot::SensorFrame f = frames_[next_++];
+  robot::SensorFrame f = next_frame();
   if (f.camera) {
     cv::Mat bgr;
     if (!video_ || !video_->read(bgr) || bgr.cols != f.camera->width_px ||

@@ -4,9 +4,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <opencv2/core/mat.hpp>
 #include <string>
-#include <vector>
 
+#include "blocks.hpp"
 #include "dcabot/robot_io/device.hpp"
 
 namespace cv {
@@ -16,48 +17,69 @@ class VideoCapture;
 
 namespace dcabot::experiment {
 
+class PartFile;
+
 inline constexpr const char* kSensorsFile = "sensors.bin";
 inline constexpr const char* kCameraFile = "camera.avi";
-inline constexpr std::uint32_t kSensorsVersion = 1;
+inline constexpr std::uint32_t kSensorsVersion = 2;
 
-/// Collects every frame of a run; finish() writes the files (whole, renamed).
+/// Writes every frame of a run as it comes (sensors.bin.part, camera.part.avi;
+/// renamed by finish()), flushing at least once a second of the frames' time.
 class SensorRecorder {
  public:
-  explicit SensorRecorder(std::filesystem::path dir);
+  /// The header names `sensors_hash` (stream_config_hash at the sensors level).
+  SensorRecorder(std::filesystem::path dir, const std::string& sensors_hash);
   ~SensorRecorder();
   SensorRecorder(const SensorRecorder&) = delete;
   SensorRecorder& operator=(const SensorRecorder&) = delete;
 
   void frame(const robot::SensorFrame& frame);
-  /// Writes sensors.bin (its header names `sensors_hash`) and closes camera.avi;
-  /// returns `sensors_hash` for the stream's header.
-  std::string finish(const std::string& sensors_hash);
+  /// The end block, camera.avi closed, both renamed; returns the sensors hash
+  /// for the stream's header.
+  std::string finish();
+  /// An interrupted run: what was recorded, renamed, without an end block.
+  void abandon() noexcept;
 
  private:
+  void close_video();
+
   std::filesystem::path dir_;
-  std::string records_;
+  std::unique_ptr<PartFile> part_;
+  std::unique_ptr<BlockWriter> blocks_;
+  std::string sensors_hash_;
+  std::string record_;
+  double next_flush_s_{1.0};
   std::uint64_t frames_{0};
   std::uint64_t images_{0};
   std::unique_ptr<cv::VideoWriter> video_;
+  cv::Mat bgr_;
   int width_px_{0}, height_px_{0};
 };
 
-/// Plays a recorded run's frames back in order; commands are ignored (the
-/// recorded path is fixed). read() past the end throws std::out_of_range.
+/// Plays a recorded run's frames back in order, a block at a time; commands
+/// are ignored (the recorded path is fixed). read() past the end throws
+/// std::out_of_range.
 class RecordedDevice : public robot::Device {
  public:
-  /// InputError if sensors.bin is missing or malformed, or its hash is not `sensors_hash`.
+  /// InputError if sensors.bin is missing, damaged, cut short, or its hash is
+  /// not `sensors_hash` (every block is checked before the first frame).
   RecordedDevice(const std::filesystem::path& dir, const std::string& sensors_hash);
   ~RecordedDevice() override;
 
   robot::SensorFrame read() override;
   void write(const robot::DriveCommand&) override {}
-  std::uint64_t frames() const { return frames_.size(); }
+  std::uint64_t frames() const { return frames_; }
 
  private:
+  robot::SensorFrame next_frame();
+
   std::filesystem::path dir_;
-  std::vector<robot::SensorFrame> frames_;
-  std::size_t next_{0};
+  std::unique_ptr<BlockReader> reader_;
+  Block block_;
+  std::uint32_t in_block_{0};
+  std::size_t at_{0};
+  std::uint64_t frames_{0};
+  std::uint64_t images_{0};
   std::unique_ptr<cv::VideoCapture> video_;
 };
 

@@ -13,10 +13,11 @@
 #include <mutex>
 #include <thread>
 
-#include "dcabot/analysis/truth.hpp"
+#include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/experiment/model.hpp"
 #include "paired.hpp"
 #include "progress.hpp"
 
@@ -59,23 +60,28 @@ namespace {
 
 std::string key_name(const RunKey& key) { return run_folder(key).generic_string(); }
 
-/// Runs whose folder is complete are skipped; a folder holding another
+/// Runs whose folder is complete are skipped; one whose files are not those
+/// its run.done lists is redone (and said so); a folder holding another
 /// configuration's complete run is refused unless forced.
 std::vector<RunKey> runs_to_do(const config::Config& base, const std::vector<RunKey>& runs,
-                               const fs::path& dir, bool force, int& skipped) {
+                               const fs::path& dir, bool force, int& skipped, std::ostream& log) {
   std::vector<RunKey> todo;
   for (const RunKey& key : runs) {
     const fs::path run_dir = dir / run_folder(key);
-    const std::string expected = config::to_yaml(run_config(base, key.median));
-    if (run_complete(run_dir, expected)) {
-      ++skipped;
-      continue;
+    if (fs::exists(run_dir / kRunDoneFile)) {
+      if (const RunCheck check = verify_run(run_dir); !check) {
+        log << fmt::format("sweep: {}: {}: redoing the run\n", key_name(key), check.problem);
+      } else if (read_file(run_dir / "config.yaml") ==
+                 config::to_yaml(run_config(base, key.median))) {
+        ++skipped;
+        continue;
+      } else if (!force) {
+        throw InputError(fmt::format(
+            "{}: holds a complete run made with a different configuration; use another --out, "
+            "or --force to replace it",
+            (run_dir / "config.yaml").string()));
+      }
     }
-    if (!force && fs::exists(run_dir / kRunDoneFile))
-      throw InputError(fmt::format(
-          "{}: holds a complete run made with a different configuration; use another --out, "
-          "or --force to replace it",
-          (run_dir / "config.yaml").string()));
     todo.push_back(key);
   }
   return todo;
@@ -91,12 +97,12 @@ void check_sweep_config(const fs::path& dir, const std::string& yaml, bool force
 }
 
 std::string run_line(const RunKey& key, const RunSummary& s, double wall_s, double sim_s) {
-  auto rate = [](double r) { return r < 0 ? std::string("-") : fmt::format("{:.3f}", r); };
   return fmt::format(
       "{} done: {} presentations, {} antigen types, {} collisions, final FP {} FN {} "
       "({:.1f} s, {:.0f}x real time)",
-      key_name(key), s.presentations, s.antigen_types, s.collisions, rate(s.final_fp_rate),
-      rate(s.final_fn_rate), wall_s, sim_s / wall_s);
+      key_name(key), s.presentations, s.antigen_types, s.collisions,
+      analysis::rate_text(s.final_fp_rate, 3), analysis::rate_text(s.final_fn_rate, 3), wall_s,
+      sim_s / wall_s);
 }
 
 }  // namespace
@@ -109,7 +115,8 @@ config::Config sweep_base(const config::Config& config) {
 }
 
 SweepResult sweep(const config::Config& input, const SweepOptions& options) {
-  const config::Config base = sweep_base(input);
+  const RunModel model(sweep_base(input));  // before any folder: a bad input leaves none
+  const config::Config& base = model.config();
   SweepResult result;
   result.dir = options.out.empty() ? fs::path(base.experiment.output) : options.out;
   std::ostream& log = options.log ? *options.log : std::cerr;
@@ -120,7 +127,7 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
   std::vector<RunKey> runs = run_list(base);
   if (options.shard) runs = shard_runs(runs, *options.shard);
   const std::vector<RunKey> todo =
-      runs_to_do(base, runs, result.dir, options.force, result.skipped);
+      runs_to_do(base, runs, result.dir, options.force, result.skipped, log);
   const int jobs = std::max(
       1, options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency()));
   const bool bar =
@@ -128,8 +135,6 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
                                                  options.log == nullptr && isatty(STDERR_FILENO));
   log << fmt::format("sweep: {} runs ({} complete already, {} to do), {} at a time, into {}\n",
                      runs.size(), result.skipped, todo.size(), jobs, result.dir.string());
-  const analysis::TruthTable truth =
-      analysis::compute_truth(base.scenario, base.robot.antigen, base.analysis);
 
   std::atomic<std::size_t> next{0};
   std::mutex failures_mutex;
@@ -150,7 +155,7 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
             progress.add_sim_seconds(t_s - sim_s);
             sim_s = t_s;
           };
-          const RunSummary summary = run_one(base, key, run_dir, truth, hooks);
+          const RunSummary summary = run_one(model, key, run_dir, {}, hooks);
           const double wall_s =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           progress.run_finished(run_line(key, summary, wall_s, base.experiment.duration_s));
@@ -159,7 +164,8 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
           std::error_code ec;
           fs::create_directories(run_dir, ec);
           try {
-            write_file_atomic(run_dir / "error.txt", std::string(e.what()) + "\n");
+            if (!fs::exists(run_dir / kErrorFile))  // run_one wrote a fuller one
+              write_file_atomic(run_dir / kErrorFile, std::string(e.what()) + "\n");
           } catch (...) {  // the failure is still reported below
           }
           progress.run_finished(fmt::format("{} FAILED: {}", key_name(key), e.what()));
@@ -170,7 +176,7 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
     };
     if (base.sweep.pairing == config::Pairing::paired) {
       // One simulation per run index, every median replayed on its stream (paired.cpp).
-      result.failures = run_paired(base, todo, result.dir, truth, jobs, progress).failures;
+      result.failures = run_paired(model, todo, result.dir, jobs, progress).failures;
     } else {
       std::vector<std::thread> pool;
       for (int j = 1; j < std::min<int>(jobs, static_cast<int>(todo.size())); ++j)
@@ -184,7 +190,7 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
             [](const RunFailure& a, const RunFailure& b) {
               return std::pair(a.key.median, a.key.run) < std::pair(b.key.median, b.key.run);
             });
-  if (!options.shard) merge(result.dir, options.figures, log, &base, &truth);
+  if (!options.shard) merge(result.dir, options.figures, log, &model);
   return result;
 }
 

@@ -111,10 +111,10 @@ TEST(AnalysisCoverage, EdgeCases) {
 // Antigen types of square (sx, 0) segment s in the default 300 mm / 30 deg encoding.
 std::uint64_t type(int sx, int segment) { return robot::encode_antigen({sx, 0, segment}); }
 
-TruthTable three_anomalous_two_normal() {
-  TruthTable t;
+TheoreticalModel three_anomalous_two_normal() {
+  TheoreticalModel t;
   for (int s = 0; s < 5; ++s) {
-    TruthEntry e;
+    TheoreticalEntry e;
     e.antigen = type(1, s);
     e.square_x = 1;
     e.segment = s;
@@ -128,7 +128,7 @@ TruthTable three_anomalous_two_normal() {
 TEST(AnalysisCoverage, AntigenTypesPresented) {
   // Robot antigen: anomalous types 0 and 1 (twice), normal type 3, and one
   // type outside the table. True antigen: anomalous 2 only, and normal 4.
-  const TruthTable truth = three_anomalous_two_normal();
+  const TheoreticalModel truth = three_anomalous_two_normal();
   const std::vector<PresentationRecord> presented{{1.0, 0, type(1, 0), 1, type(1, 2)},
                                                   {1.0, 1, type(1, 1), 0, type(1, 2)},
                                                   {2.0, 2, type(1, 1), 1, type(1, 4)},
@@ -156,10 +156,10 @@ TEST(AnalysisCoverage, AntigenTypesPresented) {
 }
 
 TEST(AnalysisCoverage, AntigenFractionsUndefinedWithoutTypes) {
-  const AntigenCoverage none = antigen_coverage({}, AntigenSource::robot, TruthTable{});
+  const AntigenCoverage none = antigen_coverage({}, AntigenSource::robot, TheoreticalModel{});
   EXPECT_FALSE(none.fraction_presented());
   EXPECT_FALSE(none.fraction_anomalous_presented());
-  TruthTable normal = three_anomalous_two_normal();
+  TheoreticalModel normal = three_anomalous_two_normal();
   for (auto& e : normal.entries) e.anomalous = 0;
   const AntigenCoverage c = antigen_coverage({}, AntigenSource::robot, normal);
   EXPECT_DOUBLE_EQ(*c.fraction_presented(), 0.0);

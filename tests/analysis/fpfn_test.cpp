@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <set>
 
 #include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/dca/mcav.hpp"
 #include "dcabot/robot_io/antigen.hpp"
@@ -17,8 +21,8 @@ const std::uint64_t kB = robot::encode_antigen({1, 1, 1});    // normal
 const std::uint64_t kC = robot::encode_antigen({1, 1, 2});    // normal
 const std::uint64_t kD = robot::encode_antigen({50, 50, 0});  // not in the table: normal
 
-TruthTable small_truth() {
-  TruthTable t;
+TheoreticalModel small_theory() {
+  TheoreticalModel t;
   t.entries = {{kA, 1, 1, 0, 1.0, 1, 100}, {kB, 1, 1, 1, 0.0, 0, 100}, {kC, 1, 1, 2, 0.2, 0, 100}};
   return t;
 }
@@ -38,8 +42,8 @@ std::vector<PresentationRecord> small_stream() {
 // Hand-computed: at t = 1 only A (TP); t = 2 A TP, B FP, D FP; t = 3 A FN, B TN,
 // D FP; t = 4 as t = 3 plus C TN.
 TEST(AnalysisFpfn, HandMadeStream) {
-  const auto truth = small_truth();
-  const auto rows = compute_fpfn(small_stream(), AntigenSource::robot, truth, 0.6, 1.0, 4.0);
+  const auto theory = small_theory();
+  const auto rows = compute_fpfn(small_stream(), AntigenSource::robot, theory, 0.6, 1.0, 4.0);
   EXPECT_EQ(fpfn_csv(rows),
             "t_s,fp_rate,fn_rate,tp,fp,tn,fn,types_seen,presentations\n"
             "1.000,,0.000000,1,0,0,0,1,1\n"
@@ -54,7 +58,7 @@ TEST(AnalysisFpfn, HandMadeStream) {
 TEST(AnalysisFpfn, TruePoseVariantUsesTrueAntigen) {
   // Every copy's true antigen is B (normal): one type, TN or FP only, FN rate undefined.
   const auto rows =
-      compute_fpfn(small_stream(), AntigenSource::true_pose, small_truth(), 0.6, 1.0, 2.0);
+      compute_fpfn(small_stream(), AntigenSource::true_pose, small_theory(), 0.6, 1.0, 2.0);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].fp, 1u);  // B 1/1 at t = 1
   EXPECT_FALSE(rows[0].fn_rate.has_value());
@@ -65,7 +69,7 @@ TEST(AnalysisFpfn, TruePoseVariantUsesTrueAntigen) {
 
 TEST(AnalysisFpfn, NothingPresentedGivesEmptyRates) {
   const auto rows = compute_fpfn(std::vector<PresentationRecord>{}, AntigenSource::robot,
-                                 small_truth(), 0.6, 0.5, 1.0);
+                                 small_theory(), 0.6, 0.5, 1.0);
   EXPECT_EQ(fpfn_csv(rows),
             "t_s,fp_rate,fn_rate,tp,fp,tn,fn,types_seen,presentations\n"
             "0.500,,,0,0,0,0,0,0\n1.000,,,0,0,0,0,0,0\n");
@@ -73,9 +77,9 @@ TEST(AnalysisFpfn, NothingPresentedGivesEmptyRates) {
 
 // The incremental tracker against a from-scratch recount with the DCA's own MCAV table.
 TEST(AnalysisFpfn, IncrementalMatchesRecountOnRandomStream) {
-  TruthTable truth;
+  TheoreticalModel theory;
   for (int s = 0; s < 12; ++s) {
-    truth.entries.push_back({robot::encode_antigen({0, 0, s}), 0, 0, s, 0, s % 3 == 0 ? 1 : 0, 1});
+    theory.entries.push_back({robot::encode_antigen({0, 0, s}), 0, 0, s, 0, s % 3 == 0 ? 1 : 0, 1});
   }
   Rng rng(7);
   std::vector<PresentationRecord> stream;
@@ -84,7 +88,7 @@ TEST(AnalysisFpfn, IncrementalMatchesRecountOnRandomStream) {
     const std::uint64_t type = robot::encode_antigen({0, 0, static_cast<int>(rng.below(15))});
     stream.push_back({i * 0.01, 0, type, rng.uniform01() < 0.55 ? 1 : 0, type});
   }
-  const auto rows = compute_fpfn(stream, AntigenSource::robot, truth, 0.6, 1.0, 30.0);
+  const auto rows = compute_fpfn(stream, AntigenSource::robot, theory, 0.6, 1.0, 30.0);
   ASSERT_EQ(rows.size(), 30u);
   for (const auto& row : rows) {
     dca::McavTable table;
@@ -93,7 +97,7 @@ TEST(AnalysisFpfn, IncrementalMatchesRecountOnRandomStream) {
     }
     std::uint64_t tp = 0, fp = 0, tn = 0, fn = 0;
     for (const auto& [type, entry] : table.entries()) {
-      const TruthEntry* e = truth.find(type);
+      const TheoreticalEntry* e = theory.find(type);
       const bool actual = e != nullptr && e->anomalous == 1;
       const bool predicted = table.anomalous(type, 0.6);
       (actual ? (predicted ? tp : fn) : (predicted ? fp : tn)) += 1;
@@ -108,7 +112,7 @@ TEST(AnalysisFpfn, IncrementalMatchesRecountOnRandomStream) {
 
 TEST(AnalysisFpfn, CsvReadsBackAndRejectsBadRows) {
   const auto rows =
-      compute_fpfn(small_stream(), AntigenSource::robot, small_truth(), 0.6, 1.0, 4.0);
+      compute_fpfn(small_stream(), AntigenSource::robot, small_theory(), 0.6, 1.0, 4.0);
   const std::string csv = fpfn_csv(rows);
   EXPECT_EQ(fpfn_csv(parse_fpfn(csv, "fpfn.csv")), csv);
   const std::string header(kFpfnHeader);
@@ -118,12 +122,56 @@ TEST(AnalysisFpfn, CsvReadsBackAndRejectsBadRows) {
   EXPECT_THROW(parse_fpfn("t_s,fp\n", "f.csv"), InputError);
 }
 
-TEST(AnalysisFpfn, DcaPresentationsUseTheirAntigen) {
-  std::vector<dca::Presentation> ps{{0.5, 0, kA, 1, 0}, {0.5, 1, kB, 1, 0}};  // context 0
-  const auto rows = compute_fpfn(ps, small_truth(), 0.6, 1.0, 1.0);
-  ASSERT_EQ(rows.size(), 1u);
-  EXPECT_EQ(rows[0].fn, 1u);
-  EXPECT_EQ(rows[0].tn, 1u);
+TEST(AnalysisFpfn, ScorerEmitsEachRowAsSoonAsItIsKnown) {
+  // Hand-computed with small_stream(): the row of t = 1 is due when the
+  // presentation at 1.2 arrives (not before), t = 2 and 3 when 3.5 arrives.
+  const TheoreticalModel theory = small_theory();
+  std::vector<double> emitted;
+  FpfnScorer scorer(theory, 0.6, 1.0, 4.0, [&](const FpfnRow& r) { emitted.push_back(r.t_s); });
+  scorer.add(0.5, kA, 1);
+  EXPECT_TRUE(emitted.empty());
+  scorer.add(1.0, kB, 0);  // on the report time: still counts for t = 1
+  EXPECT_TRUE(emitted.empty());
+  scorer.add(1.2, kB, 0);
+  EXPECT_EQ(emitted, (std::vector<double>{1.0}));
+  scorer.add(3.5, kC, 1);
+  EXPECT_EQ(emitted, (std::vector<double>{1.0, 2.0, 3.0}));
+  EXPECT_THROW(scorer.add(3.4, kC, 1), std::invalid_argument);
+  scorer.finish();
+  EXPECT_EQ(emitted, (std::vector<double>{1.0, 2.0, 3.0, 4.0}));
+  EXPECT_THROW(FpfnScorer(theory, 0.6, 0.0, 4.0, [](const FpfnRow&) {}), std::invalid_argument);
+}
+
+TEST(AnalysisFpfn, ScoreRunReadsPresentationsAndWritesBothFiles) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("dcabot_fpfn_score_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir / "presentations.csv", presentation_records_csv(small_stream()));
+  config::AnalysisSpec analysis;
+  analysis.mcav_threshold = 0.6;
+  analysis.report_period_s = 1.0;
+  const RunScore score = score_run(dir, small_theory(), analysis, 4.0, true);
+  const auto expected =
+      compute_fpfn(small_stream(), AntigenSource::robot, small_theory(), 0.6, 1.0, 4.0);
+  EXPECT_EQ(read_file(dir / "fpfn.csv"), fpfn_csv(expected));
+  EXPECT_EQ(read_file(dir / "fpfn_truepose.csv"),
+            fpfn_csv(compute_fpfn(small_stream(), AntigenSource::true_pose, small_theory(), 0.6,
+                                  1.0, 4.0)));
+  ASSERT_TRUE(score.robot && score.true_pose);
+  EXPECT_EQ(score.robot->presentations, 14u);
+  EXPECT_DOUBLE_EQ(*score.robot->fp_rate, 1.0 / 3.0);
+  std::filesystem::remove(dir / "fpfn_truepose.csv");
+  EXPECT_FALSE(score_run(dir, small_theory(), analysis, 0.5, false).robot);  // no report time
+  EXPECT_FALSE(std::filesystem::exists(dir / "fpfn_truepose.csv"));
+  EXPECT_EQ(read_file(dir / "fpfn.csv"), std::string(kFpfnHeader) + "\n");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AnalysisFpfn, UndefinedRateHasOneText) {
+  EXPECT_EQ(rate_text(std::nullopt, 3), "undefined");
+  EXPECT_EQ(rate_text(0.15625, 3), "0.156");
+  EXPECT_EQ(rate_text(0.0, 6), "0.000000");
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ config::AnalysisSpec coarse() {  // fewer samples: these tests are about files, 
 
 // A run that circles the pen centre (dead reckoning drifting outwards) and
 // presents the antigen of each pose, mature when near A.
-void write_run(const fs::path& dir, const TruthTable& truth, std::uint64_t seed) {
+void write_run(const fs::path& dir, const TheoreticalModel& theory, std::uint64_t seed) {
   const config::AntigenSpec antigen;
   Rng rng(seed);
   std::vector<TrajectoryRecord> path;
@@ -51,8 +51,8 @@ void write_run(const fs::path& dir, const TruthTable& truth, std::uint64_t seed)
     presented.push_back({t, i % 100, dr_id, near_a || rng.uniform01() < 0.1 ? 1 : 0, true_id});
   }
   write_file_atomic(dir / "trajectory.csv", trajectory_csv(path));
-  write_file_atomic(dir / "presentations.csv", presentations_csv(presented));
-  write_run_fpfn(dir, truth, 0.6, 1.0, 60.0);
+  write_file_atomic(dir / "presentations.csv", presentation_records_csv(presented));
+  score_run(dir, theory, config::AnalysisSpec{}, 60.0, true);  // threshold 0.6, a report a second
 }
 
 TEST(AnalysisPlot, SweepFiguresAndScripts) {
@@ -61,7 +61,7 @@ TEST(AnalysisPlot, SweepFiguresAndScripts) {
   config::Config cfg;
   cfg.scenario = testing::oates2007();
   cfg.analysis = coarse();
-  const TruthTable truth = compute_truth(cfg.scenario, cfg.robot.antigen, cfg.analysis);
+  const TheoreticalModel truth = compute_theory(cfg.scenario, cfg.robot.antigen, cfg.analysis);
   for (int median : {15, 30}) {
     for (int run : {0, 1}) {
       write_run(dir / median_folder(median) / ("run" + std::to_string(run)), truth,
@@ -83,7 +83,7 @@ TEST(AnalysisPlot, SweepFiguresAndScripts) {
   MapInput input;
   input.median = 30;
   input.scenario = &cfg.scenario;
-  input.truth = &truth;
+  input.theory = &truth;
   input.trajectory_csv = fs::path("M030") / "run0" / "trajectory.csv";
   input.presentations = read_presentations(dir / "M030" / "run0" / "presentations.csv");
   plot_map(dir, input);
@@ -105,9 +105,9 @@ TEST(AnalysisPlot, PlotSweepRedrawsFromRunFolders) {
   config::Config cfg;
   cfg.scenario = testing::oates2007();
   cfg.analysis = coarse();
-  const TruthTable truth = compute_truth(cfg.scenario, cfg.robot.antigen, cfg.analysis);
+  const TheoreticalModel truth = compute_theory(cfg.scenario, cfg.robot.antigen, cfg.analysis);
   write_run(dir / "M060" / "run0", truth, 1);
-  write_file_atomic(dir / "truth.csv", truth_csv(truth));
+  write_file_atomic(dir / "truth.csv", theory_csv(truth));
   write_file_atomic(dir / "M060" / "run0" / "config.yaml", config::to_yaml(cfg));
   plot_sweep(dir);
   for (const char* file : {"fpfn_by_median.csv", "summary.csv", "fpfn_by_median_truepose.csv",
@@ -139,7 +139,7 @@ TEST(AnalysisPlot, ObjectNamesInFiguresAreEscaped) {
   coarse.truth_grid_mm = 150.0;
   coarse.truth_heading_step_deg = 15.0;
   const config::AntigenSpec antigen;
-  const TruthTable truth = compute_truth(scenario, antigen, coarse);
+  const TheoreticalModel truth = compute_theory(scenario, antigen, coarse);
   plot_truth(dir, scenario, antigen, truth, Gnuplot{"true"});  // the script only
   const std::string gp = read_file(dir / "truth.gp");
   EXPECT_NE(gp.find(R"(set label "P\\_tall" at )"), std::string::npos) << gp;

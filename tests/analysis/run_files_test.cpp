@@ -31,7 +31,7 @@ TEST(AnalysisRunFiles, PresentationsRoundTrip) {
   EXPECT_EQ(records[0].context, 1);
   EXPECT_EQ(records[0].true_antigen, 1002005002u);
   EXPECT_EQ(records[1].context, 0);
-  EXPECT_EQ(presentations_csv(records), text);
+  EXPECT_EQ(presentation_records_csv(records), text);
 }
 
 TEST(AnalysisRunFiles, PresentationsRejectBadRowsNamingFileAndLine) {

@@ -7,9 +7,9 @@
 #include <map>
 #include <sstream>
 
-#include "dcabot/analysis/truth.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/run.hpp"
 #include "dcabot/experiment/sweep.hpp"
 #include "folders.hpp"
@@ -27,19 +27,18 @@ using testing::tree;
 
 class PairedSweep : public ::testing::Test {
  protected:
-  void SetUp() override {
-    base_ = config::load_config(kRoot / "experiments.yaml",
-                                {"experiment.medians=[15, 60]", "experiment.runs_per_median=2",
-                                 "experiment.duration_s=15", "sweep.pairing=paired"});
-    truth_ = analysis::compute_truth(base_.scenario, base_.robot.antigen, base_.analysis);
+  static config::Config base() {
+    return config::load_config(kRoot / "experiments.yaml",
+                               {"experiment.medians=[15, 60]", "experiment.runs_per_median=2",
+                                "experiment.duration_s=15", "sweep.pairing=paired"});
   }
   PairedResult paired(const std::vector<RunKey>& todo, const fs::path& dir, int jobs) {
     std::ostream null_stream(nullptr);
     Progress progress(null_stream, false, static_cast<int>(todo.size()), 15.0);
-    return run_paired(base_, todo, dir, truth_, jobs, progress);
+    return run_paired(model_, todo, dir, jobs, progress);
   }
-  config::Config base_;
-  analysis::TruthTable truth_;
+  const RunModel model_{base()};
+  const config::Config& base_ = model_.config();
 };
 
 TEST_F(PairedSweep, EqualsSeparateRunsByteForByte) {
@@ -50,7 +49,7 @@ TEST_F(PairedSweep, EqualsSeparateRunsByteForByte) {
   EXPECT_TRUE(result.failures.empty());
   EXPECT_EQ(result.simulated, 2);
   EXPECT_EQ(result.replayed, 2);
-  for (const RunKey& key : todo) run_one(base_, key, separate_dir / run_folder(key), truth_);
+  for (const RunKey& key : todo) run_one(model_, key, separate_dir / run_folder(key));
   const auto p = tree(paired_dir), s = tree(separate_dir);
   EXPECT_EQ(p.size(), 4u * 9u);  // config, 6 CSVs, stream.bin, run.done per run
   ASSERT_EQ(p.size(), s.size());
@@ -78,12 +77,23 @@ TEST_F(PairedSweep, ResumeReplaysACompleteFolderStreamWithoutSimulating) {
 
 TEST_F(PairedSweep, AFailedSimulationFailsItsMediansAndSaysWhy) {
   const fs::path dir = temp_dir("failed");
-  base_.robot.vision.training_image = "/nonexistent/training.png";  // the Controller cannot start
+  fs::create_directories(dir);
+  write_file_atomic(dir / "M015", "a file where run 0's simulation should go");
   const PairedResult result = paired(run_list(base_), dir, 2);
+  // M015/run0 and M015/run1 simulate (and fail); M060/run0 and run1 replay their streams.
   EXPECT_EQ(result.failures.size(), 4u);
-  for (const auto& f : result.failures)
-    EXPECT_TRUE(fs::is_regular_file(dir / run_folder(f.key) / "error.txt"));
+  for (const auto& f : result.failures) {
+    if (f.key.median == 60) {
+      EXPECT_TRUE(fs::is_regular_file(dir / run_folder(f.key) / "error.txt"));
+    }
+  }
   fs::remove_all(dir);
+}
+
+TEST(PairedSweepModel, ABadTrainingImageFailsBeforeAnyFolder) {
+  auto c = config::load_config(kRoot / "experiments.yaml");
+  c.robot.vision.training_image = "/nonexistent/training.png";
+  EXPECT_THROW(RunModel model(c), InputError);
 }
 
 }  // namespace

@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <sstream>
 
 #include "dcabot/analysis/run_files.hpp"
-#include "dcabot/analysis/truth.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/experiment/cycle_stream.hpp"
+#include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/run.hpp"
 #include "folders.hpp"
 
@@ -42,32 +45,34 @@ std::vector<SignalRow> read_signals(const fs::path& file) {
 class SixtySecondRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    config_ = new config::Config(
-        config::load_config(kRoot / "experiments.yaml", {"experiment.duration_s=60"}));
-    truth_ = new analysis::TruthTable(
-        analysis::compute_truth(config_->scenario, config_->robot.antigen, config_->analysis));
+    model_ =
+        new RunModel(config::load_config(kRoot / "experiments.yaml", {"experiment.duration_s=60"}));
+    config_ = &model_->config();
     dir_ = new fs::path(temp_dir("run60"));
-    summary_ = run_one(*config_, {30, 0}, *dir_, *truth_);
+    summary_ = run_one(*model_, {30, 0}, *dir_);
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
-    delete config_, delete truth_, delete dir_;
+    delete model_, delete dir_;
   }
-  static config::Config* config_;
-  static analysis::TruthTable* truth_;
+  static RunModel* model_;
+  static const config::Config* config_;
   static fs::path* dir_;
   static RunSummary summary_;
 };
-config::Config* SixtySecondRun::config_ = nullptr;
-analysis::TruthTable* SixtySecondRun::truth_ = nullptr;
+RunModel* SixtySecondRun::model_ = nullptr;
+const config::Config* SixtySecondRun::config_ = nullptr;
 fs::path* SixtySecondRun::dir_ = nullptr;
 RunSummary SixtySecondRun::summary_;
 
 TEST_F(SixtySecondRun, WritesEveryFileAndMarksItselfComplete) {
   for (const char* f : {"config.yaml", "signals.csv", "trajectory.csv", "presentations.csv",
-                        "mcav.csv", "fpfn.csv", "fpfn_truepose.csv", "run.done"})
+                        "mcav.csv", "fpfn.csv", "fpfn_truepose.csv", "stream.bin", "run.done"})
     EXPECT_TRUE(fs::is_regular_file(*dir_ / f)) << f;
+  for (const auto& e : fs::directory_iterator(*dir_))  // every NAME.part was renamed
+    EXPECT_EQ(e.path().string().find(".part"), std::string::npos) << e.path();
   EXPECT_EQ(summary_.cycles, 600u);
+  EXPECT_TRUE(verify_run(*dir_)) << verify_run(*dir_).problem;
   EXPECT_TRUE(run_complete(*dir_, config::to_yaml(run_config(*config_, 30))));
   EXPECT_FALSE(run_complete(*dir_, config::to_yaml(run_config(*config_, 60))));
   // The saved configuration reproduces the run's: median 30 recorded.
@@ -121,11 +126,119 @@ TEST_F(SixtySecondRun, PresentsAntigenAndEverySignalRises) {
 
 TEST_F(SixtySecondRun, SameSeedSameBytes) {
   const fs::path again = temp_dir("run60_again");
-  run_one(*config_, {30, 0}, again, *truth_);
+  run_one(*model_, {30, 0}, again);
   for (const char* f : {"config.yaml", "signals.csv", "trajectory.csv", "presentations.csv",
-                        "mcav.csv", "fpfn.csv", "fpfn_truepose.csv", "run.done"})
+                        "mcav.csv", "fpfn.csv", "fpfn_truepose.csv", "stream.bin", "run.done"})
     EXPECT_EQ(read_file(again / f), read_file(*dir_ / f)) << f;
   fs::remove_all(again);
+}
+
+// mcav.csv holds, at each report, the rows of the types presented since the
+// previous one; carried forward they must give the MCAV table of every
+// presentation up to that report, recounted here from presentations.csv.
+TEST_F(SixtySecondRun, McavChangesCarriedForwardAreTheTableOfThePresentations) {
+  const auto presented = analysis::read_presentations(*dir_ / "presentations.csv");
+  std::istringstream mcav(read_file(*dir_ / "mcav.csv"));
+  std::string line;
+  std::getline(mcav, line);
+  EXPECT_EQ(line, "t_s,antigen,mcav,presentations");
+  std::map<std::uint64_t, std::pair<std::uint64_t, std::uint64_t>> counted;  // mature, all
+  std::map<std::uint64_t, std::pair<std::string, std::uint64_t>> carried;    // mcav text, all
+  std::size_t next = 0;
+  int reports = 0;
+  double report_s = -1;
+  auto check_report = [&] {
+    ++reports;
+    for (; next < presented.size() && presented[next].t_s <= report_s + 1e-9; ++next) {
+      auto& c = counted[presented[next].antigen];
+      c.first += presented[next].context == 1 ? 1 : 0;
+      ++c.second;
+    }
+    ASSERT_EQ(carried.size(), counted.size()) << report_s;
+    for (const auto& [antigen, c] : counted) {
+      EXPECT_EQ(carried[antigen].second, c.second) << antigen << " at " << report_s;
+      EXPECT_EQ(carried[antigen].first, format_fixed(double(c.first) / double(c.second), 6));
+    }
+  };
+  while (std::getline(mcav, line)) {
+    double t_s = 0;
+    unsigned long long antigen = 0, n = 0;
+    char text[32] = {};
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%llu,%31[0-9.],%llu", &t_s, &antigen, text, &n), 4)
+        << line;
+    if (t_s != report_s && report_s >= 0) check_report();
+    report_s = t_s;
+    carried[antigen] = {text, n};
+  }
+  check_report();
+  EXPECT_GE(reports, 50);  // about one a second, each with at least one change
+}
+
+TEST_F(SixtySecondRun, VerifyRunNamesEveryDamagedOrMissingFile) {
+  const fs::path copy = temp_dir("verify");
+  auto fresh = [&] {
+    fs::remove_all(copy);
+    fs::copy(*dir_, copy);
+    EXPECT_TRUE(verify_run(copy));
+  };
+  auto problem = [&] { return verify_run(copy).problem; };
+  fresh();
+  write_file_atomic(copy / "run.done", "");
+  EXPECT_NE(problem().find("run.done"), std::string::npos);
+  fresh();
+  fs::remove(copy / "fpfn.csv");
+  EXPECT_EQ(problem(), "fpfn.csv: missing");
+  fresh();
+  std::string fpfn = read_file(copy / "fpfn.csv");
+  fpfn[fpfn.size() / 2] = fpfn[fpfn.size() / 2] == '1' ? '2' : '1';  // same size, other bytes
+  write_file_atomic(copy / "fpfn.csv", fpfn);
+  EXPECT_NE(problem().find("fpfn.csv: its contents differ"), std::string::npos);
+  fresh();
+  fs::remove(copy / "signals.csv");
+  EXPECT_EQ(problem(), "signals.csv: missing");
+  fresh();
+  fs::resize_file(copy / "stream.bin", fs::file_size(copy / "stream.bin") - 100);
+  EXPECT_NE(problem().find("stream.bin: "), std::string::npos);
+  EXPECT_NE(problem().find("bytes, run.done says"), std::string::npos);
+  fresh();
+  fs::remove(copy / "config.yaml");
+  EXPECT_EQ(problem(), "config.yaml: missing");
+  EXPECT_FALSE(run_complete(copy, read_file(*dir_ / "config.yaml")));
+  fs::remove_all(copy);
+}
+
+// A run stopped mid-way (as by SIGTERM) keeps what it recorded under the final
+// names, says why in error.txt, and has no run.done.
+TEST_F(SixtySecondRun, AStoppedRunKeepsItsRecordingAndNoRunDone) {
+  const fs::path dir = temp_dir("stopped");
+  RunHooks hooks;
+  int polls = 0;
+  hooks.stop_requested = [&] { return ++polls > 250; };  // stops before cycle 250
+  EXPECT_THROW(run_one(*model_, {30, 0}, dir, {}, hooks), RunStopped);
+  EXPECT_FALSE(fs::exists(dir / "run.done"));
+  EXPECT_FALSE(verify_run(dir));
+  const std::string error = read_file(dir / "error.txt");
+  EXPECT_NE(error.find("stopped by a signal after 250 of 600 cycles"), std::string::npos) << error;
+  EXPECT_NE(error.find("--partial"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".part"), std::string::npos) << e.path();
+  // The same 250 cycles as the whole run's first 250, row for row.
+  auto first_lines = [](const fs::path& file, std::size_t n) {
+    std::istringstream in(read_file(file));
+    std::string out, line;
+    for (std::size_t k = 0; k < n && std::getline(in, line); ++k) out += line + "\n";
+    return out;
+  };
+  EXPECT_EQ(read_file(dir / "signals.csv"), first_lines(*dir_ / "signals.csv", 251));
+  EXPECT_EQ(read_file(dir / "trajectory.csv"), first_lines(*dir_ / "trajectory.csv", 251));
+  EXPECT_THROW(read_cycle_stream(dir / kStreamFile), InputError);  // cut short
+  const CycleStream partial = read_cycle_stream(dir / kStreamFile, true);
+  EXPECT_FALSE(partial.complete);
+  ASSERT_EQ(partial.records.size(), 250u);
+  const auto whole = read_cycle_stream(*dir_ / kStreamFile).records;
+  ASSERT_GE(whole.size(), 250u);
+  EXPECT_TRUE(std::equal(partial.records.begin(), partial.records.end(), whole.begin()));
+  fs::remove_all(dir);
 }
 
 TEST(RunSeeds, DependOnMedianAndRunUnlessPaired) {

@@ -117,6 +117,40 @@ TEST_F(SweepFolders, ResumeAfterAnInterruptionEndsTheSame) {
   fs::remove_all(dir);
 }
 
+// issue 12: a run.done is trusted only with the files it lists.
+TEST_F(SweepFolders, ResumeRedoesRunsWhoseFilesDifferFromTheirRunDone) {
+  const fs::path dir = temp_dir("damaged");
+  run_sweep(short_sweep(), dir, 2);
+  write_file_atomic(dir / "M015/run0/run.done", "");    // 0 bytes
+  fs::remove(dir / "M015/run1/fpfn.csv");               // deleted
+  fs::resize_file(dir / "M060/run0/stream.bin", 1000);  // truncated
+  std::ostringstream merge_log;
+  const auto refused = merge(dir, false, merge_log);
+  EXPECT_EQ(refused.missing.size(), 3u);
+  for (const char* named : {"M015/run0: run.done: no manifest", "M015/run1: fpfn.csv: missing",
+                            "M060/run0: stream.bin: 1000 bytes, run.done says"})
+    EXPECT_NE(merge_log.str().find(named), std::string::npos) << named << "\n" << merge_log.str();
+  auto resumed = run_sweep(short_sweep(), dir, 2);
+  EXPECT_EQ(resumed.skipped, 1);
+  EXPECT_EQ(resumed.ran, 3);
+  EXPECT_EQ(tree(dir), *reference_);
+  // A deleted config.yaml is a damaged run (redone), not "a different configuration".
+  fs::remove(dir / "M060/run1/config.yaml");
+  resumed = run_sweep(short_sweep(), dir, 2);
+  EXPECT_EQ(resumed.ran, 1);
+  EXPECT_TRUE(resumed.failures.empty());
+  EXPECT_EQ(tree(dir), *reference_);
+  fs::remove_all(dir);
+}
+
+TEST(SweepModel, ABadTrainingImageLeavesNoFolder) {
+  config::Config c = short_sweep();
+  c.robot.vision.training_image = "/nonexistent/training.png";
+  const fs::path dir = temp_dir("bad_image");
+  EXPECT_THROW(run_sweep(c, dir, 1), InputError);
+  EXPECT_FALSE(fs::exists(dir));
+}
+
 TEST_F(SweepFolders, RefusesToMixConfigurationsUnlessForced) {
   const fs::path dir = temp_dir("mix");
   run_sweep(short_sweep(), dir, 2);

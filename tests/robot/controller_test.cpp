@@ -66,7 +66,8 @@ TEST(Controller, ObstacleAheadOnLaserMakesAvoidWin) {
 }
 
 TEST(Controller, ObstacleOnlySonarSeesStillTriggersAvoid) {
-  Controller controller = make_controller(test_config());
+  const config::Config config = test_config();  // the controller refers to it
+  Controller controller = make_controller(config);
   SensorFrame frame;
   frame.laser = scan_with(0.0, 8.0);  // the laser plane passes over cylinder A
   frame.sonar = {{0.0, 3, 0.35}, {0.0, 4, 0.35}};
@@ -77,7 +78,8 @@ TEST(Controller, ObstacleOnlySonarSeesStillTriggersAvoid) {
 }
 
 TEST(Controller, ClearViewWanders) {
-  Controller controller = make_controller(test_config());
+  const config::Config config = test_config();  // the controller refers to it
+  Controller controller = make_controller(config);
   SensorFrame frame;
   frame.laser = scan_with(0.0, 8.0);
   const CycleRecord r = controller.step(frame);
@@ -139,7 +141,8 @@ TEST(Controller, SameSeedsSameRecords) {
 }
 
 TEST(Controller, RecoversWhenForwardCommandsDoNotMoveTheWheels) {
-  Controller controller = make_controller(test_config());
+  const config::Config config = test_config();  // the controller refers to it
+  Controller controller = make_controller(config);
   std::vector<BehaviourId> winners;
   for (int k = 0; k < 60; ++k) {  // wheels blocked: encoders never change
     SensorFrame frame;
@@ -172,7 +175,8 @@ TEST(Controller, MissingTrainingImageIsInputError) {
 
 TEST(ScriptedDevice, ReplaysFramesAndRecordsCommands) {
   ScriptedDevice device({frame_at(0), frame_at(1)});
-  Controller controller = make_controller(test_config());
+  const config::Config config = test_config();  // the controller refers to it
+  Controller controller = make_controller(config);
   device.activate();
   EXPECT_TRUE(device.active());
   CycleRecord last;

@@ -18,7 +18,8 @@ config::Config test_config(bool noise) {
 }
 
 TEST(SimDevice, FramesAdvanceOneControlPeriodWithSensorsOnSchedule) {
-  SimDevice dev(test_config(false), 1, {.camera = false});
+  const config::Config c = test_config(false);  // the device refers to it
+  SimDevice dev(c, 1, {.camera = false});
   const robot::SensorFrame f1 = dev.read();
   EXPECT_NEAR(f1.stamp_s, 0.1, 1e-12);  // the first read has already advanced
   ASSERT_TRUE(f1.encoders && f1.laser);

@@ -25,7 +25,7 @@
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/analysis/geometry.hpp"
 #include "dcabot/analysis/run_files.hpp"
-#include "dcabot/analysis/truth.hpp"
+#include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
 
 namespace dcabot::analysis {
@@ -56,7 +56,7 @@ AreaCoverage area_coverage(const World2d& world, const config::BodySpec& body,
                            const AreaCoverageOptions& options = {});
 
 struct AntigenCoverage {
-  std::size_t model_types{0};          ///< entries of the truth table
+  std::size_t model_types{0};          ///< entries of the theoretical model
   std::size_t presented_types{0};      ///< of those, presented at least once
   std::size_t outside_types{0};        ///< distinct presented types absent from the table
   std::size_t anomalous_types{0};      ///< table entries of class 1
@@ -67,11 +67,11 @@ struct AntigenCoverage {
   std::optional<double> fraction_anomalous_presented() const;
 };
 
-/// Which types of `truth` the presentations reached, by the robot's
+/// Which types of `theory` the presentations reached, by the robot's
 /// (dead-reckoned) antigen or by the antigen of the true pose. Types outside
 /// the table (drift beyond the pen) count in outside_types only, as FP/FN
 /// counts them theoretically normal.
 AntigenCoverage antigen_coverage(std::span<const PresentationRecord> presentations,
-                                 AntigenSource source, const TruthTable& truth);
+                                 AntigenSource source, const TheoreticalModel& theory);
 
 }  // namespace dcabot::analysis

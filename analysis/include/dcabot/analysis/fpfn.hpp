@@ -1,12 +1,15 @@
 #pragma once
 // FP/FN over time (the paper's Figure 4). At each report time t, every antigen
 // type presented up to t is classified by its MCAV over the presentations up to
-// t (anomalous iff MCAV > threshold) and compared with the theoretical class.
-// Types absent from the truth table (squares outside the arena, reached by
-// dead-reckoning drift) are theoretically normal. A rate whose denominator is
-// empty is undefined (std::nullopt, an empty CSV field).
+// t (anomalous iff MCAV > threshold) and compared with its class in the
+// theoretical model. Types absent from the model (squares outside the arena,
+// reached by dead-reckoning drift) are theoretically normal.
+//
+// A rate whose denominator is empty is undefined: std::nullopt in code, an
+// empty field in a CSV, and the word "undefined" in text (rate_text).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -15,8 +18,8 @@
 #include <vector>
 
 #include "dcabot/analysis/run_files.hpp"
-#include "dcabot/analysis/truth.hpp"
-#include "dcabot/dca/dca.hpp"
+#include "dcabot/analysis/theory.hpp"
+#include "dcabot/config/spec.hpp"
 
 namespace dcabot::analysis {
 
@@ -32,10 +35,13 @@ struct FpfnRow {
   std::uint64_t presentations{0};  ///< presentations so far
 };
 
+/// A rate for people: `decimals` fixed decimals, or "undefined".
+std::string rate_text(const std::optional<double>& rate, int decimals);
+
 /// Confusion counts kept up to date one presentation at a time (O(1) amortised).
 class FpfnTracker {
  public:
-  FpfnTracker(const TruthTable& truth, double mcav_threshold);
+  FpfnTracker(const TheoreticalModel& theory, double mcav_threshold);
   void add(std::uint64_t antigen, int context);
   FpfnRow row(double t_s) const;
 
@@ -43,14 +49,42 @@ class FpfnTracker {
   struct TypeState {
     std::uint64_t presentations{0};
     std::uint64_t mature{0};
-    bool truth_anomalous{false};
+    bool theory_anomalous{false};
   };
-  std::uint64_t& cell(bool truth_anomalous, bool predicted_anomalous);
+  /// The confusion-matrix count (TP, FN, FP or TN) of a theoretical and a predicted class.
+  std::uint64_t& confusion_count(bool theory_anomalous, bool predicted_anomalous);
 
-  const TruthTable* truth_;
+  const TheoreticalModel* theory_;
   double threshold_;
   std::unordered_map<std::uint64_t, TypeState> types_;
   std::uint64_t tp_{0}, fp_{0}, tn_{0}, fn_{0}, presentations_{0};
+};
+
+/// FP/FN rows of the report times k * period_s for k = 1 .. floor(duration_s /
+/// period_s), from presentations fed in non-decreasing time order; a
+/// presentation at t_s counts for report time t when t_s <= t (+1e-9 s for
+/// rounding). Each row goes to `on_row` as soon as it is known, so memory is
+/// O(antigen types) whatever the duration.
+class FpfnScorer {
+ public:
+  using RowSink = std::function<void(const FpfnRow&)>;
+  /// std::invalid_argument unless period_s > 0.
+  FpfnScorer(const TheoreticalModel& theory, double mcav_threshold, double period_s,
+             double duration_s, RowSink on_row);
+  /// std::invalid_argument when t_s is before the previous presentation's.
+  void add(double t_s, std::uint64_t antigen, int context);
+  /// Emits the rows of the report times not emitted yet.
+  void finish();
+
+ private:
+  void emit_until(double t_s);
+
+  FpfnTracker tracker_;
+  double period_s_;
+  long reports_;
+  long next_report_{1};
+  double last_t_s_{-1e300};
+  RowSink on_row_;
 };
 
 enum class AntigenSource {
@@ -58,26 +92,28 @@ enum class AntigenSource {
   true_pose,  ///< the antigen of the true pose when the copy entered
 };
 
-/// Report times k * period_s for k = 1 .. floor(duration_s / period_s); a
-/// presentation at t_s counts for report time t when t_s <= t (+1e-9 s for
-/// rounding). Presentations must be in non-decreasing time order.
+/// FpfnScorer over a list of presentations.
 std::vector<FpfnRow> compute_fpfn(std::span<const PresentationRecord> presentations,
-                                  AntigenSource source, const TruthTable& truth,
+                                  AntigenSource source, const TheoreticalModel& theory,
                                   double mcav_threshold, double period_s, double duration_s);
 
-/// The same on the DCA's own presentation type (its `antigen`, the robot's).
-std::vector<FpfnRow> compute_fpfn(std::span<const dca::Presentation> presentations,
-                                  const TruthTable& truth, double mcav_threshold, double period_s,
-                                  double duration_s);
-
 /// Rates with 6 decimals, t_s with 3; empty field for an undefined rate.
+void append_fpfn_row(std::string& out, const FpfnRow& row);
 std::string fpfn_csv(std::span<const FpfnRow> rows);
 std::vector<FpfnRow> parse_fpfn(std::string_view text, const std::string& name);
 std::vector<FpfnRow> read_fpfn(const std::filesystem::path& file);
 
-/// Reads run_dir/presentations.csv and writes run_dir/fpfn.csv and
-/// run_dir/fpfn_truepose.csv (atomically).
-void write_run_fpfn(const std::filesystem::path& run_dir, const TruthTable& truth,
-                    double mcav_threshold, double period_s, double duration_s);
+/// The last rows of a scored run (none when it is shorter than one report period).
+struct RunScore {
+  std::optional<FpfnRow> robot;      ///< fpfn.csv's last row
+  std::optional<FpfnRow> true_pose;  ///< fpfn_truepose.csv's (when scored)
+};
+
+/// Scores a recorded run after the fact: reads run_dir/presentations.csv
+/// (streamed) and writes run_dir/fpfn.csv and, with `true_pose`,
+/// run_dir/fpfn_truepose.csv (each to a temporary name, then renamed), with
+/// analysis.report_period_s and analysis.mcav_threshold up to duration_s.
+RunScore score_run(const std::filesystem::path& run_dir, const TheoreticalModel& theory,
+                   const config::AnalysisSpec& analysis, double duration_s, bool true_pose);
 
 }  // namespace dcabot::analysis

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dcabot/analysis/run_files.hpp"
-#include "dcabot/analysis/truth.hpp"
+#include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
 
 namespace dcabot::analysis {
@@ -35,7 +35,7 @@ void run_gnuplot(const std::filesystem::path& script, const Gnuplot& gnuplot = {
 /// theoretical MCAV, anomalous (class 1) sectors outlined, obstacles drawn
 /// and named.
 void plot_truth(const std::filesystem::path& dir, const config::ScenarioSpec& scenario,
-                const config::AntigenSpec& antigen, const TruthTable& truth,
+                const config::AntigenSpec& antigen, const TheoreticalModel& theory,
                 const Gnuplot& gnuplot = {});
 
 /// sweep_dir/figure4.png (or figure4_truepose.png) from fpfn_by_median.csv
@@ -52,7 +52,7 @@ struct MapInput {
   int median{0};
   const config::ScenarioSpec* scenario{nullptr};
   config::AntigenSpec antigen{};
-  const TruthTable* truth{nullptr};
+  const TheoreticalModel* theory{nullptr};
   double mcav_threshold{0.6};
   std::filesystem::path trajectory_csv;  ///< relative to the sweep folder
   std::vector<PresentationRecord> presentations;

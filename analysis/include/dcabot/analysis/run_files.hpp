@@ -1,9 +1,10 @@
 #pragma once
 // The per-run files the runner writes and analysis reads: presentations.csv
 // and trajectory.csv. Readers reject malformed files with an InputError that
-// names the file and line.
+// names the file and line. The recorder writes them a row at a time.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -34,11 +35,19 @@ struct TrajectoryRecord {
 /// Rows in file order; t_s must not decrease, context must be 0 or 1.
 std::vector<PresentationRecord> parse_presentations(std::string_view text, const std::string& name);
 std::vector<PresentationRecord> read_presentations(const std::filesystem::path& file);
-std::string presentations_csv(std::span<const PresentationRecord> records);
+/// The same checks, one row at a time (memory of one line, whatever the file's length).
+void for_each_presentation(const std::filesystem::path& file,
+                           const std::function<void(const PresentationRecord&)>& each);
+/// One row of presentations.csv, with its newline.
+void append_presentation_row(std::string& out, const PresentationRecord& record);
+/// The header line and every row.
+std::string presentation_records_csv(std::span<const PresentationRecord> records);
 
 /// Rows in file order; t_s must not decrease.
 std::vector<TrajectoryRecord> parse_trajectory(std::string_view text, const std::string& name);
 std::vector<TrajectoryRecord> read_trajectory(const std::filesystem::path& file);
+/// One row of trajectory.csv, with its newline.
+void append_trajectory_row(std::string& out, const TrajectoryRecord& record);
 std::string trajectory_csv(std::span<const TrajectoryRecord> records);
 
 }  // namespace dcabot::analysis

@@ -1,17 +1,18 @@
 #pragma once
 // Record once, classify many times: the DCA and the analysis again on a run's
 // recorded stream (stream.bin), or vision, signals and the DCA on its raw
-// sensors (--record-sensors), with another configuration.
+// sensors (--record-sensors), with another configuration; and the part of an
+// interrupted run that was recorded (--partial).
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "dcabot/analysis/truth.hpp"
 #include "dcabot/config/spec.hpp"
+#include "dcabot/experiment/cycle_stream.hpp"
+#include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/run.hpp"
-#include "dcabot/experiment/stream.hpp"
 
 namespace dcabot::experiment {
 
@@ -28,6 +29,9 @@ struct ReplayOptions {
   /// paired run at M.
   std::optional<std::uint64_t> dca_seed;
   ReplaySource source{ReplaySource::automatic};
+  /// An interrupted run (no run.done): replay the cycles its stream holds (up
+  /// to its last whole block) and mark the output run.partial, `partial: true`.
+  bool partial{false};
 };
 
 /// The seeds of a replay of `header`'s recording under `config`: world and
@@ -36,22 +40,31 @@ struct ReplayOptions {
 RunSeeds replay_seeds(const config::Config& config, const StreamHeader& header,
                       std::optional<std::uint64_t> dca_seed);
 
-/// The stream replay: a bare robot::Classifier fed the recorded cycles (the
-/// same order, inputs and origin tags as the Controller's), writing the same
-/// files as run_one into `out`. InputError if `config` differs from the
-/// recording's in anything a stream replay cannot vary (see ReplayLevel).
-RunSummary replay_stream(const Stream& stream, const config::Config& config, const RunSeeds& seeds,
-                         const std::filesystem::path& out, const analysis::TruthTable& truth);
+/// The stream replay: the recorded cycles of `stream_file` through the run
+/// loop with a bare robot::Classifier (the same order, inputs and origin tags
+/// as the Controller's) and the run's Recorder, writing the same files as
+/// run_one into `out`. `config` is the replay's (the model's, or run_config of
+/// it) and must outlive the call. InputError if it differs from the
+/// recording's in anything a stream replay cannot vary (see ReplayLevel), or
+/// if the stream is damaged or (unless `partial`) not whole.
+RunSummary replay_stream(const RunModel& model, const config::Config& config,
+                         const std::filesystem::path& stream_file, const RunSeeds& seeds,
+                         const std::filesystem::path& out, bool partial = false);
 
 /// The sensors replay: the recorded frames of `run_dir` through a Controller
 /// (vision, signals, dead reckoning, DCA), writing the same files into `out`.
-RunSummary replay_sensors(const std::filesystem::path& run_dir, const Stream& stream,
-                          const config::Config& config, const RunSeeds& seeds,
-                          const std::filesystem::path& out, const analysis::TruthTable& truth);
+RunSummary replay_sensors(const RunModel& model, const config::Config& config,
+                          const std::filesystem::path& run_dir, const RunSeeds& seeds,
+                          const std::filesystem::path& out);
 
-/// `dcabot replay`: loads run_dir/config.yaml with the overrides, picks the
-/// source, computes the scenario's truth and replays into `out` (not run_dir).
-RunSummary replay(const std::filesystem::path& run_dir, const std::filesystem::path& out,
-                  const ReplayOptions& options);
+/// `dcabot replay`: checks run_dir (verify_run, or with `partial` a recording
+/// cut short), loads run_dir/config.yaml with the overrides, builds the model,
+/// picks the source and replays into `out` (not run_dir).
+RunSummary replay_run(const std::filesystem::path& run_dir, const std::filesystem::path& out,
+                      const ReplayOptions& options);
+
+/// The recorded stream of a run folder: stream.bin, or stream.bin.part when
+/// the run was killed before it could rename it.
+std::filesystem::path recorded_stream(const std::filesystem::path& run_dir);
 
 }  // namespace dcabot::experiment

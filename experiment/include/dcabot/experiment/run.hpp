@@ -1,15 +1,19 @@
 #pragma once
 // One run of the experiment: a device (simulated or real), the controller, and
-// the recorder that writes the run folder (DESIGN.md section 6).
+// the recorder that writes the run folder as the run goes (DESIGN.md section
+// 6); the analysis scores it afterwards from what was recorded.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
-#include "dcabot/analysis/truth.hpp"
 #include "dcabot/config/spec.hpp"
 
 namespace dcabot::experiment {
+
+class RunModel;
 
 struct RunKey {
   int median{30};  ///< migration median (integer CSM units: folder M030)
@@ -34,10 +38,26 @@ config::Config run_config(const config::Config& base, int median);
 /// "M030/run0": a run's folder inside the sweep folder.
 std::filesystem::path run_folder(const RunKey& key);
 
-/// Written last: a run folder holding it (with a matching config.yaml) is complete.
+/// Written last: a run folder holding it (with a matching config.yaml) is
+/// complete. It lists every other file of the run with its size and hash.
 inline constexpr const char* kRunDoneFile = "run.done";
+/// What `dcabot replay --partial` writes instead of run.done: the same
+/// manifest, with `partial: true`; a sweep never takes such a folder for a run.
+inline constexpr const char* kRunPartialFile = "run.partial";
+/// A run that failed or was stopped leaves its error here (and no run.done).
+inline constexpr const char* kErrorFile = "error.txt";
 
-/// True when dir holds a finished run whose config.yaml equals `config_yaml`.
+/// Whether a folder's files are the ones its run.done lists.
+struct RunCheck {
+  std::string problem;  ///< empty: whole and finished; else what is wrong, naming the file
+  explicit operator bool() const { return problem.empty(); }
+};
+/// Reads dir/run.done and checks that every file it lists is there with the
+/// recorded size and FNV-1a 64, and that the files a run always writes are
+/// listed. A missing, empty or unreadable run.done is a problem too.
+RunCheck verify_run(const std::filesystem::path& dir);
+
+/// True when dir holds a finished run (verify_run) whose config.yaml equals `config_yaml`.
 bool run_complete(const std::filesystem::path& dir, const std::string& config_yaml);
 
 struct RunSummary {
@@ -45,23 +65,38 @@ struct RunSummary {
   std::uint64_t presentations{0};
   std::uint64_t antigen_types{0};
   int collisions{0};
-  double final_fp_rate{-1};  ///< -1 when undefined
-  double final_fn_rate{-1};
+  std::optional<double> final_fp_rate;  ///< none when undefined (FP + TN = 0)
+  std::optional<double> final_fn_rate;  ///< none when undefined (FN + TP = 0)
 };
 
-struct RunHooks {
-  /// Called after every simulated (or wall) second with the run's time.
-  std::function<void(double t_s)> on_second;
+struct RunOptions {
   /// `dcabot run --record-sensors`: also keep the raw sensors (sensors.bin,
   /// camera.avi) so vision and signals can be replayed (experiment/STREAM-FORMAT.md).
   bool record_sensors{false};
 };
 
-/// Performs the run and writes config.yaml, signals.csv, trajectory.csv,
-/// presentations.csv, mcav.csv, fpfn.csv, fpfn_truepose.csv, stream.bin and run.done
-/// into `dir` (each written whole, run.done last). `truth` is the scenario's
-/// theoretical model (compute_truth), shared by the runs of a sweep.
-RunSummary run_one(const config::Config& base, const RunKey& key, const std::filesystem::path& dir,
-                   const analysis::TruthTable& truth, const RunHooks& hooks = {});
+struct RunHooks {
+  /// Called after every simulated (or wall) second with the run's time.
+  std::function<void(double t_s)> on_second;
+  /// Polled once a cycle; true stops the run (RunStopped), keeping what it recorded.
+  std::function<bool()> stop_requested;
+};
+
+/// The run was stopped before its end (a signal); its folder keeps the recording.
+class RunStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Performs the run of `key` with the model's configuration (its median
+/// replaced) into `dir`: config.yaml first, then signals.csv,
+/// trajectory.csv, presentations.csv, mcav.csv and stream.bin written as the
+/// run goes (NAME.part until the end, flushed at least once a second of run
+/// time), then fpfn.csv and fpfn_truepose.csv scored from presentations.csv,
+/// then run.done. On an error or a stop the recording so far keeps its final
+/// names, error.txt says what happened, there is no run.done, and the
+/// exception goes on.
+RunSummary run_one(const RunModel& model, const RunKey& key, const std::filesystem::path& dir,
+                   const RunOptions& options = {}, const RunHooks& hooks = {});
 
 }  // namespace dcabot::experiment

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "dcabot/analysis/truth.hpp"
 #include "dcabot/config/spec.hpp"
+#include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/run.hpp"
 
 namespace dcabot::experiment {
@@ -50,20 +50,21 @@ struct SweepResult {
 };
 
 /// Runs the sweep (or its shard) into the folder, then, unless sharded,
-/// writes truth.csv, the aggregate CSVs and the figures. One failed run is
-/// reported and does not stop the others.
+/// writes truth.csv, the aggregate CSVs and the figures. The model is built
+/// once, before any folder is made. A complete run (verify_run, same
+/// configuration) is skipped, one whose files differ from its run.done is
+/// redone. One failed run is reported and does not stop the others.
 SweepResult sweep(const config::Config& config, const SweepOptions& options);
 
 struct MergeResult {
-  std::vector<RunKey> missing;  ///< runs without a complete folder
+  std::vector<RunKey> missing;  ///< runs without a complete, verified folder
 };
 
 /// Builds the sweep-level CSVs and figures from the complete run folders of
-/// `dir`; lists missing runs. The configuration is rebuilt from the first
-/// complete run folder unless `config` is given, and the theoretical model
-/// computed unless `truth` (of that configuration) is.
+/// `dir` (each checked by verify_run: one that fails is named in `log` and
+/// left out); lists missing runs. The model (configuration and theoretical
+/// model) is the sweep's, or else rebuilt from the first complete run folder.
 MergeResult merge(const std::filesystem::path& dir, bool figures, std::ostream& log,
-                  const config::Config* config = nullptr,
-                  const analysis::TruthTable* truth = nullptr);
+                  const RunModel* model = nullptr);
 
 }  // namespace dcabot::experiment

@@ -39,10 +39,14 @@ class Controller {
  public:
   /// Loads the training image named by config.robot.vision.training_image
   /// (InputError if unreadable). Seeds: derive_seed(run seed, "behaviour"/"dca").
+  /// The controller refers to config's robot and sensors parts (never copies
+  /// them), so `config` must outlive it.
   Controller(const config::Config& config, std::uint64_t behaviour_seed, std::uint64_t dca_seed);
   /// The same with a ready vision pipeline (tests, or a caller that shares one image).
   Controller(const config::Config& config, Vision vision, std::uint64_t behaviour_seed,
              std::uint64_t dca_seed);
+  Controller(config::Config&&, std::uint64_t, std::uint64_t) = delete;  // would dangle
+  Controller(config::Config&&, Vision, std::uint64_t, std::uint64_t) = delete;
 
   /// One control cycle on the device's latest frame.
   CycleRecord step(const SensorFrame& frame);
@@ -58,8 +62,8 @@ class Controller {
  private:
   Perception perception(const SensorFrame& frame) const;
 
-  config::RobotSpec robot_;
-  config::SensorsSpec sensors_;
+  const config::RobotSpec& robot_;
+  const config::SensorsSpec& sensors_;
   Vision vision_;
   SignalProcessor signals_;
   DeadReckoning odometry_;

@@ -28,7 +28,9 @@ struct SimOptions {
 
 class SimDevice : public robot::Device {
  public:
+  /// Refers to config's sensors and body (never copies them): `config` must outlive the device.
   SimDevice(const config::Config& config, std::uint64_t world_seed, SimOptions options = {});
+  SimDevice(config::Config&&, std::uint64_t, SimOptions = {}) = delete;  // would dangle
   ~SimDevice() override;
 
   robot::SensorFrame read() override;
@@ -44,8 +46,8 @@ class SimDevice : public robot::Device {
   void physics_step(robot::SensorFrame& frame);
   void sample_due_sensors(robot::SensorFrame& frame);
 
-  config::SensorsSpec sensors_;
-  config::BodySpec body_;
+  const config::SensorsSpec& sensors_;
+  const config::BodySpec& body_;
   std::int64_t steps_per_control_{10};
   World world_;
   SonarRing sonar_;

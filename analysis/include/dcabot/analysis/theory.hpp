@@ -12,7 +12,6 @@
 // with no valid position has no row, and so counts as normal in FP/FN.
 #include <cstdint>
 #include <filesystem>
-#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,12 +21,12 @@
 
 namespace dcabot::analysis {
 
-struct TruthOptions {
+struct TheoryOptions {
   double ray_step_deg{0.5};  ///< angular step of the rays across the field (at most)
   double clearance_m{0.0};   ///< skip positions this close to a shape (0: only inside it)
 };
 
-struct TruthEntry {
+struct TheoreticalEntry {
   std::uint64_t antigen{0};  ///< robot::encode_antigen id
   int square_x{0};
   int square_y{0};
@@ -38,27 +37,27 @@ struct TruthEntry {
 };
 
 /// Sorted by antigen id.
-struct TruthTable {
-  std::vector<TruthEntry> entries;
-  /// The entry of an antigen type, or nullptr when it is not in the table.
-  const TruthEntry* find(std::uint64_t antigen) const;
-  /// antigen -> theoretical class (1 anomalous).
-  std::map<std::uint64_t, int> classes() const;
+struct TheoreticalModel {
+  std::vector<TheoreticalEntry> entries;
+  /// The entry of an antigen type, or nullptr when it is not in the model.
+  const TheoreticalEntry* find(std::uint64_t antigen) const;
 };
 
 /// The 12 (360 / segment_deg) entries of one square; empty when it has no valid position.
-std::vector<TruthEntry> truth_for_square(const World2d& world, int square_x, int square_y,
-                                         const config::AntigenSpec& antigen,
-                                         const config::AnalysisSpec& analysis,
-                                         const TruthOptions& options = {});
+std::vector<TheoreticalEntry> theory_for_square(const World2d& world, int square_x, int square_y,
+                                                const config::AntigenSpec& antigen,
+                                                const config::AnalysisSpec& analysis,
+                                                const TheoryOptions& options = {});
 
 /// Every square overlapping the arena bounds.
-TruthTable compute_truth(const config::ScenarioSpec& scenario, const config::AntigenSpec& antigen,
-                         const config::AnalysisSpec& analysis, const TruthOptions& options = {});
+TheoreticalModel compute_theory(const config::ScenarioSpec& scenario,
+                                const config::AntigenSpec& antigen,
+                                const config::AnalysisSpec& analysis,
+                                const TheoryOptions& options = {});
 
 /// `antigen,square_x,square_y,segment,mcav,class`, one row per entry, sorted.
-std::string truth_csv(const TruthTable& table);
-TruthTable parse_truth_csv(std::string_view text, const std::string& name);
-TruthTable read_truth_csv(const std::filesystem::path& file);
+std::string theory_csv(const TheoreticalModel& table);
+TheoreticalModel parse_theory_csv(std::string_view text, const std::string& name);
+TheoreticalModel read_theory_csv(const std::filesystem::path& file);
 
 }  // namespace dcabot::analysis

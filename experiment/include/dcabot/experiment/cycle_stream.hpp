@@ -1,11 +1,12 @@
 #pragma once
 // A run's per-cycle stream (stream.bin): what the classifier and the analysis
-// consume, recorded once so the DCA can be replayed on it with other
-// parameters. Format in experiment/STREAM-FORMAT.md.
+// consume, recorded as the run goes so the DCA can be replayed on it with
+// other parameters, and so an interrupted run keeps what it recorded. Format
+// (version 2: checked blocks) in experiment/STREAM-FORMAT.md.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
@@ -14,7 +15,7 @@
 namespace dcabot::experiment {
 
 inline constexpr const char* kStreamFile = "stream.bin";
-inline constexpr std::uint32_t kStreamVersion = 1;
+inline constexpr std::uint32_t kStreamVersion = 2;
 inline constexpr std::size_t kStreamRecordBytes = 128;
 
 /// One control cycle as the controller sensed it (exact doubles, so a replay
@@ -34,9 +35,9 @@ struct StreamRecord {
   double true_y_m{0};          ///< m
   double true_heading_deg{0};  ///< degrees, as the simulator reports it
   std::uint64_t antigen{0};    ///< the robot's antigen (dead-reckoned pose)
-  std::int32_t copies{0};      ///< equation 2
+  std::int32_t copies{0};      ///< equation 2: 2..102
   std::int32_t behaviour{0};   ///< robot::BehaviourId that won the cycle
-  std::uint64_t reserved{0};   ///< zero in version 1
+  std::uint64_t reserved{0};   ///< zero
   bool operator==(const StreamRecord&) const = default;
 };
 
@@ -51,20 +52,62 @@ struct StreamHeader {
   RunSeeds seeds{};
   double period_s{0.1};      ///< control period, s
   bool ground_truth{false};  ///< true pose columns are the simulator's
-  int collisions{0};         ///< contacts the simulator counted during the run
+  /// Contacts the simulator counted during the run: written in the end block,
+  /// so 0 for a stream that was cut short.
+  int collisions{0};
   bool operator==(const StreamHeader&) const = default;
 };
 
-struct Stream {
-  StreamHeader header;
-  std::vector<StreamRecord> records;
+/// Writes stream.bin while the run goes (as stream.bin.part until finish()).
+class CycleStreamWriter {
+ public:
+  CycleStreamWriter(const std::filesystem::path& file, const StreamHeader& header);
+  ~CycleStreamWriter();
+  void add(const StreamRecord& record);
+  /// Closes the current block and hands it to the operating system.
+  void flush();
+  /// The end block (with the collision count), then the file is renamed.
+  void finish(int collisions);
+  /// An interrupted run: the blocks so far, renamed, and no end block.
+  void abandon();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
-/// stream.bin's bytes (little-endian, whatever the host).
-std::string encode_stream(const Stream& stream);
-/// Throws InputError naming `name` for a bad magic, version, size or header.
-Stream decode_stream(std::string_view bytes, const std::string& name);
-Stream read_stream(const std::filesystem::path& file);
+/// Reads stream.bin a block at a time (memory of one block), checking every
+/// block's checksum and every record's values (finite, in range, a known
+/// behaviour, time never decreasing). Problems are InputErrors naming the
+/// file and the byte offset.
+class CycleStreamReader {
+ public:
+  /// `partial`: accept a stream that ends without its end block (cut at its
+  /// last whole block); otherwise such a stream is refused.
+  explicit CycleStreamReader(const std::filesystem::path& file, bool partial = false);
+  ~CycleStreamReader();
+  const StreamHeader& header() const;
+  /// The next record; false after the last.
+  bool next(StreamRecord& record);
+  /// True once the end block was read.
+  bool complete() const;
+  std::uint64_t records_read() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A whole stream in memory (tests and small tools).
+struct CycleStream {
+  StreamHeader header;
+  std::vector<StreamRecord> records;
+  bool complete{false};  ///< it had its end block
+};
+CycleStream read_cycle_stream(const std::filesystem::path& file, bool partial = false);
+/// Writes `stream` with a block every `block_records` records (and its end block).
+void write_cycle_stream(const std::filesystem::path& file, const CycleStream& stream,
+                        std::size_t block_records = 10);
 
 /// What a stream replay may vary: every key but these must equal the
 /// recording's. Stream: dca.*, analysis.*, sweep.*, the sweep's median list

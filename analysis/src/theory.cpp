@@ -1,4 +1,4 @@
-#include "dcabot/analysis/truth.hpp"
+#include "dcabot/analysis/theory.hpp"
 
 #include <algorithm>
 #include <array>
@@ -30,7 +30,7 @@ struct RayFan {
 };
 
 RayFan make_fan(const config::AntigenSpec& antigen, const config::AnalysisSpec& analysis,
-                const TruthOptions& options) {
+                const TheoryOptions& options) {
   RayFan fan;
   fan.segments = robot::segment_count(antigen);
   const double segment_deg = 360.0 / fan.segments;
@@ -91,23 +91,17 @@ bool field_anomalous(const RayFan& fan, const std::vector<RayHit>& padded, int h
 
 }  // namespace
 
-const TruthEntry* TruthTable::find(std::uint64_t antigen) const {
+const TheoreticalEntry* TheoreticalModel::find(std::uint64_t antigen) const {
   const auto it =
       std::lower_bound(entries.begin(), entries.end(), antigen,
-                       [](const TruthEntry& e, std::uint64_t a) { return e.antigen < a; });
+                       [](const TheoreticalEntry& e, std::uint64_t a) { return e.antigen < a; });
   return it != entries.end() && it->antigen == antigen ? &*it : nullptr;
 }
 
-std::map<std::uint64_t, int> TruthTable::classes() const {
-  std::map<std::uint64_t, int> out;
-  for (const auto& e : entries) out.emplace(e.antigen, e.anomalous);
-  return out;
-}
-
-std::vector<TruthEntry> truth_for_square(const World2d& world, int square_x, int square_y,
-                                         const config::AntigenSpec& antigen,
-                                         const config::AnalysisSpec& analysis,
-                                         const TruthOptions& options) {
+std::vector<TheoreticalEntry> theory_for_square(const World2d& world, int square_x, int square_y,
+                                                const config::AntigenSpec& antigen,
+                                                const config::AnalysisSpec& analysis,
+                                                const TheoryOptions& options) {
   const RayFan fan = make_fan(antigen, analysis, options);
   const double square_m = antigen.square_mm / 1000.0;
   const int grid =
@@ -130,11 +124,11 @@ std::vector<TruthEntry> truth_for_square(const World2d& world, int square_x, int
       }
     }
   }
-  std::vector<TruthEntry> out;
+  std::vector<TheoreticalEntry> out;
   if (positions == 0) return out;
   const int poses = positions * fan.headings_per_segment;
   for (int s = 0; s < fan.segments; ++s) {
-    TruthEntry e;
+    TheoreticalEntry e;
     e.antigen = robot::encode_antigen({square_x, square_y, s});
     e.square_x = square_x;
     e.square_y = square_y;
@@ -147,8 +141,10 @@ std::vector<TruthEntry> truth_for_square(const World2d& world, int square_x, int
   return out;
 }
 
-TruthTable compute_truth(const config::ScenarioSpec& scenario, const config::AntigenSpec& antigen,
-                         const config::AnalysisSpec& analysis, const TruthOptions& options) {
+TheoreticalModel compute_theory(const config::ScenarioSpec& scenario,
+                                const config::AntigenSpec& antigen,
+                                const config::AnalysisSpec& analysis,
+                                const TheoryOptions& options) {
   const World2d world = make_world(scenario);
   const double square_m = antigen.square_mm / 1000.0;
   // Squares overlapping the bounds; a tiny tolerance keeps 3.0 / 0.3 from adding a column.
@@ -156,20 +152,21 @@ TruthTable compute_truth(const config::ScenarioSpec& scenario, const config::Ant
   const int y0 = static_cast<int>(std::floor(scenario.min_y_m / square_m + 1e-9));
   const int x1 = static_cast<int>(std::ceil(scenario.max_x_m / square_m - 1e-9));
   const int y1 = static_cast<int>(std::ceil(scenario.max_y_m / square_m - 1e-9));
-  TruthTable table;
+  TheoreticalModel table;
   for (int sx = x0; sx < x1; ++sx) {
     for (int sy = y0; sy < y1; ++sy) {
-      for (const auto& e : truth_for_square(world, sx, sy, antigen, analysis, options)) {
+      for (const auto& e : theory_for_square(world, sx, sy, antigen, analysis, options)) {
         table.entries.push_back(e);
       }
     }
   }
-  std::sort(table.entries.begin(), table.entries.end(),
-            [](const TruthEntry& a, const TruthEntry& b) { return a.antigen < b.antigen; });
+  std::sort(
+      table.entries.begin(), table.entries.end(),
+      [](const TheoreticalEntry& a, const TheoreticalEntry& b) { return a.antigen < b.antigen; });
   return table;
 }
 
-std::string truth_csv(const TruthTable& table) {
+std::string theory_csv(const TheoreticalModel& table) {
   std::string out = "antigen,square_x,square_y,segment,mcav,class\n";
   for (const auto& e : table.entries) {
     out += std::to_string(e.antigen) + ',' + std::to_string(e.square_x) + ',' +
@@ -179,11 +176,11 @@ std::string truth_csv(const TruthTable& table) {
   return out;
 }
 
-TruthTable parse_truth_csv(std::string_view text, const std::string& name) {
+TheoreticalModel parse_theory_csv(std::string_view text, const std::string& name) {
   csv::Reader reader(text, name, "antigen,square_x,square_y,segment,mcav,class");
-  TruthTable table;
+  TheoreticalModel table;
   while (reader.next()) {
-    TruthEntry e;
+    TheoreticalEntry e;
     e.antigen = reader.unsigned_int(0);
     e.square_x = static_cast<int>(reader.signed_int(1));
     e.square_y = static_cast<int>(reader.signed_int(2));
@@ -203,9 +200,9 @@ TruthTable parse_truth_csv(std::string_view text, const std::string& name) {
   return table;
 }
 
-TruthTable read_truth_csv(const std::filesystem::path& file) {
+TheoreticalModel read_theory_csv(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
-  return parse_truth_csv(read_file(file), file.string());
+  return parse_theory_csv(read_file(file), file.string());
 }
 
 }  // namespace dcabot::analysis

@@ -1,4 +1,4 @@
-#include "dcabot/analysis/truth.hpp"
+#include "dcabot/analysis/theory.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ namespace {
 const config::AntigenSpec kAntigen{};    // 300 mm x 30 deg
 const config::AnalysisSpec kAnalysis{};  // +-22 deg, 1200 mm, 30 mm, 3 deg
 
-double mcav_of(const std::vector<TruthEntry>& square, int segment) {
+double mcav_of(const std::vector<TheoreticalEntry>& square, int segment) {
   return square.at(static_cast<std::size_t>(segment)).mcav;
 }
 
@@ -28,8 +28,8 @@ TEST(AnalysisTruth, SquareFacingAIsAnomalous) {
   const World2d world = make_world(testing::oates2007());
   config::AnalysisSpec wide;
   wide.truth_fov_half_deg = 45.0;
-  EXPECT_DOUBLE_EQ(mcav_of(truth_for_square(world, 2, 5, kAntigen, wide), 2), 1.0);
-  const auto square = truth_for_square(world, 2, 5, kAntigen, kAnalysis);
+  EXPECT_DOUBLE_EQ(mcav_of(theory_for_square(world, 2, 5, kAntigen, wide), 2), 1.0);
+  const auto square = theory_for_square(world, 2, 5, kAntigen, kAnalysis);
   ASSERT_EQ(square.size(), 12u);
   EXPECT_GT(mcav_of(square, 2), 0.95);
   EXPECT_LT(mcav_of(square, 2), 1.0);
@@ -46,14 +46,14 @@ TEST(AnalysisTruth, SquareFacingAIsAnomalous) {
 // the square facing A.
 TEST(AnalysisTruth, SquareFacingBIsNormalUnlessBIsTheAnomaly) {
   auto scenario = testing::oates2007();
-  auto square = truth_for_square(make_world(scenario), 5, 2, kAntigen, kAnalysis);
+  auto square = theory_for_square(make_world(scenario), 5, 2, kAntigen, kAnalysis);
   EXPECT_DOUBLE_EQ(mcav_of(square, 0), 0.0);
   EXPECT_EQ(square[0].anomalous, 0);
   scenario.cylinders[0].anomalous = false;
   scenario.cylinders[1].anomalous = true;
-  square = truth_for_square(make_world(scenario), 5, 2, kAntigen, kAnalysis);
+  square = theory_for_square(make_world(scenario), 5, 2, kAntigen, kAnalysis);
   const auto facing_a =
-      truth_for_square(make_world(testing::oates2007()), 2, 5, kAntigen, kAnalysis);
+      theory_for_square(make_world(testing::oates2007()), 2, 5, kAntigen, kAnalysis);
   EXPECT_GT(mcav_of(square, 0), 0.95);
   EXPECT_DOUBLE_EQ(mcav_of(square, 0), mcav_of(facing_a, 2));
 }
@@ -63,8 +63,8 @@ TEST(AnalysisTruth, SquareFacingBIsNormalUnlessBIsTheAnomaly) {
 // facing east (segment 0): only the east wall ahead.
 TEST(AnalysisTruth, WallAndOpenSpaceAreNormal) {
   const World2d world = make_world(testing::oates2007());
-  EXPECT_DOUBLE_EQ(mcav_of(truth_for_square(world, 0, 7, kAntigen, kAnalysis), 6), 0.0);
-  EXPECT_DOUBLE_EQ(mcav_of(truth_for_square(world, 5, 5, kAntigen, kAnalysis), 0), 0.0);
+  EXPECT_DOUBLE_EQ(mcav_of(theory_for_square(world, 0, 7, kAntigen, kAnalysis), 6), 0.0);
+  EXPECT_DOUBLE_EQ(mcav_of(theory_for_square(world, 5, 5, kAntigen, kAnalysis), 0), 0.0);
 }
 
 // Hand-made: an anomalous wall-like box (rotated 90 deg) whose near face is the
@@ -91,7 +91,7 @@ config::ScenarioSpec half_in_range() {
 TEST(AnalysisTruth, HalfTheSquareHasTheAnomalyInRange) {
   config::AnalysisSpec analysis;
   analysis.truth_fov_half_deg = 45.0;
-  const auto square = truth_for_square(make_world(half_in_range()), 0, 0, kAntigen, analysis);
+  const auto square = theory_for_square(make_world(half_in_range()), 0, 0, kAntigen, analysis);
   ASSERT_EQ(square.size(), 12u);
   EXPECT_DOUBLE_EQ(mcav_of(square, 0), 0.5);
   EXPECT_DOUBLE_EQ(mcav_of(square, 11), 0.5);
@@ -112,13 +112,13 @@ TEST(AnalysisTruth, NearerNormalObjectHidesTheAnomaly) {
   scenario.walls.push_back(screen);
   config::AnalysisSpec analysis;
   analysis.truth_fov_half_deg = 45.0;
-  const auto square = truth_for_square(make_world(scenario), 0, 0, kAntigen, analysis);
+  const auto square = theory_for_square(make_world(scenario), 0, 0, kAntigen, analysis);
   EXPECT_DOUBLE_EQ(mcav_of(square, 0), 0.0);
 }
 
 TEST(AnalysisTruth, DefaultTableCoversThePenAndOnlyNearA) {
-  const TruthTable table = compute_truth(testing::oates2007(), kAntigen, kAnalysis);
-  const TruthTable again = compute_truth(testing::oates2007(), kAntigen, kAnalysis);
+  const TheoreticalModel table = compute_theory(testing::oates2007(), kAntigen, kAnalysis);
+  const TheoreticalModel again = compute_theory(testing::oates2007(), kAntigen, kAnalysis);
   ASSERT_EQ(table.entries.size(), 10u * 10u * 12u);
   int anomalous = 0;
   for (std::size_t i = 0; i < table.entries.size(); ++i) {
@@ -137,9 +137,9 @@ TEST(AnalysisTruth, DefaultTableCoversThePenAndOnlyNearA) {
   EXPECT_EQ(table.find(robot::encode_antigen({2, 5, 2}))->anomalous, 1);
   EXPECT_EQ(table.find(robot::encode_antigen({10, 5, 2})), nullptr);  // outside the pen
   // Same inputs, same bytes; and the CSV reads back to the same table.
-  const std::string csv = truth_csv(table);
-  EXPECT_EQ(csv, truth_csv(again));
-  EXPECT_EQ(truth_csv(parse_truth_csv(csv, "truth.csv")), csv);
+  const std::string csv = theory_csv(table);
+  EXPECT_EQ(csv, theory_csv(again));
+  EXPECT_EQ(theory_csv(parse_theory_csv(csv, "truth.csv")), csv);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "antigen,square_x,square_y,segment,mcav,class");
 }
 
@@ -156,13 +156,13 @@ TEST(AnalysisTruth, WorksForAnotherPen) {
   box.anomalous = true;
   scenario.boxes.push_back(box);
   scenario.cylinders.push_back(testing::cylinder("tall", 0.6, 1.2, 0.6, false));
-  const TruthTable table = compute_truth(scenario, kAntigen, kAnalysis);
+  const TheoreticalModel table = compute_theory(scenario, kAntigen, kAnalysis);
   EXPECT_EQ(table.entries.size(), 8u * 6u * 12u);
-  const TruthEntry* facing = table.find(robot::encode_antigen({4, 2, 0}));
+  const TheoreticalEntry* facing = table.find(robot::encode_antigen({4, 2, 0}));
   ASSERT_NE(facing, nullptr);
   EXPECT_GT(facing->mcav, 0.95);
   EXPECT_EQ(facing->anomalous, 1);
-  const TruthEntry* top = table.find(robot::encode_antigen({0, 5, 0}));
+  const TheoreticalEntry* top = table.find(robot::encode_antigen({0, 5, 0}));
   ASSERT_NE(top, nullptr);
   EXPECT_EQ(top->poses, 5 * 10 * 10);
   // The tall cylinder is not anomalous: facing it from square (1, 3) (x 0.3..0.6,
@@ -174,13 +174,13 @@ TEST(AnalysisTruth, ReaderRejectsBadRows) {
   const std::string header = "antigen,square_x,square_y,segment,mcav,class\n";
   const std::string id0 = std::to_string(robot::encode_antigen({0, 0, 0}));
   const std::string id1 = std::to_string(robot::encode_antigen({0, 0, 1}));
-  EXPECT_THROW(parse_truth_csv("antigen,mcav\n", "t.csv"), InputError);
-  EXPECT_THROW(parse_truth_csv(header + id0 + ",0,0,0,0.5\n", "t.csv"), InputError);
-  EXPECT_THROW(parse_truth_csv(header + id1 + ",0,0,0,0.5,0\n", "t.csv"), InputError);
-  EXPECT_THROW(parse_truth_csv(header + id0 + ",0,0,0,x,0\n", "t.csv"), InputError);
-  EXPECT_EQ(parse_truth_csv(header + id0 + ",0,0,0,0.5,0\n", "t.csv").entries.size(), 1u);
+  EXPECT_THROW(parse_theory_csv("antigen,mcav\n", "t.csv"), InputError);
+  EXPECT_THROW(parse_theory_csv(header + id0 + ",0,0,0,0.5\n", "t.csv"), InputError);
+  EXPECT_THROW(parse_theory_csv(header + id1 + ",0,0,0,0.5,0\n", "t.csv"), InputError);
+  EXPECT_THROW(parse_theory_csv(header + id0 + ",0,0,0,x,0\n", "t.csv"), InputError);
+  EXPECT_EQ(parse_theory_csv(header + id0 + ",0,0,0,0.5,0\n", "t.csv").entries.size(), 1u);
   try {
-    parse_truth_csv(header + id0 + ",0,0,0,0.5,0\n" + id1 + ",0,0,1,0.5,2\n", "t.csv");
+    parse_theory_csv(header + id0 + ",0,0,0,0.5,0\n" + id1 + ",0,0,1,0.5,2\n", "t.csv");
     FAIL() << "class 2 accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("t.csv:3"), std::string::npos) << e.what();

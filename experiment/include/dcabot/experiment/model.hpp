@@ -1,0 +1,46 @@
+#pragma once
+// What every run of one configuration reads and none of them changes, built
+// once (MuJoCo's mjModel; each run keeps only its own mutable state, as
+// mjData): the resolved configuration, the theoretical model of its scenario
+// and the trained vision. A sweep, a replay or a run builds one before it
+// creates any output folder (a bad training image leaves nothing behind) and
+// hands it to its runs by const reference; devices, controllers and
+// recorders refer to its parts and never copy them, so it must outlive them.
+#include <optional>
+
+#include "dcabot/analysis/theory.hpp"
+#include "dcabot/config/spec.hpp"
+#include "dcabot/robot/vision.hpp"
+
+namespace dcabot::experiment {
+
+struct ModelOptions {
+  /// false: no vision (a stream replay, which never sees an image, need not
+  /// find the training image).
+  bool vision{true};
+};
+
+class RunModel {
+ public:
+  /// `config` is resolved (config::load_config). Reads the training image
+  /// (InputError naming it) and computes the theoretical model of the
+  /// scenario, the antigen grid and the analysis settings. Writes nothing.
+  explicit RunModel(config::Config config, ModelOptions options = {});
+  RunModel(const RunModel&) = delete;
+  RunModel& operator=(const RunModel&) = delete;
+
+  /// The configuration every run derives its own from (run_config).
+  const config::Config& config() const { return config_; }
+  /// The scenario's theoretical MCAV and class per antigen type (truth.csv).
+  const analysis::TheoreticalModel& theory() const { return theory_; }
+  /// The vision pipeline trained on robot.vision.training_image; std::logic_error
+  /// for a model built without it.
+  const robot::Vision& vision() const;
+
+ private:
+  config::Config config_;
+  std::optional<robot::Vision> vision_;  ///< before theory_: a bad image fails at once
+  analysis::TheoreticalModel theory_;
+};
+
+}  // namespace dcabot::experiment
