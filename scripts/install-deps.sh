@@ -9,6 +9,7 @@ packages=(
   libbullet-dev libeigen3-dev libboost-math-dev libopencv-dev libosmesa6-dev mesa-common-dev
   libfuzzylite-dev
   gnuplot-nox clang libclang-rt-14-dev
+  time
 )
 missing=()
 for p in "${packages[@]}"; do

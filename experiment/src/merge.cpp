@@ -38,23 +38,32 @@ std::string merge_problem(const fs::path& run_dir, const config::Config& base, i
   return {};
 }
 
-std::vector<analysis::MedianSeries> complete_series(const fs::path& dir, const config::Config& base,
-                                                    const char* fpfn_file,
-                                                    std::vector<RunKey>* missing,
-                                                    std::ostream* log) {
-  std::vector<analysis::MedianSeries> series;
+/// The runs of the sweep whose folders verify; the others go to `missing`, named in `log`.
+std::vector<RunKey> complete_runs(const fs::path& dir, const config::Config& base,
+                                  std::vector<RunKey>& missing, std::ostream& log) {
+  std::vector<RunKey> complete;
   for (const RunKey& key : run_list(base)) {
-    const fs::path run_dir = dir / run_folder(key);
-    if (const std::string problem = merge_problem(run_dir, base, key.median); !problem.empty()) {
-      if (missing) missing->push_back(key);
-      if (log)
-        *log << fmt::format("merge: {}: {}\n", run_folder(key).generic_string(),
-                            problem == "missing" ? problem : problem + ": refused");
+    const std::string problem = merge_problem(dir / run_folder(key), base, key.median);
+    if (problem.empty()) {
+      complete.push_back(key);
       continue;
     }
+    missing.push_back(key);
+    log << fmt::format("merge: {}: {}\n", run_folder(key).generic_string(),
+                       problem == "missing" ? problem : problem + ": refused");
+  }
+  return complete;
+}
+
+std::vector<analysis::MedianSeries> series_of(const fs::path& dir,
+                                              const std::vector<RunKey>& complete,
+                                              const char* fpfn_file) {
+  std::vector<analysis::MedianSeries> series;
+  for (const RunKey& key : complete) {
+    const fs::path file = dir / run_folder(key) / fpfn_file;
     if (series.empty() || series.back().median != key.median) series.push_back({key.median, {}});
-    if (fs::is_regular_file(run_dir / fpfn_file))
-      series.back().runs.push_back({key.run, analysis::read_fpfn(run_dir / fpfn_file)});
+    if (fs::is_regular_file(file))
+      series.back().runs.push_back({key.run, analysis::read_fpfn(file)});
   }
   return series;
 }
@@ -69,10 +78,9 @@ MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const Ru
   MergeResult result;
   write_file_atomic(dir / "config.yaml", config::to_yaml(base));
   write_file_atomic(dir / "truth.csv", analysis::theory_csv(m.theory()));
+  const std::vector<RunKey> complete = complete_runs(dir, base, result.missing, log);
   for (const bool truepose : {false, true}) {
-    const auto series =
-        complete_series(dir, base, truepose ? "fpfn_truepose.csv" : "fpfn.csv",
-                        truepose ? nullptr : &result.missing, truepose ? nullptr : &log);
+    const auto series = series_of(dir, complete, truepose ? "fpfn_truepose.csv" : "fpfn.csv");
     const std::string suffix = truepose ? "_truepose" : "";
     write_file_atomic(dir / fmt::format("fpfn_by_median{}.csv", suffix),
                       analysis::fpfn_by_median_csv(series));

@@ -10,4 +10,10 @@ if(TARGET dcabot)
   add_test(NAME p3dx_stop_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/p3dx_stop_e2e.sh
                                       $<TARGET_FILE:dcabot>)
   set_tests_properties(p3dx_stop_e2e PROPERTIES LABELS e2e TIMEOUT 180 RUN_SERIAL TRUE)
+  # A sim run stopped by SIGTERM (and one killed by SIGKILL) keeps its recording;
+  # `dcabot replay --partial` reads it and refuses a damaged block by its offset
+  # (simulated time: no pacing to disturb, so not serial).
+  add_test(NAME partial_run_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/partial_run_e2e.sh
+                                        $<TARGET_FILE:dcabot>)
+  set_tests_properties(partial_run_e2e PROPERTIES LABELS e2e TIMEOUT 300)
 endif()
