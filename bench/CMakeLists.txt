@@ -2,3 +2,9 @@
 add_executable(dcabot_sim_bench sim_bench.cpp)
 target_link_libraries(dcabot_sim_bench PRIVATE dcabot_sim benchmark::benchmark)
 dcabot_set_warnings(dcabot_sim_bench)
+
+# What writing a run's files costs (the recorder is private to dcabot_experiment).
+add_executable(dcabot_recorder_bench recorder_bench.cpp)
+target_link_libraries(dcabot_recorder_bench PRIVATE dcabot_experiment dcabot_robot benchmark::benchmark)
+target_include_directories(dcabot_recorder_bench PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
+dcabot_set_warnings(dcabot_recorder_bench)
