@@ -2,6 +2,7 @@
 # End to end: a simulated run that does not reach its end keeps what it
 # recorded, and `dcabot replay --partial` turns that into the run's files.
 # Usage: tests/e2e/partial_run_e2e.sh PATH/TO/dcabot
+#  0. a run whose training image is missing exits 2 and creates no folder;
 #  1. `dcabot run` (600 s) is sent SIGTERM after some 20 s of simulated time:
 #     exit 1, error.txt, no run.done, every file under its final name;
 #  2. replay without --partial is refused (exit 2); with --partial it writes the
@@ -53,6 +54,15 @@ replay_status() {
   echo $?
   set -e
 }
+
+# --- 0. a bad training image leaves no folder -----------------------------
+set +e
+"$dcabot" run "$root/experiments.yaml" --set robot.vision.training_image=/nonexistent/pink.png \
+  --out "$work/never" >/dev/null 2>"$work/run.err"
+status=$?
+set -e
+[ "$status" -eq 2 ] || fail "a missing training image gave exit $status (expected 2)"
+[ ! -e "$work/never" ] || fail "a missing training image left an output folder"
 
 # --- 1. SIGTERM ----------------------------------------------------------
 start_run "$work/run"
