@@ -92,8 +92,9 @@ RunSummary run_one(const RunModel& model, const RunKey& key, const fs::path& dir
                    const RunOptions& options, const RunHooks& hooks) {
   cv::setNumThreads(1);  // parallel runs, not parallel pixels
   // Every camera frame allocates and frees image-sized buffers (vision): keep
-  // them in the heap instead of mapping fresh pages each frame (glibc's
-  // dynamic thresholds otherwise cost about a quarter of a run in page faults).
+  // them in the heap instead of faulting in fresh pages each frame. With a
+  // small, steady heap glibc's dynamic thresholds otherwise cost about 2 s of
+  // system time per 600 s run (measured: 2.8 s against 0.2 s).
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   const config::Config c = run_config(model.config(), key.median);  // referred to, not copied
