@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "command.hpp"
 #include "dcabot/analysis/fpfn.hpp"
@@ -20,15 +21,34 @@ namespace {
 volatile std::sig_atomic_t g_run_stop = 0;
 extern "C" void on_run_signal(int /*signal*/) { g_run_stop = 1; }
 
-/// SIGINT and SIGTERM stop the run at the next cycle; its recording is kept.
-/// (A p3dx device installs its own handlers, which stop the robot first.)
-void install_run_signal_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_run_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
+/// While a simulated run's loop goes, SIGINT and SIGTERM stop it at the next
+/// cycle and its recording is kept; once the loop has ended the previous
+/// handlers are back, so a signal during the analysis ends dcabot as usual.
+/// (A p3dx device installs its own, which stop the robot first.)
+class RunSignals {
+ public:
+  RunSignals() {
+    struct sigaction action {};
+    action.sa_handler = on_run_signal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
+  }
+  void restore() {
+    if (restored_) return;
+    restored_ = true;
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  ~RunSignals() { restore(); }
+  RunSignals(const RunSignals&) = delete;
+  RunSignals& operator=(const RunSignals&) = delete;
+
+ private:
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
+  bool restored_{false};
+};
 
 struct RunCli {
   ExperimentOptions experiment;
@@ -50,7 +70,12 @@ void run_command(const RunCli& o) {
   experiment::RunOptions options;
   options.record_sensors = o.record_sensors;
   experiment::RunHooks hooks;
-  hooks.stop_requested = [] { return g_run_stop != 0; };
+  std::optional<RunSignals> signals;
+  if (config.device == config::DeviceKind::sim) {
+    signals.emplace();
+    hooks.stop_requested = [] { return g_run_stop != 0; };
+    hooks.on_loop_end = [&signals] { signals->restore(); };
+  }
   const double duration_s = config.experiment.duration_s;
   if (tty) {
     hooks.on_second = [&](double t_s) {
@@ -60,7 +85,6 @@ void run_command(const RunCli& o) {
                    experiment::run_folder(key).c_str(), t_s, duration_s, t_s / wall_s);
     };
   }
-  install_run_signal_handlers();
   experiment::RunSummary s;
   try {
     s = experiment::run_one(model, key, dir, options, hooks);

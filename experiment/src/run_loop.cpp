@@ -14,6 +14,14 @@ struct ActiveDevice {
   robot::Device& device;
 };
 
+/// Calls a function when it goes out of scope (a hook that must run however the loop ends).
+struct AtExit {
+  const std::function<void()>& call;
+  ~AtExit() {
+    if (call) call();
+  }
+};
+
 }  // namespace
 
 CycleStep controller_step(robot::Controller& controller) {
@@ -22,12 +30,16 @@ CycleStep controller_step(robot::Controller& controller) {
 
 void run_loop(robot::Device& device, const CycleStep& step, std::uint64_t cycles,
               const CycleSink& each, const RunHooks& hooks) {
+  const AtExit loop_end{hooks.on_loop_end};  // after the device's deactivation below
   const ActiveDevice active(device);
   double next_second_s = 1.0;
+  double t_s = 0;
   for (std::uint64_t k = 0; k < cycles; ++k) {
     if (hooks.stop_requested && hooks.stop_requested())
-      throw RunStopped(fmt::format("stopped by a signal after {} of {} cycles", k, cycles));
+      throw RunStopped(
+          fmt::format("stopped by a signal at {:.1f} s, after {} of {} cycles", t_s, k, cycles));
     const robot::SensorFrame frame = device.read();
+    t_s = frame.stamp_s;
     const robot::CycleRecord record = step(frame);
     each(frame, record);
     device.write(record.command);

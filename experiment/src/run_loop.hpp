@@ -24,7 +24,8 @@ CycleStep controller_step(robot::Controller& controller);
 
 /// Runs `cycles` control cycles. hooks.on_second (optional) is called after
 /// every whole second of the frames' time; hooks.stop_requested is polled
-/// before each cycle and ends the loop with RunStopped.
+/// before each cycle and ends the loop with RunStopped; hooks.on_loop_end is
+/// called when the loop ends, however it ends, after the device's deactivation.
 void run_loop(robot::Device& device, const CycleStep& step, std::uint64_t cycles,
               const CycleSink& each, const RunHooks& hooks = {});
 

@@ -218,7 +218,8 @@ TEST_F(SixtySecondRun, AStoppedRunKeepsItsRecordingAndNoRunDone) {
   EXPECT_FALSE(fs::exists(dir / "run.done"));
   EXPECT_FALSE(verify_run(dir));
   const std::string error = read_file(dir / "error.txt");
-  EXPECT_NE(error.find("stopped by a signal after 250 of 600 cycles"), std::string::npos) << error;
+  EXPECT_NE(error.find("stopped by a signal at 25.0 s, after 250 of 600 cycles"), std::string::npos)
+      << error;
   EXPECT_NE(error.find("--partial"), std::string::npos);
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".part"), std::string::npos) << e.path();

@@ -80,6 +80,9 @@ struct RunHooks {
   std::function<void(double t_s)> on_second;
   /// Polled once a cycle; true stops the run (RunStopped), keeping what it recorded.
   std::function<bool()> stop_requested;
+  /// Called once the control loop has ended, however it ended, after the
+  /// device was deactivated (the robot is stopped): the run's analysis follows.
+  std::function<void()> on_loop_end;
 };
 
 /// The run was stopped before its end (a signal); its folder keeps the recording.
