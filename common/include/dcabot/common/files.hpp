@@ -1,10 +1,12 @@
 #pragma once
 // Output files are written whole or not at all: to a temporary name beside the
 // target, flushed, then renamed, so an interrupted run leaves only whole files.
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -42,14 +44,26 @@ inline std::string format_double(double value) {
 }
 
 /// Fixed decimals, for CSV columns people read (0.125, 3 -> "0.125"; never "-0.000").
+/// Every double: up to 309 integer digits (1e308 -> "1000...0"), "inf", "-inf", "nan".
 inline std::string format_fixed(double value, int decimals) {
-  char buffer[64];
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
-  std::string out(buffer, result.ptr);
-  if (out == "-0" || out.find_first_not_of("-0.") == std::string::npos) {
-    if (out.front() == '-') out.erase(0, 1);  // no negative zero in CSVs
+  decimals = std::max(decimals, 0);
+  char small[64];  // every value a CSV normally holds
+  auto result =
+      std::to_chars(small, small + sizeof small, value, std::chars_format::fixed, decimals);
+  std::string out;
+  if (result.ec == std::errc()) {
+    out.assign(small, result.ptr);
+  } else {
+    // The longest fixed text of a double: sign, 309 digits, point and the decimals.
+    out.resize(static_cast<std::size_t>(std::numeric_limits<double>::max_exponent10) + 3 +
+               static_cast<std::size_t>(decimals));
+    result = std::to_chars(out.data(), out.data() + out.size(), value, std::chars_format::fixed,
+                           decimals);
+    if (result.ec != std::errc()) throw std::logic_error("format_fixed: no room for the digits");
+    out.resize(static_cast<std::size_t>(result.ptr - out.data()));
   }
+  if (out.front() == '-' && out.find_first_not_of("-0.") == std::string::npos)
+    out.erase(0, 1);  // no negative zero in CSVs
   return out;
 }
 
