@@ -2,6 +2,7 @@
 // CSM = (2P + D + 2S) / 5, semi = 3S / 3 = S, mature = (2P + D - 3S) / 6.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -169,9 +170,9 @@ void expect_rejected(const Params& p, const std::string& key) {
 TEST(ClassicDca, InvalidParamsRejected) {
   Params p;
   p.cells = 0;
-  expect_rejected(p, "dca.cells: expected a positive integer, got 0");
+  expect_rejected(p, "dca.cells: expected an integer in 1..100000, got 0");
   p.cells = -3;
-  expect_rejected(p, "dca.cells: expected a positive integer, got -3");
+  expect_rejected(p, "dca.cells: expected an integer in 1..100000, got -3");
   p = Params{};
   p.thresholds = {1, 2, 3};
   expect_rejected(p, "dca.thresholds: expected one threshold per cell (100), got 3");
@@ -183,6 +184,12 @@ TEST(ClassicDca, InvalidParamsRejected) {
   p = Params{};
   p.migration_spread = 1.5;
   expect_rejected(p, "dca.migration.spread");
+  // The same range as the YAML reader's: a spread of 1 allows a threshold of 0.
+  p.migration_spread = 1.0;
+  expect_rejected(p, "dca.migration.spread: expected a number in 0..1 (1 excluded), got 1");
+  p = Params{};
+  p.weights.csm = {2, std::nan(""), 2};
+  expect_rejected(p, "dca.weights.csm[1]: expected a number in -1000..1000, got nan");
   p = Params{};
   p.weights.semi = {0, 0, 0};
   expect_rejected(p, "dca.weights.semi");

@@ -2,7 +2,10 @@
 // The DCA's description: built once (from YAML or by hand), never mutated by a run.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "dcabot/common/schema.hpp"
 
 namespace dcabot::dca {
 
@@ -37,8 +40,67 @@ struct Params {
   bool flush_at_end{false};  ///< cells still holding antigen present at end
 };
 
+// The schema of the `dca:` section (common/schema.hpp): the YAML reader and
+// validate_params below use the same ranges.
+
+inline constexpr schema::Choice<Variant> kVariants[] = {{"classic", Variant::classic},
+                                                        {"deterministic", Variant::deterministic}};
+inline constexpr schema::Choice<Assignment> kAssignments[] = {
+    {"random", Assignment::random}, {"round_robin", Assignment::round_robin}};
+
+/// Outputs are divided by a row's sum of absolute weights: an all-zero row has no meaning.
+inline bool has_weight(const WeightRow& row) { return row[0] != 0 || row[1] != 0 || row[2] != 0; }
+
+template <class Archive>
+void visit(Archive& a, Weights& w) {
+  constexpr schema::Range weight{-1000, 1000};
+  a(w.csm, "csm",
+    {.range = weight, .help = "costimulation (migration) output: PAMP, danger, safe"});
+  a(w.semi, "semi", {.range = weight, .help = "semi-mature (IL-10) output: PAMP, danger, safe"});
+  a(w.mature, "mature", {.range = weight, .help = "mature (IL-12) output: PAMP, danger, safe"});
+  a.check(has_weight(w.csm), "csm", "a weight row must not be all zero");
+  a.check(has_weight(w.semi), "semi", "a weight row must not be all zero");
+  a.check(has_weight(w.mature), "mature", "a weight row must not be all zero");
+}
+
+template <class Archive>
+void visit(Archive& a, DdcaWeights& d) {
+  a(d.safe_weight, "safe_weight",
+    {.range = {0, 100}, .help = "dDCA: k = (pamp + danger) - safe_weight x safe"});
+}
+
+template <class Archive>
+void visit(Archive& a, Params& p) {
+  a.choice(p.variant, "variant", kVariants,
+           {.help = "classic (Greensmith 2006) or deterministic (dDCA, Greensmith & Aickelin "
+                    "2008)"});
+  a(p.cells, "cells", {.range = {1, 100000}, .help = "population"});
+  a(p.weights, "weights",
+    {.help = "columns PAMP, danger, safe; each output divided by its row's sum of |weights|"});
+  a(p.ddca, "ddca", {.help = "the deterministic DCA's weight"});
+  a.group("migration", {.help = "migration thresholds"}, [&](auto& m) {
+    m(p.migration_median, "median",
+      {.range = {0, 1e9, true}, .help = "median threshold (CSM units); the sweep sets it"});
+    // A spread of 1 would allow a threshold of 0: a cell that migrates at once.
+    m(p.migration_spread, "spread",
+      {.range = {0, 1, false, true}, .help = "thresholds uniform in median x (1 -+ spread)"});
+  });
+  a(p.thresholds, "thresholds",
+    {.range = {0, 1e9, true},
+     .size = {0, 100000},
+     .help = "one fixed threshold per cell instead of draws"});
+  a.choice(p.assignment, "assignment", kAssignments,
+           {.help = "random (a uniform cell per copy) or round_robin"});
+  a(p.flush_at_end, "flush_at_end", {.help = "cells still holding antigen present at the end"});
+  a.check(p.thresholds.empty() || p.thresholds.size() == static_cast<std::size_t>(p.cells),
+          "thresholds",
+          "expected one threshold per cell (" + std::to_string(p.cells) + "), got " +
+              std::to_string(p.thresholds.size()));
+}
+
 /// Throws std::invalid_argument naming the YAML key path and the reason, e.g.
-/// `dca.cells: expected a positive integer, got -3`. The Dca constructor calls it.
+/// `dca.cells: expected an integer in 1..100000, got -3`: the schema above,
+/// the same ranges the YAML reader applies. The Dca constructor calls it.
 void validate_params(const Params& params);
 
 }  // namespace dcabot::dca
