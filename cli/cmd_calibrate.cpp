@@ -18,6 +18,7 @@ struct CalibrateCli {
 };
 
 void calibrate_command(const CalibrateCli& o) {
+  checked(o.walk_s, "--walk", "experiment.duration_s");
   const config::Config c = load(o.experiment);
   const bool tty = isatty(STDERR_FILENO);
   const auto result = experiment::calibrate(c, o.walk_s, [&](double t_s) {
@@ -50,8 +51,7 @@ const Registrar reg{
           "factor from the largest pink region of each camera frame: the 95th "
           "percentile of the non-zero areas maps to PAMP 100.");
       add_experiment_options(sub, o->experiment);
-      sub->add_option("--walk", o->walk_s, "length of the random walk in s (default 420)")
-          ->check(CLI::PositiveNumber);
+      sub->add_option("--walk", o->walk_s, "length of the random walk in s (default 420)");
       sub->add_flag("--write", o->write,
                     "write the factor into the experiment file (robot.vision.pamp_scale)");
       sub->callback([o] { calibrate_command(*o); });

@@ -15,6 +15,7 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/dca/replay.hpp"
 #include "dcabot/dca/stream.hpp"
+#include "options.hpp"
 
 namespace dcabot::cli {
 namespace {
@@ -84,7 +85,9 @@ const Registrar reg{
                       "CSV stream: header t_s,pamp,danger,safe,antigen,copies, one row per\n"
                       "cycle; an empty antigen means no antigen that cycle")
           ->required();
-      sub->add_option("--out", options->out_dir, "output folder (created if missing)")->required();
+      sub->add_option("--out", options->out_dir, "output folder (created if missing)")
+          ->required()
+          ->check(kNonEmpty);
       sub->add_option("--set", options->overrides, "key.path=value override, e.g. dca.cells=50");
       sub->callback([options] { run_dca(*options); });
     }};

@@ -9,6 +9,7 @@
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/experiment/replay.hpp"
+#include "options.hpp"
 
 namespace dcabot::cli {
 namespace {
@@ -75,7 +76,8 @@ const Registrar reg{
                       "robot.vision.* and robot.signals.*")
           ->type_name("KEY=VALUE")
           ->allow_extra_args(false);
-      sub->add_option("--out", opts->out, "output folder (default: RUN_DIR-replay beside it)");
+      sub->add_option("--out", opts->out, "output folder (default: RUN_DIR-replay beside it)")
+          ->check(kNonEmpty);
       sub->add_option("--dca-seed", opts->dca_seed, "the DCA's seed instead of the derived one");
       sub->add_option("--from", opts->source, "auto (sensors if kept), stream or sensors");
       sub->add_flag("--partial", opts->partial,

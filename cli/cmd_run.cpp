@@ -59,6 +59,9 @@ struct RunCli {
 };
 
 void run_command(const RunCli& o) {
+  checked(o.median, "--median", "experiment.medians");
+  const double runs = config::find_config_key("experiment.runs_per_median")->field.range.max;
+  checked(o.run, "--run", {0, runs - 1}, "a run index");
   const experiment::RunModel model(load(o.experiment));  // before the run folder exists
   const config::Config& config = model.config();
   const experiment::RunKey key{o.median, o.run};
@@ -114,12 +117,10 @@ const Registrar reg{
           "fpfn.csv, fpfn_truepose.csv and run.done. SIGINT or SIGTERM stops the run and keeps "
           "what it recorded (error.txt, no run.done; see `dcabot replay --partial`)");
       add_experiment_options(sub, opts->experiment);
-      sub->add_option("--median", opts->median, "migration threshold median (default 30)")
-          ->check(CLI::Range(1, 99999));
+      sub->add_option("--median", opts->median, "migration threshold median (default 30)");
       sub->add_option("--run", opts->run,
-                      "run index; with the median it fixes the run's seeds (default 0)")
-          ->check(CLI::NonNegativeNumber);
-      sub->add_option("--out", opts->out, "run folder");
+                      "run index; with the median it fixes the run's seeds (default 0)");
+      sub->add_option("--out", opts->out, "run folder")->check(kNonEmpty);
       sub->add_flag(
           "--record-sensors", opts->record_sensors,
           "also keep the raw sensors (sensors.bin, camera.avi) so `dcabot replay` can re-run "

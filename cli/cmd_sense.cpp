@@ -11,6 +11,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/sim/snapshot.hpp"
+#include "options.hpp"
 
 namespace dcabot::cli {
 namespace {
@@ -44,14 +45,17 @@ config::Pose2 parse_pose(const std::string& text) {
   if (parts.size() != 3) {
     throw InputError("--pose: expected X,Y,HEADING_DEG (three numbers), got '" + text + "'");
   }
-  return {parse_number(parts[0], text), parse_number(parts[1], text), parse_number(parts[2], text)};
+  // The bounds of a scenario's start pose; NaN and infinities are no pose.
+  return {checked(parse_number(parts[0], text), "--pose x", "scenario.start.x_m"),
+          checked(parse_number(parts[1], text), "--pose y", "scenario.start.y_m"),
+          checked(parse_number(parts[2], text), "--pose heading", "scenario.start.heading_deg")};
 }
 
 void run_sense(const SenseOptions& o) {
   const config::Pose2 pose = parse_pose(o.pose);
   config::Config config;  // (not ?: of two Configs: GCC 12 then warns of uninitialised strings)
   if (!o.config.empty()) config = config::load_config(o.config);
-  config.scenario = config::load_scenario(o.scenario);
+  config.scenario = config::load_scenario(o.scenario, config.robot.body.radius_m);
   config.scenario_file = config.scenario.source_file;
   config.sensors.noise = o.noise == "on";
   const sim::Snapshot snap = sim::take_snapshot(config, pose, config.experiment.seed);
@@ -76,7 +80,7 @@ Registrar reg{40, [](CLI::App& app) {
                 sub->add_option("--config", o->config,
                                 "experiment file for the sensor specs (defaults if absent)")
                     ->check(CLI::ExistingFile);
-                sub->add_option("--out", o->out, "output folder")->required();
+                sub->add_option("--out", o->out, "output folder")->required()->check(kNonEmpty);
                 sub->callback([o] { run_sense(*o); });
               }};
 

@@ -71,7 +71,7 @@ void run_serve(const ServeArgs& a) {
   // Not a ?: of two Configs: GCC 12 -O2 then warns maybe-uninitialized on its strings.
   config::Config config;
   if (!a.config.empty()) config = config::load_config(a.config);
-  config.scenario = config::load_scenario(a.scenario);
+  config.scenario = config::load_scenario(a.scenario, config.robot.body.radius_m);
   config.scenario_file = config.scenario.source_file;
   serve::ServeOptions options;
   options.arcos_port = a.port;
@@ -115,8 +115,10 @@ Registrar reg{70, [](CLI::App& app) {
                     "serve", "serve the simulated robot over the P3-DX (ARCOS) protocol");
                 sub->add_option("--scenario", args->scenario, "scenario file (YAML)")->required();
                 sub->add_option("--config", args->config, "experiment file (YAML)");
-                sub->add_option("--port", args->port, "ARCOS TCP port on 127.0.0.1 (0: any free)");
-                sub->add_option("--camera-port", args->camera_port, "MJPEG camera port (-1: none)");
+                sub->add_option("--port", args->port, "ARCOS TCP port on 127.0.0.1 (0: any free)")
+                    ->check(CLI::Range(0, 65535));
+                sub->add_option("--camera-port", args->camera_port, "MJPEG camera port (-1: none)")
+                    ->check(CLI::Range(-1, 65535));
                 sub->add_option("--log", args->log,
                                 "CSV of the true pose and served command, once a simulated second");
                 sub->add_option("--model", args->model,

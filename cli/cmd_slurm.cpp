@@ -13,6 +13,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "options.hpp"
 
 namespace dcabot::cli {
 namespace {
@@ -38,7 +39,9 @@ cluster::SlurmJobSpec make_spec(const SlurmOptions& options) {
   cluster::SlurmJobSpec spec;
   spec.overrides = options.overrides;
   if (options.duration_given)
-    spec.overrides.push_back("experiment.duration_s=" + format_double(options.duration_s));
+    spec.overrides.push_back(
+        "experiment.duration_s=" +
+        format_double(checked(options.duration_s, "--duration", "experiment.duration_s")));
   // Loading checks the file, its scenario and the overrides before any job is queued.
   const config::Config config = config::load_config(options.config_file, spec.overrides);
   spec.config_file = fs::absolute(options.config_file).lexically_normal();
@@ -93,15 +96,18 @@ const Registrar reg{
           "Write (and with --submit, submit) the sweep as a Slurm job array plus a merge job");
       sub->add_option("config", options->config_file, "experiments YAML file")->required();
       sub->add_option("--out", options->out_dir,
-                      "shared sweep folder, seen by every node (default: experiment.output)");
+                      "shared sweep folder, seen by every node (default: experiment.output)")
+          ->check(kNonEmpty);
       sub->add_option("--partition", options->partition,
                       "Slurm partition (default: the cluster's)");
       auto* tasks =
-          sub->add_option("--tasks", options->tasks, "array tasks = shards (default: one per run)");
+          sub->add_option("--tasks", options->tasks, "array tasks = shards (default: one per run)")
+              ->check(CLI::Range(1, 100000));
       sub->add_option("--time", options->time_limit, "time limit per task, Slurm format")
           ->capture_default_str();
       sub->add_option("--cpus-per-task", options->cpus_per_task, "CPUs per task, the sweep's -j")
-          ->capture_default_str();
+          ->capture_default_str()
+          ->check(CLI::Range(1, 1024));
       sub->add_option("--set", options->overrides,
                       "key.path=value override, passed to every shard");
       auto* duration = sub->add_option("--duration", options->duration_s,

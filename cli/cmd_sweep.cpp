@@ -54,9 +54,10 @@ const Registrar sweep_reg{
           "redone. "
           "The same file gives the same bytes whatever -j is.");
       add_experiment_options(sub, o->experiment);
-      sub->add_option("--out", o->out, "sweep folder (default: experiment.output)");
+      sub->add_option("--out", o->out, "sweep folder (default: experiment.output)")
+          ->check(kNonEmpty);
       sub->add_option("-j,--jobs", o->jobs, "runs at a time (default: the number of cores)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(CLI::Range(0, 1024));
       sub->add_flag(
           "--force", o->force,
           "use a folder that holds results of a different configuration (replacing them)");

@@ -10,6 +10,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "options.hpp"
 
 namespace dcabot::cli {
 namespace {
@@ -26,7 +27,8 @@ void truth_command(const TruthCli& o) {
   }
   config::Config cfg;  // defaults: 300 mm x 30 deg antigen, +-22 deg, 1200 mm, 0.6
   if (!o.config.empty()) cfg = config::load_config(o.config);
-  if (!o.scenario.empty()) cfg.scenario = config::load_scenario(o.scenario);
+  if (!o.scenario.empty())
+    cfg.scenario = config::load_scenario(o.scenario, cfg.robot.body.radius_m);
   const analysis::TheoreticalModel theory =
       analysis::compute_theory(cfg.scenario, cfg.robot.antigen, cfg.analysis);
   const std::filesystem::path dir(o.out);
@@ -54,7 +56,7 @@ const Registrar truth_reg{
       sub->add_option("--config", o->config,
                       "experiment file: its antigen grid and analysis settings (and its scenario "
                       "unless --scenario is given)");
-      sub->add_option("--out", o->out, "output folder")->required();
+      sub->add_option("--out", o->out, "output folder")->required()->check(kNonEmpty);
       sub->callback([o] { truth_command(*o); });
     }};
 

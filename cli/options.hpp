@@ -1,35 +1,73 @@
 #pragma once
-// Options shared by the commands that load an experiment file.
+// Options shared by the commands that load an experiment file, and the
+// checks every command applies to its numeric and path options: a number
+// that stands for a configuration key must lie in that key's range from the
+// schema (spec.hpp), NaN and infinities never do.
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 
 namespace dcabot::cli {
 
+/// Throws InputError("OPTION: expected ..., got VALUE") unless `value` lies in `range`.
+inline double checked(double value, std::string_view option, const schema::Range& range,
+                      std::string_view what = "a number", std::string_view unit = {}) {
+  if (!range.contains(value))
+    throw InputError(std::string(option) + ": expected " + std::string(what) + " in " +
+                     schema::range_text(range, unit) + ", got " + schema::number_text(value));
+  return value;
+}
+
+/// The same with the range, unit and kind of the configuration key `key`
+/// stands for (for a list key, of its items): `--duration` and
+/// experiment.duration_s share one bound.
+inline double checked(double value, std::string_view option, std::string_view key) {
+  const schema::KeyInfo* info = config::find_config_key(key);
+  if (!info) throw std::logic_error("no configuration key " + std::string(key));
+  const bool integer = info->kind == schema::Kind::integer || info->kind == schema::Kind::integers;
+  if (integer && value != std::floor(value))
+    throw InputError(std::string(option) + ": expected an integer, got " +
+                     schema::number_text(value));
+  return checked(value, option, info->field.range, integer ? "an integer" : "a number",
+                 info->field.unit);
+}
+
+/// A CLI11 check for path options: `--out ''` is an error, not the working directory.
+inline const CLI::Validator kNonEmpty(
+    [](std::string& value) { return value.empty() ? std::string("must not be empty") : ""; },
+    "PATH", "non-empty");
+
 struct ExperimentOptions {
   std::string file{"experiments.yaml"};
   std::vector<std::string> overrides;  ///< --set key=value
-  double duration_s{0};                ///< --duration; 0: the file's
+  double duration_s{0};                ///< --duration, if given
+  CLI::Option* duration{nullptr};
 };
 
 /// Adds FILE, --set and --duration to a subcommand.
 inline void add_experiment_options(CLI::App* sub, ExperimentOptions& o) {
-  sub->add_option("config", o.file, "experiment file (YAML)")->required();
+  sub->add_option("config", o.file, "experiment file (YAML)")->required()->check(kNonEmpty);
   sub->add_option("--set", o.overrides,
                   "override a configuration key, e.g. --set dca.cells=200 (repeatable); "
                   "recorded in the saved config.yaml")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
-  sub->add_option("--duration", o.duration_s, "seconds per run (overrides experiment.duration_s)")
-      ->check(CLI::PositiveNumber);
+  o.duration = sub->add_option("--duration", o.duration_s,
+                               "seconds per run (overrides experiment.duration_s)");
 }
 
 inline config::Config load(const ExperimentOptions& o) {
   std::vector<std::string> overrides = o.overrides;
-  if (o.duration_s > 0) overrides.push_back("experiment.duration_s=" + format_double(o.duration_s));
+  if (o.duration && o.duration->count() > 0)
+    overrides.push_back("experiment.duration_s=" + format_double(checked(o.duration_s, "--duration",
+                                                                         "experiment.duration_s")));
   return config::load_config(o.file, overrides);
 }
 

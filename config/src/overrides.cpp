@@ -1,73 +1,66 @@
-// YAML parsing with positioned errors, duplicate-key detection, and the
-// command line's `--set key.path=value` overrides.
-#include <fmt/format.h>
-
+// The command line's `--set key.path=value`: the key must be one the schema
+// declares (else "did you mean"), and the value is YAML placed in the tree
+// before the strict reader sees it, so it meets the same checks as the file.
 #include <set>
 #include <sstream>
 
 #include "dcabot/common/error.hpp"
-#include "readers.hpp"
+#include "dcabot/config/load.hpp"
+#include "yaml_read.hpp"
 
 namespace dcabot::config::detail {
 namespace {
 
-void reject_duplicate_keys(const YAML::Node& node, const std::string& name) {
-  if (node.IsMap()) {
-    std::set<std::string> keys;
-    for (const auto& entry : node) {
-      const std::string key = entry.first.Scalar();
-      if (!keys.insert(key).second) {
-        const auto mark = entry.first.Mark();
-        throw InputError(located(name, mark.line + 1, mark.column + 1, key, "duplicate key"));
+/// Throws unless `path` is a key or section of an experiment file.
+void check_key(const std::string& path, const std::string& text) {
+  if (find_config_key(path)) return;
+  std::string known;  // the longest prefix of `path` that names a section
+  std::stringstream split(path);
+  for (std::string key; std::getline(split, key, '.');) {
+    if (key.empty()) throw InputError("--set " + text + ": empty key in '" + path + "'");
+    const std::string candidate = schema::join(known, key);
+    const schema::KeyInfo* info = find_config_key(candidate);
+    if (!info) {
+      std::vector<std::string> children;
+      for (const auto& k : config_keys()) {
+        const std::string prefix = known.empty() ? "" : known + ".";
+        if (k.path.rfind(prefix, 0) == 0 && k.path.find('.', prefix.size()) == std::string::npos)
+          children.push_back(k.path.substr(prefix.size()));
       }
-      reject_duplicate_keys(entry.second, name);
+      const std::string best = schema::nearest(key, children);
+      throw InputError(
+          located("--set", 0, 0, candidate,
+                  best.empty() ? "unknown key" : "unknown key (did you mean '" + best + "'?)"));
     }
-  } else if (node.IsSequence()) {
-    for (const auto& item : node) reject_duplicate_keys(item, name);
+    if (info->kind != schema::Kind::section)
+      throw InputError(located("--set", 0, 0, path, candidate + " takes a value, not keys"));
+    known = candidate;
   }
 }
 
 }  // namespace
-
-YAML::Node parse_yaml(std::string_view text, const std::string& name) {
-  try {
-    YAML::Node root = YAML::Load(std::string(text));
-    reject_duplicate_keys(root, name);
-    if (root.IsDefined() && !root.IsNull() && !root.IsMap())
-      throw InputError(located(name, 1, 1, "", "expected a mapping of keys at the top level"));
-    return root;
-  } catch (const YAML::ParserException& e) {
-    throw InputError(
-        located(name, e.mark.line + 1, e.mark.column + 1, "", "invalid YAML: " + e.msg));
-  }
-}
 
 std::set<std::string> apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides) {
   std::set<std::string> paths;
   for (const std::string& text : overrides) {
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw InputError(fmt::format("--set {}: expected key.path=value", text));
+      throw InputError("--set " + text + ": expected key.path=value");
     const std::string path = text.substr(0, eq);
-    YAML::Node value;
-    try {
-      value = YAML::Load(text.substr(eq + 1));
-    } catch (const YAML::ParserException& e) {
-      throw InputError(fmt::format("--set {}: invalid YAML value: {}", text, e.msg));
-    }
+    check_key(path, text);
+    // An empty value is YAML's null: the reader refuses it ("got nothing"), never a default.
+    const YAML::Node value = parse_yaml(text.substr(eq + 1), "--set " + path);
     std::vector<std::string> keys;
     std::stringstream split(path);
-    for (std::string key; std::getline(split, key, '.');) {
-      if (key.empty()) throw InputError(fmt::format("--set {}: empty key in '{}'", text, path));
-      keys.push_back(key);
-    }
+    for (std::string key; std::getline(split, key, '.');) keys.push_back(key);
     YAML::Node node;
     node.reset(root);
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
       YAML::Node child = node[keys[i]];
       if (!child.IsMap()) {
         if (child.IsDefined() && !child.IsNull())
-          throw InputError(fmt::format("--set {}: '{}' is not a section", text, keys[i]));
+          throw InputError("--set " + text + ": '" + keys[i] +
+                           "' is not a section in the file (it holds " + describe(child) + ")");
         node[keys[i]] = YAML::Node(YAML::NodeType::Map);
       }
       YAML::Node next = node[keys[i]];

@@ -218,20 +218,10 @@ void write_cycle_stream(const std::filesystem::path& file, const CycleStream& st
 }
 
 std::string stream_config_hash(const config::Config& config, ReplayLevel level) {
-  config::Config c = config;
-  c.dca = {};
-  c.analysis = {};
-  c.sweep = {};
-  c.experiment.medians = {};
-  c.experiment.runs_per_median = 0;
-  c.experiment.output = {};
-  c.robot.antigen = {};
-  c.robot.vision.pamp_scale = config::VisionSpec{}.pamp_scale;
-  if (level == ReplayLevel::sensors) {
-    c.robot.vision = {};
-    c.robot.signals = {};
-  }
-  return fmt::format("fnv1a64:{:016x}", fnv1a64(config::to_yaml(c)));
+  // The schema's replay levels say which keys the level lets a replay vary.
+  const auto varies =
+      level == ReplayLevel::sensors ? schema::Replay::sensors : schema::Replay::stream;
+  return fmt::format("fnv1a64:{:016x}", fnv1a64(config::replay_text(config, varies)));
 }
 
 }  // namespace dcabot::experiment

@@ -12,7 +12,7 @@ const std::filesystem::path kRoot = DCABOT_SOURCE_DIR;
 
 TEST(ConfigLoad, ShippedExperimentIsThePapers) {
   const Config c = load_config(kRoot / "experiments.yaml");
-  EXPECT_EQ(c.experiment.medians, (std::vector<double>{15, 30, 60, 120, 240}));
+  EXPECT_EQ(c.experiment.medians, (std::vector<int>{15, 30, 60, 120, 240}));
   EXPECT_EQ(c.experiment.runs_per_median, 3);
   EXPECT_EQ(c.experiment.duration_s, 600);
   EXPECT_EQ(c.dca.cells, 100);
@@ -47,7 +47,7 @@ TEST(ConfigLoad, OverridesApplyOnTopOfTheFile) {
       load_config(kRoot / "experiments.yaml", {"dca.cells=200", "experiment.medians=[30, 60]",
                                                "dca.migration.median=45", "sensors.noise=false"});
   EXPECT_EQ(c.dca.cells, 200);
-  EXPECT_EQ(c.experiment.medians, (std::vector<double>{30, 60}));
+  EXPECT_EQ(c.experiment.medians, (std::vector<int>{30, 60}));
   EXPECT_EQ(c.dca.migration_median, 45);
   EXPECT_FALSE(c.sensors.noise);
 }
@@ -80,6 +80,54 @@ TEST(ConfigLoad, RelativePathsResolveAgainstTheFilesFolder) {
       "x.yaml", kRoot);
   EXPECT_EQ(c.scenario.name, "large_pen");
   EXPECT_EQ(c.robot.vision.training_image, (kRoot / "img/pink.png").lexically_normal().string());
+}
+
+TEST(ConfigLoad, KeysAddedLaterAreWrittenOnlyWhenSet) {
+  const Config defaults = parse_config("", "x.yaml", kRoot);
+  EXPECT_EQ(defaults.p3dx.model, "auto");
+  EXPECT_EQ(defaults.p3dx.sensor_timeout_s, 2.0);
+  // Files written before p3dx.model existed stay byte-identical.
+  EXPECT_EQ(to_yaml(defaults).find("model:"), std::string::npos);
+  const Config set = parse_config("p3dx: {model: p3at-sh, sensor_timeout_s: 0.5}", "x.yaml", kRoot);
+  const std::string text = to_yaml(set);
+  EXPECT_NE(text.find("  model: p3at-sh\n  sensor_timeout_s: 0.5\n"), std::string::npos) << text;
+  const Config again = parse_config(text, "config.yaml", "/nonexistent");
+  EXPECT_EQ(again.p3dx.model, "p3at-sh");
+  EXPECT_EQ(again.p3dx.sensor_timeout_s, 0.5);
+}
+
+TEST(ConfigLoad, LocationsNameWhereEachKeyWasWritten) {
+  const Config c = load_config(kRoot / "experiments.yaml", {"dca.cells=7"});
+  ASSERT_TRUE(c.locations);
+  const std::string file = (kRoot / "experiments.yaml").string();
+  EXPECT_EQ(located_message(c, "robot.vision.pamp_scale", "bad"),
+            file + ":22:17: robot.vision.pamp_scale: bad");
+  // A key that kept its default: the nearest section written.
+  EXPECT_EQ(located_message(c, "robot.vision.training_image", "cannot decode"),
+            file + ":22:5: robot.vision.training_image: cannot decode");
+  EXPECT_EQ(located_message(c, "dca.cells", "too many"), "--set: dca.cells: too many");
+  EXPECT_EQ(located_message(c, "sim.physics_rate_hz", "x"), file + ": sim.physics_rate_hz: x");
+  const std::string scenario = (kRoot / "scenarios/oates2007.yaml").string();
+  EXPECT_EQ(located_message(c, "scenario.cylinders[0].x_m", "x"),
+            scenario + ":17:20: scenario.cylinders[0].x_m: x");
+  const InputError e = located_error(c, "robot.vision.pamp_scale", "bad");
+  EXPECT_EQ(std::string(e.what()), file + ":22:17: robot.vision.pamp_scale: bad");
+  const Config in_code;
+  EXPECT_EQ(located_message(in_code, "dca.cells", "x"), "(configuration): dca.cells: x");
+}
+
+TEST(ConfigLoad, KeysAreListedForTheCommandLine) {
+  const schema::KeyInfo* duration = find_config_key("experiment.duration_s");
+  ASSERT_NE(duration, nullptr);
+  EXPECT_EQ(duration->field.range.max, 86400);
+  EXPECT_EQ(std::string(duration->field.unit), "s");
+  ASSERT_NE(find_config_key("scenario.start.x_m"), nullptr);
+  ASSERT_NE(find_config_key("dca.migration.median"), nullptr);
+  EXPECT_EQ(find_config_key("dca.migration.median")->level, schema::Replay::stream);
+  EXPECT_EQ(find_config_key("robot.vision.hue_bins")->level, schema::Replay::sensors);
+  EXPECT_EQ(find_config_key("robot.vision.pamp_scale")->level, schema::Replay::stream);
+  EXPECT_EQ(find_config_key("experiment.medians")->kind, schema::Kind::integers);
+  EXPECT_EQ(find_config_key("dca.cellz"), nullptr);
 }
 
 }  // namespace

@@ -71,25 +71,80 @@ TEST(Scenario, OverlapsNameBothObjects) {
 }
 
 TEST(Scenario, StartPoseMustLeaveRoomToTurn) {
-  EXPECT_THAT(
-      rejection("pen: {width_m: 3, depth_m: 2}\nstart: {x_m: 0.1, y_m: 1, heading_deg: 0}\n"),
-      HasSubstr("start pose (0.1, 1) puts the robot (radius 0.25 m) outside the arena"));
+  EXPECT_THAT(rejection("name: t\npen: {width_m: 3, depth_m: 2}\n"
+                        "start: {x_m: 0.1, y_m: 1, heading_deg: 0}\n"),
+              HasSubstr("pen.yaml:3:8: start: start pose (0.1, 1) puts the robot (radius 0.25 m) "
+                        "outside the arena"));
   EXPECT_THAT(rejection(kPen + "cylinders: [{name: A, x_m: 1.7, y_m: 1.0, radius_m: 0.1}]\n"),
               HasSubstr("start pose (1.5, 1) puts the robot (radius 0.25 m) inside cylinder 'A'"));
-  EXPECT_THAT(rejection("pen: {width_m: 3, depth_m: 2}\n"), HasSubstr("missing key 'start'"));
+  EXPECT_EQ(rejection("name: t\npen: {width_m: 3, depth_m: 2}\n"),
+            "pen.yaml:1:1: missing key start");
+}
+
+TEST(Scenario, StartPoseUsesTheGivenRadius) {
+  const std::string near_wall =
+      "name: t\npen: {width_m: 3, depth_m: 2}\nstart: {x_m: 0.2, y_m: 1, heading_deg: 0}\n";
+  EXPECT_NO_THROW(parse_scenario(near_wall, "pen.yaml", 0.2));
+  EXPECT_THROW(parse_scenario(near_wall, "pen.yaml", 0.25), InputError);
 }
 
 TEST(Scenario, StrictKeysAndNames) {
   EXPECT_THAT(
       rejection(kPen + "cylinders: [{name: A, x_m: 0.5, y_m: 0.5, radius: 0.1}]\n"),
       HasSubstr("pen.yaml:4:43: cylinders[0].radius: unknown key (did you mean 'radius_m'?)"));
-  EXPECT_THAT(
+  EXPECT_EQ(
       rejection(kPen + "cylinders: [{name: A, x_m: 0.5, y_m: 0.5}, {name: A, x_m: 2, y_m: 1.5}]\n"),
-      HasSubstr("cylinder name 'A' is used twice"));
-  EXPECT_THAT(rejection(kPen + "cylinders: [{name: A, x_m: 0.5, y_m: 0.5, colour: [255, 0]}]\n"),
-              HasSubstr("cylinders[0].colour: expected a list of a colour channel 0..255 (3)"));
-  EXPECT_THAT(rejection("start: {x_m: 1, y_m: 1, heading_deg: 0}\n"),
+      "pen.yaml:4:51: cylinders[1].name: cylinder name 'A' is used twice");
+  EXPECT_THAT(
+      rejection(kPen + "cylinders: [{name: A, x_m: 0.5, y_m: 0.5, colour: [255, 0]}]\n"),
+      HasSubstr("cylinders[0].colour: expected [r, g, b] with channels 0..255, got a list"));
+  EXPECT_THAT(rejection("name: t\nstart: {x_m: 1, y_m: 1, heading_deg: 0}\n"),
               HasSubstr("a scenario needs a 'pen' or at least one wall"));
+}
+
+TEST(Scenario, RequiredKeysAreMissingNotMisplaced) {
+  EXPECT_EQ(rejection(kPen + "cylinders: [{name: A, y_m: 0.5}]\n"),
+            "pen.yaml:4:13: cylinders[0]: missing key x_m");
+  EXPECT_EQ(rejection(kPen + "cylinders: [{x_m: 0.5, y_m: 0.5}]\n"),
+            "pen.yaml:4:13: cylinders[0]: missing key name");
+  EXPECT_EQ(rejection(kPen + "walls: [{name: w, x0_m: 1, y0_m: 1, x1_m: 2}]\n"),
+            "pen.yaml:4:9: walls[0]: missing key y1_m");
+  EXPECT_EQ(rejection("name: t\npen: {width_m: 3, depth_m: 2}\nstart: {y_m: 1}\n"),
+            "pen.yaml:3:8: start: missing key x_m");
+}
+
+TEST(Scenario, WallsLieInsideThePen) {
+  EXPECT_EQ(
+      rejection("name: t\npen: {width_m: 3, depth_m: 3}\n"
+                "start: {x_m: 1.5, y_m: 2, heading_deg: 0}\n"
+                "walls: [{name: long, x0_m: 1, y0_m: 1, x1_m: 10, y1_m: 1}]\n"),
+      "pen.yaml:4:9: walls[0]: wall 'long' ends at (10, 1), outside the pen [0, 3] x [0, 3] m");
+  EXPECT_EQ(rejection(kPen + "walls: [{name: divider, x0_m: 1, y0_m: 0, x1_m: 1, y1_m: 0.5}]\n"),
+            "accepted");
+  EXPECT_THAT(
+      rejection("name: t\nstart: {x_m: 1, y_m: 1}\n"
+                "walls: [{name: a, x0_m: 0, y0_m: 0, x1_m: 0.2, y1_m: 0}]\n"),
+      HasSubstr("walls: the walls span [0, 0.2] x [0, 0] m; an arena is 0.5..100 m a side"));
+}
+
+TEST(Scenario, PhysicalRanges) {
+  EXPECT_THAT(rejection("name: t\npen: {width_m: 1e6, depth_m: 3}\nstart: {x_m: 1, y_m: 1}\n"),
+              HasSubstr("pen.yaml:2:16: pen.width_m: expected a number in 0.5..100 m, got 1e6"));
+  EXPECT_THAT(rejection("name: t\npen: {width_m: 1e308, depth_m: 3}\nstart: {x_m: 1, y_m: 1}\n"),
+              HasSubstr("expected a number in 0.5..100 m, got 1e308"));
+  EXPECT_THAT(rejection(kPen + "cylinders: [{name: A, x_m: .nan, y_m: 0.5}]\n"),
+              HasSubstr("cylinders[0].x_m: expected a number in -100..100 m, got .nan"));
+}
+
+TEST(Scenario, ReadBackFromItsWrittenForm) {
+  const ScenarioSpec s = load_scenario(kRoot / "scenarios/large_pen.yaml");
+  const ScenarioSpec file_form = before_writing(s);
+  EXPECT_TRUE(file_form.walls.empty());  // the pen's four are generated
+  ScenarioSpec again = file_form;
+  after_reading(again);
+  ASSERT_EQ(again.walls.size(), s.walls.size());
+  EXPECT_EQ(again.walls[2].name, "west wall");
+  EXPECT_EQ(again.max_x_m, 5.0);
 }
 
 }  // namespace

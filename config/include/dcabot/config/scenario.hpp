@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "dcabot/common/schema.hpp"
+
 namespace dcabot::config {
 
 /// Colour with channels in 0..1 (YAML gives 0..255 integers).
@@ -78,5 +80,112 @@ struct ScenarioSpec {
   /// Inner bounds of the arena (the pen, or the walls' bounding box).
   double min_x_m{0}, min_y_m{0}, max_x_m{3}, max_y_m{3};
 };
+
+// The schema of a scenario file (common/schema.hpp). It describes the file:
+// `walls` there are the walls besides the pen's; after_reading() then puts
+// the pen's four walls first and sets the arena bounds, and before_writing()
+// takes them out again.
+
+namespace scenario_ranges {
+inline constexpr schema::Range kCoordinate{-100, 100};  ///< pen frame, m
+inline constexpr schema::Range kSize{0.01, 20};         ///< an object's extent, m
+inline constexpr schema::Range kHeight{0.01, 5};        ///< above the floor, m
+inline constexpr schema::Range kAngle{-360, 360};       ///< deg
+inline constexpr schema::Range kChannel{0, 255};        ///< a colour channel in the file
+inline constexpr schema::Size kObjects{0, 1000};        ///< items of a list of objects
+}  // namespace scenario_ranges
+
+template <class Archive>
+void visit(Archive& a, CylinderSpec& c) {
+  using namespace scenario_ranges;
+  a(c.name, "name", {.size = {1, 200}, .required = true, .help = "unique among cylinders"});
+  a(c.x_m, "x_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "centre"});
+  a(c.y_m, "y_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "centre"});
+  a(c.radius_m, "radius_m", {.unit = "m", .range = {0.01, 10}, .help = "radius"});
+  a(c.height_m, "height_m", {.unit = "m", .range = kHeight, .help = "height"});
+  a(c.colour, "colour", {.range = kChannel, .help = "[r, g, b], 0..255"});
+  a(c.anomalous, "anomalous", {.help = "the theoretical model's dangerous object"});
+}
+
+template <class Archive>
+void visit(Archive& a, BoxSpec& b) {
+  using namespace scenario_ranges;
+  a(b.name, "name", {.size = {1, 200}, .required = true, .help = "unique among boxes"});
+  a(b.x_m, "x_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "centre"});
+  a(b.y_m, "y_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "centre"});
+  a(b.size_x_m, "size_x_m", {.unit = "m", .range = kSize, .help = "extent along its own x"});
+  a(b.size_y_m, "size_y_m", {.unit = "m", .range = kSize, .help = "extent along its own y"});
+  a(b.height_m, "height_m", {.unit = "m", .range = kHeight, .help = "height"});
+  a(b.yaw_deg, "yaw_deg", {.unit = "deg", .range = kAngle, .help = "rotation, CCW from +x"});
+  a(b.colour, "colour", {.range = kChannel, .help = "[r, g, b], 0..255"});
+  a(b.anomalous, "anomalous", {.help = "the theoretical model's dangerous object"});
+}
+
+template <class Archive>
+void visit(Archive& a, WallSpec& w) {
+  using namespace scenario_ranges;
+  a(w.name, "name", {.size = {1, 200}, .required = true, .help = "unique among walls"});
+  a(w.x0_m, "x0_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "one end"});
+  a(w.y0_m, "y0_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "one end"});
+  a(w.x1_m, "x1_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "other end"});
+  a(w.y1_m, "y1_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "other end"});
+  a(w.thickness_m, "thickness_m", {.unit = "m", .range = {0.01, 1}, .help = "to both sides"});
+  a(w.height_m, "height_m", {.unit = "m", .range = kHeight, .help = "height"});
+  a(w.colour, "colour", {.range = kChannel, .help = "[r, g, b], 0..255"});
+  a.check(w.x0_m != w.x1_m || w.y0_m != w.y1_m, "", "a wall needs two distinct end points");
+}
+
+template <class Archive>
+void visit(Archive& a, PenSpec& p) {
+  a(p.width_m, "width_m", {.unit = "m", .range = {0.5, 100}, .help = "inside, along x"});
+  a(p.depth_m, "depth_m", {.unit = "m", .range = {0.5, 100}, .help = "inside, along y"});
+  a(p.wall_height_m, "wall_height_m", {.unit = "m", .range = {0.05, 5}, .help = "wall height"});
+  a(p.wall_thickness_m, "wall_thickness_m",
+    {.unit = "m", .range = {0.01, 1}, .help = "wall thickness"});
+  a(p.colour, "colour", {.range = scenario_ranges::kChannel, .help = "[r, g, b], 0..255"});
+}
+
+template <class Archive>
+void visit(Archive& a, LightSpec& l) {
+  using namespace scenario_ranges;
+  a(l.x_m, "x_m", {.unit = "m", .range = kCoordinate, .help = "point light position"});
+  a(l.y_m, "y_m", {.unit = "m", .range = kCoordinate, .help = "point light position"});
+  a(l.z_m, "z_m", {.unit = "m", .range = {0.1, 100}, .help = "height above the floor"});
+  a(l.ambient, "ambient", {.range = {0, 1}, .help = "ambient share"});
+  a(l.diffuse, "diffuse", {.range = {0, 1}, .help = "diffuse share"});
+}
+
+template <class Archive>
+void visit(Archive& a, Pose2& p) {
+  using namespace scenario_ranges;
+  a(p.x_m, "x_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "pen frame"});
+  a(p.y_m, "y_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "pen frame"});
+  a(p.heading_deg, "heading_deg",
+    {.unit = "deg", .range = kAngle, .help = "counter-clockwise from +x"});
+}
+
+/// The first broken geometric rule of a scenario in file form (names unique,
+/// walls inside a pen, objects inside the arena and apart, arena size).
+std::optional<schema::Problem> geometry_problem(const ScenarioSpec& file_form);
+
+template <class Archive>
+void visit(Archive& a, ScenarioSpec& s) {
+  using namespace scenario_ranges;
+  a(s.name, "name", {.size = {1, 200}, .required = true, .help = "label (stream header, figures)"});
+  a(s.pen, "pen", {.help = "a rectangular pen: four walls around [0, width_m] x [0, depth_m]"});
+  a(s.walls, "walls",
+    {.size = kObjects, .flow = true, .help = "wall segments besides the pen's (inside it)"});
+  a(s.cylinders, "cylinders", {.size = kObjects, .flow = true, .help = "vertical cylinders"});
+  a(s.boxes, "boxes", {.size = kObjects, .flow = true, .help = "boxes, rotated by yaw_deg"});
+  a(s.floor_colour, "floor_colour", {.range = kChannel, .help = "[r, g, b], 0..255"});
+  a(s.light, "light", {.flow = true, .help = "the point light"});
+  a(s.start, "start", {.required = true, .flow = true, .help = "the robot's start pose"});
+  a.check_with([&] { return geometry_problem(s); });
+}
+
+/// After a scenario is read: the pen's four walls first in `walls`, and the arena bounds.
+void after_reading(ScenarioSpec& s);
+/// The scenario as a file gives it (without the pen's generated walls).
+ScenarioSpec before_writing(const ScenarioSpec& s);
 
 }  // namespace dcabot::config

@@ -1,25 +1,64 @@
 #pragma once
-// The whole experiment's description as typed structs. Every default here is
-// documented in the README; YAML overrides any of them. Built once, never
+// The whole experiment's description as typed structs, each with its schema:
+// a visit() beside it lists every key once with its unit, physical range,
+// help line and replay level (common/schema.hpp). The robot's sections are in
+// robot_spec.hpp, the sensors' and the simulation's in sensors_spec.hpp. The YAML reader and
+// emitter, --set, the replay hash and the README's reference table
+// (`dcabot config --reference`) are all built from these. Built once, never
 // mutated by a run (runs keep their own state).
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "dcabot/common/schema.hpp"
+#include "dcabot/config/robot_spec.hpp"
 #include "dcabot/config/scenario.hpp"
+#include "dcabot/config/sensors_spec.hpp"
 #include "dcabot/dca/params.hpp"
 
 namespace dcabot::config {
 
+using schema::Replay;
+
 struct ExperimentSpec {
   std::string name{"oates2007"};
-  std::vector<double> medians{15, 30, 60, 120, 240};  ///< migration medians swept
+  std::vector<int> medians{15, 30, 60, 120, 240};  ///< migration medians swept (CSM units)
   int runs_per_median{3};
   double duration_s{600.0};                 ///< simulated (or wall) seconds per run
   std::uint64_t seed{2007};                 ///< base of every derived seed
   std::string output{"results/oates2007"};  ///< sweep folder, relative to cwd
 };
+
+/// Longest run: 24 h of simulated time.
+inline constexpr double kMaxDurationS = 86400;
+
+template <class Archive>
+void visit(Archive& a, ExperimentSpec& e) {
+  a(e.name, "name", {.size = {1, 200}, .help = "label"});
+  a(e.medians, "medians",
+    {.range = {1, 99999},
+     .size = {1, 100},
+     .replay = Replay::sweep,
+     .help = "migration threshold medians swept (run folders M015 ...)"});
+  a(e.runs_per_median, "runs_per_median",
+    {.range = {1, 1000}, .replay = Replay::sweep, .help = "runs per median"});
+  a(e.duration_s, "duration_s",
+    {.unit = "s",
+     .range = {0.01, kMaxDurationS},
+     .help = "per run (simulated; wall clock on a real robot)"});
+  a(e.seed, "seed", {.help = "base of every derived seed"});
+  a(e.output, "output",
+    {.replay = Replay::sweep, .help = "sweep folder, relative to the working directory"});
+  for (std::size_t i = 0; i < e.medians.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (e.medians[i] == e.medians[j])
+        a.check(false, "medians[" + std::to_string(i) + "]",
+                std::to_string(e.medians[i]) + " is listed twice");
+}
 
 enum class Pairing { independent, paired };
 
@@ -27,125 +66,20 @@ struct SweepSpec {
   Pairing pairing{Pairing::independent};
 };
 
+inline constexpr schema::Choice<Pairing> kPairings[] = {{"independent", Pairing::independent},
+                                                        {"paired", Pairing::paired}};
+
+template <class Archive>
+void visit(Archive& a, SweepSpec& s) {
+  a.choice(s.pairing, "pairing", kPairings,
+           {.help = "independent: each (median, run) its own world; paired: each run index "
+                    "simulated once, every median classified on it"});
+}
+
 enum class DeviceKind { sim, p3dx };
 
-/// P3-DX body and drive geometry (figures from the P3-DX parameter files).
-struct BodySpec {
-  double length_m{0.511};
-  double width_m{0.425};
-  double front_m{0.210};   ///< body extent ahead of the wheel axle centre
-  double height_m{0.237};  ///< top plate above the floor
-  double radius_m{0.25};   ///< swept radius when turning in place
-  double mass_kg{9.0};
-  double wheel_base_m{0.357};  ///< effective distance between wheels
-  double wheel_diameter_m{0.195};
-  double ticks_per_rev{19150.0};  ///< 500-line encoder x 38.3:1 gearing
-};
-
-/// Subsumption controller: stop > avoid > wander (tele-operation optional on top).
-struct ControllerSpec {
-  double rate_hz{10.0};           ///< control (and DCA) cycle rate
-  double cruise_speed_mps{0.3};   ///< wander's forward speed
-  double v_max_mps{0.3};          ///< equation 2's full speed
-  double omega_max_dps{45.0};     ///< equation 2's full turn rate; avoid's turn rate
-  double stop_distance_m{0.12};   ///< obstacle this close (from the body): stop and turn
-  double avoid_distance_m{0.45};  ///< obstacle this close (from the body): steer away
-  double wander_turn_dps{15.0};   ///< magnitude of wander's random heading changes
-  double wander_change_s{3.0};    ///< mean time between wander's turn changes
-  bool teleop{false};             ///< accept tele-operation commands on top
-};
-
-/// PAMP from the camera: HSV back-projection of one training image.
-struct VisionSpec {
-  std::string training_image{"scenarios/pink_training.png"};  ///< absolute once resolved
-  int hue_bins{30};
-  int saturation_bins{32};
-  int threshold{40};           ///< back-projection cut-off, 0..255
-  double min_region_px{12.0};  ///< smaller regions are noise
-  double pamp_scale{0.02};     ///< PAMP = area_px * scale (from `dcabot calibrate`)
-};
-
-struct LutPoint {
-  double distance_mm{0};
-  double strength{0};
-};
-
-/// Table 1 of the paper, shared by the safe (laser) and danger (sonar) signals.
-struct SignalSpec {
-  double fov_half_deg{22.0};  ///< field -fov..+fov ahead of the robot
-  std::vector<LutPoint> lut{{0, 100}, {300, 90}, {600, 50}, {900, 20}, {1200, 0}};
-  std::vector<int> danger_sonars{3, 4};  ///< transducers facing into the field
-};
-
-struct AntigenSpec {
-  double square_mm{300.0};   ///< grid square side
-  double segment_deg{30.0};  ///< heading segment width (360 / segment_deg segments)
-};
-
-struct RobotSpec {
-  BodySpec body{};
-  ControllerSpec controller{};
-  VisionSpec vision{};
-  SignalSpec signals{};
-  AntigenSpec antigen{};
-};
-
-struct LaserSpec {
-  double rate_hz{10.0};
-  int beams{181};
-  double fov_deg{180.0};  ///< beams spread evenly over -fov/2..+fov/2
-  double range_max_m{8.0};
-  double height_m{0.33};   ///< scan plane above the floor
-  double mount_x_m{0.02};  ///< ahead of the robot centre
-  double noise_sigma_m{0.005};
-};
-
-struct SonarTransducer {
-  double x_m{0}, y_m{0};  ///< robot frame: x forward, y left
-  double heading_deg{0};
-};
-
-std::vector<SonarTransducer> p3dx_sonar_ring();
-
-struct SonarSpec {
-  double height_m{0.2};
-  double cone_deg{30.0};  ///< full cone width
-  int cone_rings{2};      ///< rings of rays around the centre ray
-  int rays_per_ring{8};
-  double range_min_m{0.1};
-  double range_max_m{5.0};
-  double fire_period_s{0.04};  ///< one transducer per array per period
-  double noise_sigma_m{0.01};
-  std::vector<SonarTransducer> transducers{p3dx_sonar_ring()};
-};
-
-struct CameraSpec {
-  int width_px{320};
-  int height_px{240};
-  double hfov_deg{48.0};
-  double rate_hz{10.0};
-  double mount_x_m{0.10};  ///< ahead of the robot centre
-  double mount_z_m{0.32};  ///< lens above the floor (top plate + VC-C4)
-  double tilt_deg{-8.0};   ///< negative looks down
-};
-
-struct EncoderSpec {
-  double scale_error_sigma{0.001};  ///< per-wheel systematic scale error, drawn per run
-  double slip_sigma{0.05};          ///< per-step relative random slip
-};
-
-struct SensorsSpec {
-  bool noise{true};  ///< false switches every noise model off
-  LaserSpec laser{};
-  SonarSpec sonar{};
-  CameraSpec camera{};
-  EncoderSpec encoders{};
-};
-
-struct SimSpec {
-  double physics_rate_hz{100.0};
-  int render_threads{0};  ///< LP_NUM_THREADS for llvmpipe (0: calling thread)
-};
+inline constexpr schema::Choice<DeviceKind> kDevices[] = {{"sim", DeviceKind::sim},
+                                                          {"p3dx", DeviceKind::p3dx}};
 
 struct AnalysisSpec {
   double mcav_threshold{0.6};   ///< MCAV above this: anomalous
@@ -155,6 +89,23 @@ struct AnalysisSpec {
   double truth_grid_mm{30.0};  ///< sampling step of positions in a square
   double truth_heading_step_deg{3.0};
 };
+
+template <class Archive>
+void visit(Archive& a, AnalysisSpec& s) {
+  a(s.mcav_threshold, "mcav_threshold",
+    {.range = {0, 1}, .help = "MCAV above it: anomalous (the threshold itself is normal)"});
+  a(s.report_period_s, "report_period_s",
+    {.unit = "s", .range = {0.01, 3600}, .help = "MCAV reports and FP/FN samples"});
+  a(s.truth_fov_half_deg, "truth_fov_half_deg",
+    {.unit = "deg", .range = {0.1, 180}, .help = "the theoretical model's field"});
+  a(s.truth_range_mm, "truth_range_mm",
+    {.unit = "mm", .range = {10, 1e5}, .help = "the theoretical model's range"});
+  a(s.truth_grid_mm, "truth_grid_mm",
+    {.unit = "mm", .range = {10, 10000}, .help = "its sampling of positions in a square"});
+  // Finer than the model's 0.5 deg ray step adds work and nothing else.
+  a(s.truth_heading_step_deg, "truth_heading_step_deg",
+    {.unit = "deg", .range = {0.5, 30}, .help = "its sampling of headings"});
+}
 
 /// The real robot (device: p3dx). Ports are device paths or tcp://host:port.
 struct P3dxSpec {
@@ -167,6 +118,32 @@ struct P3dxSpec {
   std::string model{"auto"};  ///< "auto": from the robot's SYNC2 subclass; or a Pioneer model name
   double sensor_timeout_s{2.0};  ///< a configured sensor silent this long fails the run
 };
+
+inline constexpr int kBauds[] = {9600, 19200, 38400, 57600, 115200};
+
+template <class Archive>
+void visit(Archive& a, P3dxSpec& p) {
+  a(p.port, "port", {.help = "the robot's serial port or tcp://host:port"});
+  a.one_of(p.baud, "baud", kBauds, {.help = "first baud rate tried"});
+  a.one_of(p.max_baud, "max_baud", kBauds, {.help = "highest baud rate negotiated"});
+  a(p.laser_port, "laser_port",
+    {.size = {0, 4096}, .help = "the LMS200; \"\" or arcos takes it over the ARCOS link"});
+  a.one_of(p.laser_baud, "laser_baud", kBauds, {.help = "the LMS200's baud rate"});
+  a(p.camera, "camera", {.size = {0, 4096}, .help = "any OpenCV VideoCapture source; \"\": none"});
+  // The names are the p3dx device's model table's (p3dx/robot_model.hpp); it checks them.
+  a(p.model, "model",
+    {.size = {1, 64},
+     .since = 2,
+     .help = "auto (the robot's SYNC2 subclass) or a Pioneer model: p3dx, p3dx-sh, p3at, "
+             "p3at-sh, p2dx, p2de, p2at, peoplebot-sh, amigo, amigo-sh, powerbot"});
+  a(p.sensor_timeout_s, "sensor_timeout_s",
+    {.unit = "s",
+     .range = {0.1, 60},
+     .since = 2,
+     .help = "a sensor silent this long fails the run"});
+}
+
+struct KeyLocations;  // dcabot/config/locations.hpp
 
 struct Config {
   std::string source_file;  ///< absolute path it was read from (not saved)
@@ -181,6 +158,40 @@ struct Config {
   dca::Params dca{};
   AnalysisSpec analysis{};
   P3dxSpec p3dx{};
+  /// Where each key was written (file:line:column), for errors found after
+  /// loading (config/locations.hpp); null for a Config built in code.
+  std::shared_ptr<const KeyLocations> locations;
 };
+
+/// Physics steps per control cycle when the physics rate is a whole multiple
+/// of the control rate (within 1e-6 of one), else nothing. The one tolerance.
+inline std::optional<int> physics_steps_per_cycle(double physics_rate_hz, double control_rate_hz) {
+  const double steps = physics_rate_hz / control_rate_hz;
+  if (!(steps >= 1) || std::abs(steps - std::round(steps)) > 1e-6) return std::nullopt;
+  return static_cast<int>(std::round(steps));
+}
+
+/// The first broken rule between sections (config/src/config_rules.cpp).
+std::optional<schema::Problem> config_problem(const Config& c);
+
+template <class Archive>
+void visit(Archive& a, Config& c) {
+  a(c.experiment, "experiment", {.help = "what is run"});
+  a(c.sweep, "sweep", {.replay = Replay::sweep, .help = "how runs share worlds"});
+  a.file_or_section(c.scenario, c.scenario_file, "scenario",
+                    {.help = "a scenario file (relative to this file), or one written inline"});
+  a.choice(c.device, "device", kDevices, {.help = "sim, or p3dx (the real robot)"});
+  a(c.robot, "robot", {.help = "the controller's description of the robot"});
+  a(c.sensors, "sensors", {.help = "simulated sensors"});
+  a(c.sim, "sim", {.help = "the simulation"});
+  a(c.dca, "dca", {.replay = Replay::stream, .help = "the Dendritic Cell Algorithm"});
+  a(c.analysis, "analysis", {.replay = Replay::stream, .help = "scoring"});
+  a(c.p3dx, "p3dx", {.help = "the real robot (device: p3dx)"});
+  a.check(physics_steps_per_cycle(c.sim.physics_rate_hz, c.robot.controller.rate_hz).has_value(),
+          "sim.physics_rate_hz",
+          format_double(c.sim.physics_rate_hz) + " Hz must be a whole multiple of " +
+              "robot.controller.rate_hz (" + format_double(c.robot.controller.rate_hz) + " Hz)");
+  a.check_with([&] { return config_problem(c); });
+}
 
 }  // namespace dcabot::config

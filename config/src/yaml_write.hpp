@@ -1,0 +1,147 @@
+#pragma once
+// The YAML emitter: an archive over the same visit() functions as the
+// reader, so every key it reads is written, in schema order. Numbers are
+// written in their shortest exact form, so reading the file back gives the
+// same doubles. Sections and list items marked `.flow` go on one line.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "dcabot/common/files.hpp"
+#include "dcabot/common/schema_validate.hpp"
+#include "dcabot/config/spec.hpp"
+
+namespace dcabot::config::detail {
+
+class Writer {
+ public:
+  /// `omit`: key paths to leave out (see schema::reset_for_replay); may be null.
+  Writer(YAML::Emitter& out, const std::vector<std::string>* omit, std::string path)
+      : out_(out), omit_(omit), path_(std::move(path)) {}
+
+  template <class T>
+  void operator()(T& v, const char* key, const schema::Field& f) {
+    if constexpr (schema::OptionalSection<T>) {
+      if (!v) return;
+    }
+    if (omitted(key)) return;
+    out_ << YAML::Key << key << YAML::Value;
+    write(v, key, f);
+  }
+
+  template <class E, std::size_t N>
+  void choice(E& v, const char* key, const schema::Choice<E> (&names)[N], const schema::Field&) {
+    if (omitted(key)) return;
+    for (const auto& c : names)
+      if (c.value == v) out_ << YAML::Key << key << YAML::Value << c.name;
+  }
+
+  template <class T, class V, std::size_t N>
+  void one_of(T& v, const char* key, const V (&)[N], const schema::Field& f) {
+    (*this)(v, key, f);
+  }
+
+  void path(std::string& v, const char* key, const schema::Field& f) { (*this)(v, key, f); }
+
+  template <class S>
+  void file_or_section(S& s, std::string&, const char* key, const schema::Field& f) {
+    (*this)(s, key, f);
+  }
+
+  template <class F>
+  void group(const char* key, const schema::Field&, F&& fields) {
+    if (omitted(key)) return;
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    Writer inner(out_, omit_, schema::join(path_, key));
+    fields(inner);
+    out_ << YAML::EndMap;
+  }
+
+  void check(bool, std::string_view, std::string_view) {}
+  template <class F>
+  void check_with(F&&) {}
+
+ private:
+  bool omitted(const char* key) const {
+    return omit_ &&
+           std::find(omit_->begin(), omit_->end(), schema::join(path_, key)) != omit_->end();
+  }
+
+  template <class S>
+  void section(S& s, const char* key, bool flow) {
+    if (flow) out_ << YAML::Flow;
+    out_ << YAML::BeginMap;
+    Writer inner(out_, omit_, schema::join(path_, key));
+    visit(inner, s);
+    out_ << YAML::EndMap;
+  }
+
+  template <class T>
+  void write(T& v, const char* key, const schema::Field& f) {
+    if constexpr (schema::Section<T>) {
+      if constexpr (requires { before_writing(v); }) {
+        auto written = before_writing(v);
+        section(written, key, f.flow);
+      } else {
+        section(v, key, f.flow);
+      }
+    } else if constexpr (schema::OptionalSection<T>) {
+      write(*v, key, f);
+    } else if constexpr (schema::SectionList<T>) {
+      if (f.tuple) out_ << YAML::Flow;
+      out_ << YAML::BeginSeq;
+      for (auto& item : v) {
+        if (f.tuple) {
+          out_ << YAML::Flow << YAML::BeginSeq;
+          Values values{*this};
+          visit(values, item);
+          out_ << YAML::EndSeq;
+        } else {
+          section(item, key, f.flow);
+        }
+      }
+      out_ << YAML::EndSeq;
+    } else if constexpr (schema::detail::is_vector<T>::value ||
+                         schema::detail::is_array<T>::value) {
+      out_ << YAML::Flow << YAML::BeginSeq;
+      for (const auto& item : v) scalar(item);
+      out_ << YAML::EndSeq;
+    } else if constexpr (std::is_same_v<T, Rgb>) {
+      out_ << YAML::Flow << YAML::BeginSeq;
+      // 0..1 inside, 0..255 in the file; rounded so 255 * (x / 255) reads back as x.
+      for (double c : {v.r, v.g, v.b}) out_ << format_double(std::round(c * 255.0 * 1e6) / 1e6);
+      out_ << YAML::EndSeq;
+    } else {
+      scalar(v);
+    }
+  }
+
+  template <class T>
+  void scalar(const T& v) {
+    if constexpr (std::is_same_v<T, double>)
+      out_ << format_double(v);
+    else
+      out_ << v;
+  }
+
+  /// The fields of a `.tuple` item as a flow list of their values.
+  struct Values {
+    Writer& writer;
+    template <class T>
+    void operator()(T& v, const char* key, const schema::Field& f) {
+      writer.write(v, key, f);
+    }
+    void check(bool, std::string_view, std::string_view) {}
+    template <class F>
+    void check_with(F&&) {}
+  };
+
+  YAML::Emitter& out_;
+  const std::vector<std::string>* omit_;
+  std::string path_;
+};
+
+}  // namespace dcabot::config::detail
