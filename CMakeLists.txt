@@ -23,7 +23,7 @@ include(cmake/Testing.cmake)
 set(DCABOT_MODULES common dca classify config robot/io robot robot/devices/p3dx render sim serve
                    analysis experiment cluster cli)
 # tests/<name>/ folders for modules whose folder name differs, and end-to-end tests
-set(DCABOT_TEST_FOLDERS p3dx e2e)
+set(DCABOT_TEST_FOLDERS p3dx e2e hostile)
 # Developers may build a subset while other folders are mid-change.
 set(DCABOT_ONLY "" CACHE STRING "Build only these modules (;-list, empty: all)")
 if(DCABOT_ONLY)

@@ -1,6 +1,6 @@
 #!/bin/sh
-# Build the ARCOS/LMS200 decoder fuzz targets with clang's libFuzzer and run
-# each for a bounded time. Usage: fuzz/run.sh [seconds per target, default 20]
+# Build the ARCOS/LMS200 decoder and YAML loader fuzz targets with clang's
+# libFuzzer and run each for a bounded time. Usage: fuzz/run.sh [seconds per target, default 20]
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(dirname "$here")
@@ -28,3 +28,18 @@ for target in client_decoder server_decoder; do
     "$out/corpus_$target" 2>"$out/$target.log" || { tail -40 "$out/$target.log"; exit 1; }
   grep -E "stat::number_of_executed_units|Done" "$out/$target.log" | head -2
 done
+
+# The YAML loader: config/ and the DCA's schema, with yaml-cpp and fmt; seeded
+# with the shipped files and the hostile-input corpus (tests/hostile/cases).
+config="$root/config/src"
+clang++ $flags -I"$root/config/include" -I"$config" -I"$root/common/include" \
+  -I"$root/dca/include" -DDCABOT_DATA_DIR="\"$root\"" "$here/config_loader_fuzz.cpp" \
+  "$config"/*.cpp "$root/dca/src/params.cpp" -lyaml-cpp -lfmt -o "$out/config_loader_fuzz"
+mkdir -p "$out/corpus_config_loader"
+find "$root/experiments.yaml" "$root/scenarios" "$root/tests/hostile/cases" -name '*.yaml' \
+  -size -8k -exec cp {} "$out/corpus_config_loader/" \;
+echo "fuzz: config_loader for ${seconds}s"
+"$out/config_loader_fuzz" -max_total_time="$seconds" -max_len=8192 -print_final_stats=1 \
+  -artifact_prefix="$out/" "$out/corpus_config_loader" 2>"$out/config_loader.log" ||
+  { tail -40 "$out/config_loader.log"; exit 1; }
+grep -E "stat::number_of_executed_units|Done" "$out/config_loader.log" | head -2

@@ -1,0 +1,11 @@
+# The hostile-input corpus (issue 12): one ctest per file in cases/, each run
+# against the built dcabot by run_case.sh (exit status, message, < 5 s, < 500 MB).
+if(TARGET dcabot)
+  file(GLOB hostile_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*)
+  foreach(case IN LISTS hostile_cases)
+    get_filename_component(name ${case} NAME)
+    add_test(NAME hostile.${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:dcabot> ${case})
+    set_tests_properties(hostile.${name} PROPERTIES LABELS hostile TIMEOUT 60)
+  endforeach()
+endif()

@@ -1,0 +1,6 @@
+# `~` silently took the default.
+# run: config {case}
+# exit: 2
+# message: {case}:6:10: dca.cells: expected an integer in 1..100000, got nothing
+dca:
+  cells: ~
