@@ -8,3 +8,9 @@ add_executable(dcabot_recorder_bench recorder_bench.cpp)
 target_link_libraries(dcabot_recorder_bench PRIVATE dcabot_experiment dcabot_robot benchmark::benchmark)
 target_include_directories(dcabot_recorder_bench PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
 dcabot_set_warnings(dcabot_recorder_bench)
+
+# Loading, writing and hashing a configuration.
+add_executable(dcabot_config_bench config_bench.cpp)
+target_link_libraries(dcabot_config_bench PRIVATE dcabot_config benchmark::benchmark)
+target_compile_definitions(dcabot_config_bench PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+dcabot_set_warnings(dcabot_config_bench)
