@@ -52,9 +52,10 @@ Config load_config(const fs::path& file, const std::vector<std::string>& overrid
   return c;
 }
 
-std::string to_yaml(const Config& config) {
+std::string to_yaml(const Config& config, EmitKeys keys) {
   Config c = config;  // visit() takes a mutable struct
-  return emit(c, schema::new_keys_at_default(c));
+  return emit(
+      c, keys == EmitKeys::stable ? schema::new_keys_at_default(c) : std::vector<std::string>{});
 }
 
 std::string replay_text(const Config& config, schema::Replay level) {

@@ -82,14 +82,15 @@ TEST(ConfigLoad, RelativePathsResolveAgainstTheFilesFolder) {
   EXPECT_EQ(c.robot.vision.training_image, (kRoot / "img/pink.png").lexically_normal().string());
 }
 
-TEST(ConfigLoad, KeysAddedLaterAreWrittenOnlyWhenSet) {
+TEST(ConfigLoad, KeysAddedLaterAreInConfigYamlAndInTheStableFormOnlyWhenSet) {
   const Config defaults = parse_config("", "x.yaml", kRoot);
   EXPECT_EQ(defaults.p3dx.model, "auto");
   EXPECT_EQ(defaults.p3dx.sensor_timeout_s, 2.0);
-  // Files written before p3dx.model existed stay byte-identical.
-  EXPECT_EQ(to_yaml(defaults).find("model:"), std::string::npos);
+  EXPECT_NE(to_yaml(defaults).find("  model: auto\n  sensor_timeout_s: 2\n"), std::string::npos);
+  // The form hashes use is what it was before p3dx.model existed.
+  EXPECT_EQ(to_yaml(defaults, EmitKeys::stable).find("model:"), std::string::npos);
   const Config set = parse_config("p3dx: {model: p3at-sh, sensor_timeout_s: 0.5}", "x.yaml", kRoot);
-  const std::string text = to_yaml(set);
+  const std::string text = to_yaml(set, EmitKeys::stable);
   EXPECT_NE(text.find("  model: p3at-sh\n  sensor_timeout_s: 0.5\n"), std::string::npos) << text;
   const Config again = parse_config(text, "config.yaml", "/nonexistent");
   EXPECT_EQ(again.p3dx.model, "p3at-sh");

@@ -25,7 +25,7 @@ std::string hand_picked(const Config& config, bool sensors) {
     c.robot.vision = {};
     c.robot.signals = {};
   }
-  return to_yaml(c);
+  return to_yaml(c, EmitKeys::stable);
 }
 
 std::vector<Config> configs() {

@@ -36,14 +36,18 @@ ScenarioSpec load_scenario(const std::filesystem::path& file,
 ScenarioSpec parse_scenario(std::string_view yaml, const std::string& name,
                             double robot_radius_m = BodySpec{}.radius_m);
 
+/// Which keys to_yaml writes: `all` (config.yaml: the whole run documented),
+/// or `stable`: keys added after schema version 1 only when they differ from
+/// their defaults, the form hashes are taken over, so a hash does not move
+/// when a later dcabot adds keys.
+enum class EmitKeys { all, stable };
+
 /// The fully resolved configuration (defaults filled in, the scenario inline,
 /// paths absolute) as YAML; parse_config of it gives back the same Config.
-/// Keys added after schema version 1 are written only when they differ from
-/// their defaults, so files written before they existed stay byte-identical.
-std::string to_yaml(const Config& config);
+std::string to_yaml(const Config& config, EmitKeys keys = EmitKeys::all);
 
-/// The text a run's configuration hash is taken over: to_yaml of the config
-/// with every key that a replay at `level` (Replay::stream or
+/// The text a run's configuration hash is taken over: to_yaml(EmitKeys::stable)
+/// of the config with every key that a replay at `level` (Replay::stream or
 /// Replay::sensors) may vary reset (schema::reset_for_replay).
 std::string replay_text(const Config& config, schema::Replay level);
 
