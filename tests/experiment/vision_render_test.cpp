@@ -6,6 +6,8 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
+#include "../robot/vision_reference.hpp"
+#include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/render/renderer.hpp"
 #include "dcabot/robot/vision.hpp"
@@ -39,7 +41,7 @@ double projected_area_px(const config::CameraSpec& spec, const config::Pose2& po
 TEST(VisionOnRenderedFrames, LargestRegionIsTheProjectedCylinder) {
   const config::Config c = config::load_config(kRoot / "experiments.yaml");
   sim::SimCamera camera(c.scenario, c.sensors.camera, 0);
-  const robot::Vision vision = robot::Vision::from_file(c.robot.vision);
+  robot::Vision vision = robot::Vision::from_file(c.robot.vision);
   const config::CylinderSpec& a = c.scenario.cylinders[0];
   for (const config::Pose2 pose :
        {config::Pose2{0.9, 0.9, 90}, config::Pose2{0.3, 1.1, 60}, config::Pose2{1.8, 1.4, 142}}) {
@@ -55,10 +57,32 @@ TEST(VisionOnRenderedFrames, LargestRegionIsTheProjectedCylinder) {
 TEST(VisionOnRenderedFrames, NoPinkNoPamp) {
   const config::Config c = config::load_config(kRoot / "experiments.yaml");
   sim::SimCamera camera(c.scenario, c.sensors.camera, 0);
-  const robot::Vision vision = robot::Vision::from_file(c.robot.vision);
+  robot::Vision vision = robot::Vision::from_file(c.robot.vision);
   const auto result = vision.analyse(camera.capture({2.5, 2.5, 0}, 0.0));
   EXPECT_EQ(result.area_px, 0);
   EXPECT_EQ(result.pamp, 0);
+}
+
+// The colour table and the bounding box give the direct pipeline's mask and
+// area on what the camera really renders, at random poses across the pen.
+TEST(VisionOnRenderedFrames, FastVisionEqualsTheDirectPipeline) {
+  const config::Config c = config::load_config(kRoot / "experiments.yaml");
+  sim::SimCamera camera(c.scenario, c.sensors.camera, 0);
+  const auto model =
+      std::make_shared<const robot::VisionModel>(robot::VisionModel::from_file(c.robot.vision));
+  robot::Vision vision(model);
+  Rng rng(14);
+  int with_area = 0;
+  for (int i = 0; i < 400; ++i) {
+    const config::Pose2 pose{rng.uniform(0.3, 2.7), rng.uniform(0.3, 2.7), rng.uniform(0, 360)};
+    const robot::CameraImage image = camera.capture(pose, 0.0);
+    ASSERT_EQ(cv::countNonZero(vision.mask(image) != robot::test::reference_mask(*model, image)), 0)
+        << "pose " << pose.x_m << "," << pose.y_m << "," << pose.heading_deg;
+    const double area = vision.analyse(image).area_px;
+    ASSERT_EQ(area, robot::test::reference_area_px(*model, image));
+    with_area += area > 0 ? 1 : 0;
+  }
+  EXPECT_GT(with_area, 40);  // the cylinders were in view often enough to matter
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ using test::pink_training_bgr;
 constexpr double kPi = std::numbers::pi;
 
 TEST(Vision, DiscAreaWithinTenPercentOfPiRSquared) {
-  const Vision vision(config::VisionSpec{}, pink_training_bgr());
+  Vision vision(config::VisionSpec{}, pink_training_bgr());
   for (int radius : {8, 20, 40}) {
     const VisionResult result = vision.analyse(disc_image({{160, 120, radius}}));
     const double expected = kPi * radius * radius;
@@ -30,20 +30,20 @@ TEST(Vision, DiscAreaWithinTenPercentOfPiRSquared) {
 }
 
 TEST(Vision, NoPinkNoPamp) {
-  const Vision vision(config::VisionSpec{}, pink_training_bgr());
+  Vision vision(config::VisionSpec{}, pink_training_bgr());
   EXPECT_EQ(vision.analyse(disc_image({})).pamp, 0.0);
   // A saturated blue disc is not the training colour.
   EXPECT_EQ(vision.analyse(disc_image({{160, 120, 40}}, {40, 60, 200})).pamp, 0.0);
 }
 
 TEST(Vision, LargestRegionNotTheSum) {
-  const Vision vision(config::VisionSpec{}, pink_training_bgr());
+  Vision vision(config::VisionSpec{}, pink_training_bgr());
   const VisionResult result = vision.analyse(disc_image({{80, 120, 20}, {230, 120, 30}}));
   EXPECT_NEAR(result.area_px, kPi * 30 * 30, 0.1 * kPi * 30 * 30);
 }
 
 TEST(Vision, TinySpecksAreIgnored) {
-  const Vision vision(config::VisionSpec{}, pink_training_bgr());
+  Vision vision(config::VisionSpec{}, pink_training_bgr());
   CameraImage image = disc_image({});
   for (int i = 0; i < 3; ++i) {  // one pink pixel: below min_region_px and removed by opening
     auto* px = &image.rgb[static_cast<std::size_t>((50 * 320 + 50 + 20 * i) * 3)];
@@ -55,7 +55,7 @@ TEST(Vision, TinySpecksAreIgnored) {
 TEST(Vision, PampIsScaledAreaClippedAt100) {
   config::VisionSpec spec;
   spec.pamp_scale = 0.01;
-  const Vision vision(spec, pink_training_bgr());
+  Vision vision(spec, pink_training_bgr());
   const VisionResult mid = vision.analyse(disc_image({{160, 120, 30}}));
   EXPECT_DOUBLE_EQ(mid.pamp, mid.area_px * 0.01);
   EXPECT_NEAR(mid.pamp, kPi * 9.0, 0.1 * kPi * 9.0);
@@ -70,7 +70,7 @@ TEST(Vision, ReadsTrainingImageFromFile) {
   ASSERT_TRUE(cv::imwrite(path.string(), pink_training_bgr()));
   config::VisionSpec spec;
   spec.training_image = path.string();
-  const Vision vision = Vision::from_file(spec);
+  Vision vision = Vision::from_file(spec);
   EXPECT_GT(vision.analyse(disc_image({{160, 120, 20}})).area_px, 0.0);
   std::filesystem::remove(path);
   spec.training_image = "/nonexistent/pink.png";
@@ -81,7 +81,7 @@ TEST(Vision, ReadsTrainingImageFromFile) {
 TEST(Vision, ShippedTrainingImageFindsScenarioPink) {
   config::VisionSpec spec;
   spec.training_image = DCABOT_SOURCE_DIR "/scenarios/pink_training.png";
-  const Vision vision = Vision::from_file(spec);
+  Vision vision = Vision::from_file(spec);
   // The scenario's pink (1.0, 0.41, 0.71), lit and shaded, and a neutral floor.
   const VisionResult pink = vision.analyse(disc_image({{160, 120, 25}}, {255, 105, 181}));
   EXPECT_NEAR(pink.area_px, kPi * 25 * 25, 0.1 * kPi * 25 * 25);
@@ -89,7 +89,7 @@ TEST(Vision, ShippedTrainingImageFindsScenarioPink) {
 }
 
 TEST(Vision, MalformedImageGivesZero) {
-  const Vision vision(config::VisionSpec{}, pink_training_bgr());
+  Vision vision(config::VisionSpec{}, pink_training_bgr());
   CameraImage image{0.0, 320, 240, std::vector<std::uint8_t>(10)};
   EXPECT_EQ(vision.analyse(image).area_px, 0.0);
 }

@@ -6,11 +6,16 @@
 // "Area" here is the pixel count of the largest 8-connected region of the
 // thresholded mask (not cv::contourArea, which undercounts small blobs by
 // about half a pixel per boundary pixel and is 0 for one-pixel-wide regions).
-#include <filesystem>
+//
+// The first three steps are one lookup per pixel in VisionModel's colour
+// table; the opening and the labelling run only on the box around the pixels
+// that matched, which holds every region (the rest of the mask is zero).
+#include <memory>
 
 #include <opencv2/core.hpp>
 
 #include "dcabot/config/spec.hpp"
+#include "dcabot/robot/vision_model.hpp"
 #include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::robot {
@@ -20,30 +25,49 @@ struct VisionResult {
   double pamp{0};     ///< area_px * pamp_scale, clipped to 0..100
 };
 
+/// The per-run half: buffers reused from frame to frame (no per-frame
+/// allocation once the first frame has set their size) and a shared model.
 class Vision {
  public:
-  /// `training_bgr` is an 8-bit, 3-channel image of the object (as cv::imread
-  /// gives it). Pixels that are nearly grey or nearly black do not enter the
-  /// histogram, so a close-up with some background still trains on the object.
-  /// Throws InputError if the image is empty or has no coloured pixel.
+  explicit Vision(std::shared_ptr<const VisionModel> model);
+  /// Builds a model of its own (see VisionModel for the image and the errors).
   Vision(const config::VisionSpec& spec, const cv::Mat& training_bgr);
-
-  /// Reads spec.training_image (PNG or anything cv::imread knows); InputError if unreadable.
+  /// A model of its own from spec.training_image; InputError if unreadable.
   static Vision from_file(const config::VisionSpec& spec);
 
-  /// The thresholded, cleaned mask (CV_8U, 255 = matches the training colour).
-  cv::Mat mask(const CameraImage& image) const;
+  /// A copy shares the (immutable) model and gets buffers of its own, so a
+  /// Vision held by a sweep's compiled model can seed every run's.
+  Vision(const Vision& other);
+  Vision& operator=(const Vision& other);
+  Vision(Vision&&) noexcept = default;
+  Vision& operator=(Vision&&) noexcept = default;
+  ~Vision() = default;
 
-  VisionResult analyse(const CameraImage& image) const;
+  /// The thresholded, cleaned mask (CV_8U, 255 = matches the training
+  /// colour). It is this object's buffer: valid until the next call.
+  const cv::Mat& mask(const CameraImage& image);
+
+  VisionResult analyse(const CameraImage& image);
 
   /// Largest 8-connected region of a mask, in pixels.
   static double largest_region_px(const cv::Mat& mask);
 
-  const config::VisionSpec& spec() const { return spec_; }
+  const config::VisionSpec& spec() const { return model_->spec(); }
+  const VisionModel& model() const { return *model_; }
 
  private:
-  config::VisionSpec spec_;
-  cv::Mat histogram_;  ///< CV_32F hue x saturation, normalised to 0..255
+  struct Matched {
+    int count{0};  ///< pixels set before the opening
+    cv::Rect box;  ///< their bounding box (empty when count is 0)
+  };
+  Matched threshold(const CameraImage& image);
+  cv::Rect open(const cv::Rect& box);
+
+  std::shared_ptr<const VisionModel> model_;
+  cv::Mat mask_;    ///< CV_8U, the image's size
+  cv::Mat labels_;  ///< CV_32S, the image's size; only the opened box is written
+  cv::Mat stats_, centroids_;
+  cv::Mat kernel_;  ///< 3x3 rectangle
 };
 
 /// PAMP from an area: area_px * scale, clipped to 0..100.

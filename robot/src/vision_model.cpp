@@ -1,0 +1,124 @@
+#include "dcabot/robot/vision_model.hpp"
+
+#include <bit>
+#include <cstring>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "dcabot/common/error.hpp"
+
+namespace dcabot::robot {
+namespace {
+
+// OpenCV's 8-bit HSV: hue 0..179, saturation and value 0..255.
+constexpr float kHueRange[] = {0.0F, 180.0F};
+constexpr float kSaturationRange[] = {0.0F, 256.0F};
+// Training pixels below these are background (grey or shadow), not the object.
+constexpr int kTrainMinSaturation = 40;
+constexpr int kTrainMinValue = 30;
+constexpr int kColours = 1 << 24;
+
+cv::Mat histogram_of(const cv::Mat& hsv, const cv::Mat& mask, int hue_bins, int sat_bins) {
+  const int channels[] = {0, 1};
+  const int sizes[] = {hue_bins, sat_bins};
+  const float* ranges[] = {kHueRange, kSaturationRange};
+  cv::Mat hist;
+  cv::calcHist(&hsv, 1, channels, mask, hist, 2, sizes, ranges, true, false);
+  cv::normalize(hist, hist, 0, 255, cv::NORM_MINMAX);
+  return hist;
+}
+
+}  // namespace
+
+VisionModel::VisionModel(const config::VisionSpec& spec, const cv::Mat& training_bgr)
+    : spec_(spec) {
+  if (training_bgr.empty() || training_bgr.type() != CV_8UC3)
+    throw InputError(spec.training_image + ": training image must be 8-bit colour");
+  if (spec.hue_bins < 1 || spec.saturation_bins < 1)
+    throw InputError("robot.vision: hue_bins and saturation_bins must be >= 1");
+  cv::Mat hsv;
+  cv::cvtColor(training_bgr, hsv, cv::COLOR_BGR2HSV);
+  cv::Mat mask;
+  cv::inRange(hsv, cv::Scalar(0, kTrainMinSaturation, kTrainMinValue), cv::Scalar(180, 256, 256),
+              mask);
+  if (cv::countNonZero(mask) == 0)
+    throw InputError(spec.training_image + ": training image has no coloured pixel");
+  histogram_ = histogram_of(hsv, mask, spec.hue_bins, spec.saturation_bins);
+  build_colour_table();
+}
+
+VisionModel VisionModel::from_file(const config::VisionSpec& spec) {
+  const cv::Mat image = cv::imread(spec.training_image, cv::IMREAD_COLOR);
+  if (image.empty()) throw InputError(spec.training_image + ": cannot read training image");
+  return VisionModel(spec, image);
+}
+
+cv::Mat VisionModel::threshold_mask(const cv::Mat& rgb) const {
+  cv::Mat hsv;
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  const int channels[] = {0, 1};
+  const float* ranges[] = {kHueRange, kSaturationRange};
+  cv::Mat back;
+  cv::calcBackProject(&hsv, 1, channels, histogram_, back, ranges, 1.0, true);
+  cv::Mat binary;
+  cv::threshold(back, binary, spec_.threshold, 255, cv::THRESH_BINARY);
+  return binary;
+}
+
+int VisionModel::classify_row(const std::uint8_t* rgb, std::uint8_t* mask, int count) const {
+  // Locals, because the `mask` writes could alias the vectors' pointers.
+  const std::uint64_t* bits = colour_bits_.data();
+  const std::uint64_t* any = green_blue_bits_.data();
+  const auto classify = [bits, any](std::uint32_t index) -> std::uint32_t {
+    const std::uint32_t green_blue = index >> 8;
+    if (((any[green_blue >> 6] >> (green_blue & 63U)) & 1U) == 0) return 0;  // most pixels
+    return static_cast<std::uint32_t>((bits[index >> 6] >> (index & 63U)) & 1U);
+  };
+  int matched = 0;
+  int x = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    // One 4-byte load per pixel; its low three bytes are r | g << 8 | b << 16.
+    // The last pixel is read byte by byte: its fourth byte may not exist.
+    for (; x + 1 < count; ++x, rgb += 3) {
+      std::uint32_t word = 0;
+      std::memcpy(&word, rgb, sizeof word);
+      const std::uint32_t hit = classify(word & 0xFFFFFFU);
+      mask[x] = static_cast<std::uint8_t>(0U - hit);  // 1 -> 255
+      matched += static_cast<int>(hit);
+    }
+  }
+  for (; x < count; ++x, rgb += 3) {
+    const std::uint32_t hit = classify(colour_index(rgb[0], rgb[1], rgb[2]));
+    mask[x] = static_cast<std::uint8_t>(0U - hit);
+    matched += static_cast<int>(hit);
+  }
+  return matched;
+}
+
+// Every pixel of the pipeline depends on its own colour only, so running it
+// once over all 2^24 colours gives its answer for any image, exactly.
+void VisionModel::build_colour_table() {
+  colour_bits_.assign(kColours / 64, 0);
+  green_blue_bits_.assign(65536 / 64, 0);
+  cv::Mat plane(256, 256, CV_8UC3);  // one blue level: row = green, column = red
+  for (int b = 0; b < 256; ++b) {
+    for (int g = 0; g < 256; ++g) {
+      auto* px = plane.ptr<cv::Vec3b>(g);
+      for (int r = 0; r < 256; ++r)
+        px[r] = cv::Vec3b(std::uint8_t(r), std::uint8_t(g), std::uint8_t(b));
+    }
+    const cv::Mat binary = threshold_mask(plane);
+    for (int g = 0; g < 256; ++g) {
+      const std::uint8_t* row = binary.ptr<std::uint8_t>(g);
+      for (int r = 0; r < 256; ++r) {
+        const std::uint32_t index = colour_index(std::uint8_t(r), std::uint8_t(g), std::uint8_t(b));
+        if (row[r] == 0) continue;
+        colour_bits_[index >> 6] |= std::uint64_t{1} << (index & 63U);
+        green_blue_bits_[index >> 14] |= std::uint64_t{1} << ((index >> 8) & 63U);
+      }
+    }
+  }
+}
+
+}  // namespace dcabot::robot
