@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -43,6 +44,16 @@ void set_render_threads_once(int threads) {
   });
 }
 
+// Each pixel is one 4-byte copy whose fourth byte the next pixel's copy
+// overwrites (the last pixel copies three): a third of the work of three
+// byte copies per pixel.
+void rgba_row_to_rgb(const std::uint8_t* rgba, std::uint8_t* rgb, std::size_t width_px) {
+  if (width_px == 0) return;
+  for (std::size_t col = 0; col + 1 < width_px; ++col)
+    std::memcpy(rgb + 3 * col, rgba + 4 * col, 4);
+  std::memcpy(rgb + 3 * (width_px - 1), rgba + 4 * (width_px - 1), 3);
+}
+
 class OsMesaContext final : public GlContext {
  public:
   OsMesaContext(int width_px, int height_px)
@@ -71,23 +82,14 @@ class OsMesaContext final : public GlContext {
   }
 
   // OSMesa's buffer holds the bottom row first (GL's convention); flip it.
-  Image read_rgb() override {
+  void read_rgb(std::span<std::uint8_t> rgb) override {
+    const auto w = static_cast<std::size_t>(width_px_), h = static_cast<std::size_t>(height_px_);
+    if (rgb.size() != w * h * 3)
+      throw std::invalid_argument("read_rgb: buffer size is not w x h x 3");
     glFinish();
-    Image image{width_px_, height_px_, {}};
-    image.rgb.resize(static_cast<std::size_t>(width_px_) * static_cast<std::size_t>(height_px_) *
-                     3);
-    const auto w = static_cast<std::size_t>(width_px_);
-    for (int row = 0; row < height_px_; ++row) {
-      const std::uint8_t* src =
-          buffer_.data() + static_cast<std::size_t>(height_px_ - 1 - row) * w * 4;
-      std::uint8_t* dst = image.rgb.data() + static_cast<std::size_t>(row) * w * 3;
-      for (std::size_t col = 0; col < w; ++col) {
-        dst[3 * col + 0] = src[4 * col + 0];
-        dst[3 * col + 1] = src[4 * col + 1];
-        dst[3 * col + 2] = src[4 * col + 2];
-      }
+    for (std::size_t row = 0; row < h; ++row) {
+      rgba_row_to_rgb(buffer_.data() + (h - 1 - row) * w * 4, rgb.data() + row * w * 3, w);
     }
-    return image;
   }
 
   int width_px() const override { return width_px_; }

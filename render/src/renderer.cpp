@@ -91,6 +91,15 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 const CameraModel& Renderer::model() const { return state_->model; }
 
 Image Renderer::render(const CameraPose& pose) {
+  const CameraModel& m = state_->model;
+  Image image{m.width_px, m.height_px, {}};
+  image.rgb.resize(static_cast<std::size_t>(m.width_px) * static_cast<std::size_t>(m.height_px) *
+                   3);
+  render(pose, image.rgb);
+  return image;
+}
+
+void Renderer::render(const CameraPose& pose, std::span<std::uint8_t> rgb) {
   State& s = *state_;
   // Another renderer may have been current in this thread since the last frame.
   s.context->make_current();
@@ -108,7 +117,7 @@ Image Renderer::render(const CameraPose& pose) {
   glLightfv(GL_LIGHT0, GL_POSITION, position);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   draw(s.mesh);
-  return s.context->read_rgb();
+  s.context->read_rgb(rgb);
 }
 
 }  // namespace dcabot::render

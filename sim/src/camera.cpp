@@ -63,8 +63,12 @@ SimCamera::SimCamera(const config::ScenarioSpec& scenario, const config::CameraS
                 render::make_osmesa_context(spec.width_px, spec.height_px, render_threads)) {}
 
 robot::CameraImage SimCamera::capture(const config::Pose2& pose, double stamp_s) {
-  render::Image image = renderer_.render(camera_pose(spec_, pose));
-  return {stamp_s, image.width_px, image.height_px, std::move(image.rgb)};
+  // The renderer writes straight into the frame's buffer.
+  const int w = spec_.width_px, h = spec_.height_px;
+  robot::CameraImage image{stamp_s, w, h, {}};
+  image.rgb.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
+  renderer_.render(camera_pose(spec_, pose), image.rgb);
+  return image;
 }
 
 }  // namespace dcabot::sim

@@ -67,6 +67,36 @@ TEST(RenderImage, TopRowFirst) {
   EXPECT_LT(bottom[0], 0.35 * 255 + 1);
 }
 
+// Into the caller's buffer: the same bytes; every column of an odd-width
+// image is read back (the RGBA -> RGB copy treats the last pixel apart).
+TEST(RenderImage, IntoTheCallersBufferEveryColumn) {
+  Scene scene;
+  scene.floor_min_x_m = -50;
+  scene.floor_min_y_m = -50;
+  scene.floor_max_x_m = 50;
+  scene.floor_max_y_m = 50;
+  scene.boxes.push_back({3.0, 0.0, 0.5, 0.2, 8.0, 1.0, 0.0, test::kPink});  // a wall across
+  const CameraModel model{161, 91, 60.0, 0.05, 20.0};
+  Renderer renderer(scene, model);
+  const CameraPose level{0.0, 0.0, 0.3, 0.0, 0.0};
+  std::vector<std::uint8_t> buffer(161 * 91 * 3, 7);
+  renderer.render(level, buffer);
+  const Image image = renderer.render(level);
+  EXPECT_EQ(buffer, image.rgb);
+  const Colour& sky = scene.background_colour;
+  for (int col = 0; col < 161; ++col) {
+    const auto top = pixel(image, col, 0);  // sky above the wall, in every column
+    EXPECT_NEAR(top[0], sky.r * 255, 1.0) << col;
+    EXPECT_NEAR(top[2], sky.b * 255, 1.0) << col;
+    const auto middle = pixel(image, col, 45);  // the pink wall at the horizon
+    EXPECT_GT(middle[0], middle[1]) << col;
+    const auto bottom = pixel(image, col, 90);  // the grey floor
+    EXPECT_EQ(bottom[0], bottom[2]) << col;
+  }
+  std::vector<std::uint8_t> wrong(10);
+  EXPECT_THROW(renderer.render(level, wrong), std::invalid_argument);
+}
+
 // Shading = colour x (ambient + diffuse x max(0, n.l)): a box top right under
 // the light gets the full colour, a side facing away gets the ambient part.
 TEST(RenderImage, LightingMatchesAmbientPlusDiffuse) {

@@ -1,8 +1,10 @@
 #pragma once
 // Offscreen rendering of a Scene through a pinhole camera. The GL context is
 // behind GlContext so an EGL-surfaceless backend can replace OSMesa.
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include "dcabot/render/scene.hpp"
 
@@ -13,8 +15,9 @@ class GlContext {
  public:
   virtual ~GlContext() = default;
   virtual void make_current() = 0;
-  /// Reads the colour buffer as RGB8, top row first.
-  virtual Image read_rgb() = 0;
+  /// Finishes drawing and writes the colour buffer into `rgb` as RGB8, top row
+  /// first; `rgb` holds exactly width_px * height_px * 3 bytes.
+  virtual void read_rgb(std::span<std::uint8_t> rgb) = 0;
   virtual int width_px() const = 0;
   virtual int height_px() const = 0;
 };
@@ -39,6 +42,8 @@ class Renderer {
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
   Image render(const CameraPose& pose);
+  /// The same into the caller's buffer (width_px * height_px * 3 bytes), with no copy between.
+  void render(const CameraPose& pose, std::span<std::uint8_t> rgb);
   const CameraModel& model() const;
 
  private:
