@@ -8,6 +8,9 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr btScalar kTouchM = btScalar(0.001);  ///< contact points closer than this touch
+/// Added to a mesh's box before the ray-box test: a wall face lies on its
+/// box's face, where rounding could put the box entry past the hit.
+constexpr btScalar kRayBoxMarginM = btScalar(0.01);
 
 btVector3 bt(const Eigen::Vector3d& v) {
   return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())};
@@ -87,8 +90,41 @@ Eigen::Vector3d World::to_world(const Eigen::Vector3d& robot_point) const {
           p.y_m + s * robot_point.x() + c * robot_point.y(), robot_point.z()};
 }
 
+// Bullet's btCollisionWorld::rayTest walks the broadphase tree and calls
+// rayTestSingle on each proxy the ray's box meets and the filter lets through
+// (with USE_BRUTEFORCE_RAYBROADPHASE, on every proxy). Here the only proxies
+// rays may see are the sensor meshes, so they are visited directly: the same
+// rayTestSingle, the same closest-hit callback, hence the same bits. The box
+// test only skips meshes the ray cannot reach: every hit lies a margin inside
+// the grown box, so its entry comes before the hit.
 std::optional<double> World::cast_ray(const Eigen::Vector3d& from_world,
                                       const Eigen::Vector3d& dir_world, double max_m) const {
+  const btVector3 from = bt(from_world);
+  const btVector3 to = bt(from_world + dir_world * max_m);
+  btCollisionWorld::ClosestRayResultCallback hit(from, to);
+  btTransform from_pose, to_pose;
+  from_pose.setIdentity();
+  from_pose.setOrigin(from);
+  to_pose.setIdentity();
+  to_pose.setOrigin(to);
+  for (btCollisionObject* mesh : state_->ray_meshes) {
+    if (hit.m_closestHitFraction == btScalar(0)) break;  // as btSingleRayCallback::process
+    const btBroadphaseProxy* proxy = mesh->getBroadphaseHandle();
+    const btVector3 margin(kRayBoxMarginM, kRayBoxMarginM, kRayBoxMarginM);
+    btScalar entry = hit.m_closestHitFraction;
+    btVector3 normal;
+    if (!btRayAabb(from, to, proxy->m_aabbMin - margin, proxy->m_aabbMax + margin, entry, normal))
+      continue;
+    btCollisionWorld::rayTestSingle(from_pose, to_pose, mesh, mesh->getCollisionShape(),
+                                    mesh->getWorldTransform(), hit);
+  }
+  if (!hit.hasHit()) return std::nullopt;
+  return double(hit.m_closestHitFraction) * max_m;
+}
+
+std::optional<double> World::cast_ray_broadphase(const Eigen::Vector3d& from_world,
+                                                 const Eigen::Vector3d& dir_world,
+                                                 double max_m) const {
   const btVector3 from = bt(from_world);
   const btVector3 to = bt(from_world + dir_world * max_m);
   btCollisionWorld::ClosestRayResultCallback hit(from, to);

@@ -78,6 +78,7 @@ void add_obstacle(World::State& s, std::unique_ptr<btCollisionShape> convex, dou
   auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
   s.meshes.push_back(std::move(mesh));
   s.add_static(std::move(shape), floor_pose, index, kSensorGroup, kRayGroup);
+  s.ray_meshes.push_back(s.statics.back().get());
 }
 
 void add_scenario(World::State& s, const config::ScenarioSpec& scenario) {

@@ -32,9 +32,10 @@ struct World::State {
   std::vector<std::unique_ptr<btTriangleMesh>> meshes;  ///< outlive the shapes using them
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
-  std::vector<std::string> names;      ///< indexed by btCollisionObject::getUserIndex()
-  std::unique_ptr<btRigidBody> robot;  ///< origin at the box centre, not the axle
-  double centre_ahead_m{0};            ///< box centre ahead of the axle centre
+  std::vector<btCollisionObject*> ray_meshes;  ///< the kSensorGroup objects, in insertion order
+  std::vector<std::string> names;              ///< indexed by btCollisionObject::getUserIndex()
+  std::unique_ptr<btRigidBody> robot;          ///< origin at the box centre, not the axle
+  double centre_ahead_m{0};                    ///< box centre ahead of the axle centre
 
   config::BodySpec body;
   double step_s{0.01};

@@ -42,6 +42,10 @@ class World {
   /// obstacle (walls, cylinders, boxes; never the floor or the robot) within max_m.
   std::optional<double> cast_ray(const Eigen::Vector3d& from_world,
                                  const Eigen::Vector3d& dir_world, double max_m) const;
+  /// The same through Bullet's general btCollisionWorld::rayTest (broadphase
+  /// tree and collision filter): the reference cast_ray is tested bit-equal against.
+  std::optional<double> cast_ray_broadphase(const Eigen::Vector3d& from_world,
+                                            const Eigen::Vector3d& dir_world, double max_m) const;
   /// Robot-frame point (x forward, y left, z up from the floor) in the world frame.
   Eigen::Vector3d to_world(const Eigen::Vector3d& robot_point) const;
 
