@@ -5,6 +5,9 @@ file(GLOB DCABOT_ROBOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 add_library(dcabot_robot ${DCABOT_ROBOT_SOURCES})
 add_library(dcabot::robot ALIAS dcabot_robot)
 target_include_directories(dcabot_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dcabot_robot PUBLIC dcabot::config dcabot::dca dcabot::robot_io ${OpenCV_LIBS})
+# Only the OpenCV modules the controller uses: its headers use core; imgproc for
+# the vision, imgcodecs to read the training image (videoio is p3dx's alone).
+target_link_libraries(dcabot_robot PUBLIC dcabot::config dcabot::dca dcabot::robot_io opencv_core
+                                   PRIVATE opencv_imgproc opencv_imgcodecs)
 target_include_directories(dcabot_robot SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 dcabot_set_warnings(dcabot_robot)
