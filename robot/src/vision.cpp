@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "regions.hpp"
+
 namespace dcabot::robot {
 
 double pamp_from_area(double area_px, double pamp_scale) {
@@ -14,7 +16,12 @@ double pamp_from_area(double area_px, double pamp_scale) {
 
 Vision::Vision(std::shared_ptr<const VisionModel> model)
     : model_(std::move(model)),
-      kernel_(cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3))) {}
+      kernel_(cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3))),
+      largest_(std::make_unique<detail::LargestRegion>()) {}
+
+Vision::Vision(Vision&&) noexcept = default;
+Vision& Vision::operator=(Vision&&) noexcept = default;
+Vision::~Vision() = default;
 
 Vision::Vision(const Vision& other) : Vision(other.model_) {}
 Vision& Vision::operator=(const Vision& other) {
@@ -78,12 +85,8 @@ const cv::Mat& Vision::mask(const CameraImage& image) {
 }
 
 double Vision::largest_region_px(const cv::Mat& mask) {
-  cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  int largest = 0;
-  for (int label = 1; label < count; ++label)  // label 0 is the background
-    largest = std::max(largest, stats.at<int>(label, cv::CC_STAT_AREA));
-  return static_cast<double>(largest);
+  detail::LargestRegion largest;
+  return static_cast<double>(largest(mask, cv::Rect(0, 0, mask.cols, mask.rows)));
 }
 
 VisionResult Vision::analyse(const CameraImage& image) {
@@ -92,15 +95,7 @@ VisionResult Vision::analyse(const CameraImage& image) {
   double area = 0.0;
   // The opening only clears pixels, so no region is larger than the count.
   if (matched.count > 0 && !(matched.count < spec.min_region_px)) {
-    const cv::Rect box = open(matched.box);
-    labels_.create(mask_.rows, mask_.cols, CV_32S);
-    cv::Mat labels = labels_(box);
-    const int count =
-        cv::connectedComponentsWithStats(mask_(box), labels, stats_, centroids_, 8, CV_32S);
-    int largest = 0;
-    for (int label = 1; label < count; ++label)  // label 0 is the background
-      largest = std::max(largest, stats_.at<int>(label, cv::CC_STAT_AREA));
-    area = static_cast<double>(largest);
+    area = static_cast<double>((*largest_)(mask_, open(matched.box)));
   }
   if (area < spec.min_region_px) area = 0.0;
   return {area, pamp_from_area(area, spec.pamp_scale)};

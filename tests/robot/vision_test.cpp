@@ -1,7 +1,9 @@
 // PAMP from synthetic images: a pink disc of known radius on a grey floor.
 #include "dcabot/robot/vision.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <numbers>
 
@@ -10,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dcabot/common/error.hpp"
+#include "dcabot/common/rng.hpp"
 #include "vision_fixture.hpp"
 
 namespace dcabot::robot {
@@ -86,6 +89,41 @@ TEST(Vision, ShippedTrainingImageFindsScenarioPink) {
   const VisionResult pink = vision.analyse(disc_image({{160, 120, 25}}, {255, 105, 181}));
   EXPECT_NEAR(pink.area_px, kPi * 25 * 25, 0.1 * kPi * 25 * 25);
   EXPECT_EQ(vision.analyse(disc_image({})).area_px, 0.0);
+}
+
+// Hand cases: diagonal neighbours join (8-connectivity); a U's arms, apart
+// in their first rows, are one region once the bottom joins them.
+TEST(Vision, LargestRegionIsEightConnected) {
+  cv::Mat diagonal = cv::Mat::zeros(5, 5, CV_8U);
+  for (int i = 0; i < 5; ++i) diagonal.at<std::uint8_t>(i, i) = 255;
+  EXPECT_EQ(Vision::largest_region_px(diagonal), 5.0);
+  cv::Mat u = cv::Mat::zeros(6, 7, CV_8U);
+  u(cv::Rect(1, 0, 1, 5)).setTo(255);  // left arm, 5 px
+  u(cv::Rect(5, 0, 1, 5)).setTo(255);  // right arm, 5 px
+  u(cv::Rect(1, 5, 5, 1)).setTo(255);  // bottom, 5 px
+  u.at<std::uint8_t>(0, 3) = 255;      // a lone pixel between the arms
+  EXPECT_EQ(Vision::largest_region_px(u), 15.0);
+  EXPECT_EQ(Vision::largest_region_px(cv::Mat::zeros(4, 4, CV_8U)), 0.0);
+}
+
+// Against OpenCV's labelling on random masks dense enough for many merges.
+TEST(Vision, LargestRegionEqualsConnectedComponents) {
+  Rng rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int rows = 1 + static_cast<int>(rng.below(60)),
+              cols = 1 + static_cast<int>(rng.below(90));
+    const double density = rng.uniform(0.05, 0.75);
+    cv::Mat mask(rows, cols, CV_8U);
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < cols; ++x)
+        mask.at<std::uint8_t>(y, x) = rng.uniform01() < density ? 255 : 0;
+    cv::Mat labels, stats, centroids;
+    const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    int expected = 0;
+    for (int label = 1; label < count; ++label)
+      expected = std::max(expected, stats.at<int>(label, cv::CC_STAT_AREA));
+    ASSERT_EQ(Vision::largest_region_px(mask), expected) << "trial " << trial;
+  }
 }
 
 TEST(Vision, MalformedImageGivesZero) {

@@ -19,6 +19,9 @@
 #include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::robot {
+namespace detail {
+class LargestRegion;
+}
 
 struct VisionResult {
   double area_px{0};  ///< pixels in the largest matching region (0 below min_region_px)
@@ -39,9 +42,9 @@ class Vision {
   /// Vision held by a sweep's compiled model can seed every run's.
   Vision(const Vision& other);
   Vision& operator=(const Vision& other);
-  Vision(Vision&&) noexcept = default;
-  Vision& operator=(Vision&&) noexcept = default;
-  ~Vision() = default;
+  Vision(Vision&&) noexcept;
+  Vision& operator=(Vision&&) noexcept;
+  ~Vision();
 
   /// The thresholded, cleaned mask (CV_8U, 255 = matches the training
   /// colour). It is this object's buffer: valid until the next call.
@@ -65,9 +68,8 @@ class Vision {
 
   std::shared_ptr<const VisionModel> model_;
   cv::Mat mask_;    ///< CV_8U, the image's size
-  cv::Mat labels_;  ///< CV_32S, the image's size; only the opened box is written
-  cv::Mat stats_, centroids_;
   cv::Mat kernel_;  ///< 3x3 rectangle
+  std::unique_ptr<detail::LargestRegion> largest_;
 };
 
 /// PAMP from an area: area_px * scale, clipped to 0..100.
