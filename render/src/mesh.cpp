@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 namespace dcabot::render::detail {
@@ -89,6 +90,30 @@ Mesh build_mesh(const Scene& scene) {
   for (const Box& box : scene.boxes) add_box(mesh, box);
   for (const Cylinder& cyl : scene.cylinders) add_cylinder(mesh, cyl);
   return mesh;
+}
+
+IndexedMesh index_mesh(const Mesh& soup) {
+  IndexedMesh out;
+  std::map<std::array<float, 9>, std::uint32_t>
+      seen;  // exact float keys: only equal vertices merge
+  for (int v = 0; v < soup.vertex_count(); ++v) {
+    std::array<float, 9> key{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto i = 3 * static_cast<std::size_t>(v) + k;
+      key[k] = soup.position_m[i];
+      key[3 + k] = soup.normal[i];
+      key[6 + k] = soup.colour[i];
+    }
+    const auto [it, added] =
+        seen.try_emplace(key, static_cast<std::uint32_t>(out.vertices.vertex_count()));
+    if (added) {
+      out.vertices.position_m.insert(out.vertices.position_m.end(), key.begin(), key.begin() + 3);
+      out.vertices.normal.insert(out.vertices.normal.end(), key.begin() + 3, key.begin() + 6);
+      out.vertices.colour.insert(out.vertices.colour.end(), key.begin() + 6, key.end());
+    }
+    out.index.push_back(it->second);
+  }
+  return out;
 }
 
 }  // namespace dcabot::render::detail

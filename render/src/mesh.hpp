@@ -1,6 +1,7 @@
 #pragma once
 // A Scene as one list of lit triangles: positions, unit normals and colours per
 // vertex, ready for glDrawArrays. Outward faces wind counter-clockwise.
+#include <cstdint>
 #include <vector>
 
 #include "dcabot/render/scene.hpp"
@@ -18,5 +19,16 @@ struct Mesh {
 inline constexpr int kCylinderSegments = 32;
 
 Mesh build_mesh(const Scene& scene);
+
+/// The same triangles over shared vertices, for glDrawElements: GL lights each
+/// distinct vertex once instead of once per triangle corner. A vertex is
+/// shared only where position, normal and colour are all equal, so every
+/// corner keeps its values and the pixels stay the same.
+struct IndexedMesh {
+  Mesh vertices;                     ///< each distinct vertex once
+  std::vector<std::uint32_t> index;  ///< three per triangle, in the soup's order
+  int index_count() const { return static_cast<int>(index.size()); }
+};
+IndexedMesh index_mesh(const Mesh& soup);
 
 }  // namespace dcabot::render::detail

@@ -1,5 +1,5 @@
 // Fixed-function GL: one point light (ambient + diffuse, no specular, no
-// attenuation), colours from the vertices, client-side vertex arrays. Diffuse
+// attenuation), colours from the vertices, client-side indexed vertex arrays. Diffuse
 // lighting only scales a colour, so hue and saturation survive it.
 #include <GL/gl.h>
 
@@ -16,7 +16,7 @@ struct Renderer::State {
   Scene scene;
   CameraModel model;
   std::unique_ptr<GlContext> context;
-  detail::Mesh mesh;
+  detail::IndexedMesh mesh;
 };
 
 namespace {
@@ -53,15 +53,15 @@ void set_fixed_state(const Scene& scene) {
   glClearColor(sky.r, sky.g, sky.b, 1.0f);
 }
 
-void draw(const detail::Mesh& mesh) {
-  if (mesh.vertex_count() == 0) return;
+void draw(const detail::IndexedMesh& mesh) {
+  if (mesh.index_count() == 0) return;
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, mesh.position_m.data());
-  glNormalPointer(GL_FLOAT, 0, mesh.normal.data());
-  glColorPointer(3, GL_FLOAT, 0, mesh.colour.data());
-  glDrawArrays(GL_TRIANGLES, 0, mesh.vertex_count());
+  glVertexPointer(3, GL_FLOAT, 0, mesh.vertices.position_m.data());
+  glNormalPointer(GL_FLOAT, 0, mesh.vertices.normal.data());
+  glColorPointer(3, GL_FLOAT, 0, mesh.vertices.colour.data());
+  glDrawElements(GL_TRIANGLES, mesh.index_count(), GL_UNSIGNED_INT, mesh.index.data());
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
@@ -79,7 +79,7 @@ Renderer::Renderer(const Scene& scene, const CameraModel& model, std::unique_ptr
   state_->scene = scene;
   state_->model = model;
   state_->context = std::move(context);
-  state_->mesh = detail::build_mesh(scene);
+  state_->mesh = detail::index_mesh(detail::build_mesh(scene));
   state_->context->make_current();
   set_fixed_state(scene);
 }

@@ -1,3 +1,5 @@
 dcabot_add_test(dcabot_render_tests
-  SOURCES project_test.cpp silhouette_test.cpp renderer_test.cpp
+  SOURCES project_test.cpp silhouette_test.cpp renderer_test.cpp mesh_test.cpp
   LIBS dcabot_render opencv_core opencv_imgproc Threads::Threads)
+# mesh_test.cpp tests the renderer's internal mesh (render/src/mesh.hpp).
+target_include_directories(dcabot_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
