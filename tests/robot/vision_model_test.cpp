@@ -86,6 +86,37 @@ TEST(VisionModel, TableAnswersThePipelineForEveryColour) {
   EXPECT_LT(matches, (1 << 24) / 4);  // ...and most colours do not
 }
 
+// classify_row skips along runs of one colour; rows of runs of every length
+// (1..12, so a run ends at every offset of its five-pixel steps), matching and
+// not, must give matches() pixel by pixel.
+TEST(VisionModel, ClassifyRowEqualsMatchesOnRunsOfEveryLength) {
+  const VisionModel model(config::VisionSpec{}, pink_training_bgr());
+  Rng rng(5);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int width = random_int(rng, 1, 200);
+    std::vector<std::uint8_t> rgb;
+    while (static_cast<int>(rgb.size()) < 3 * width) {
+      const bool pink = rng.uniform01() < 0.4;
+      const double shade = rng.uniform(0.3, 1.0);
+      const std::uint8_t c[3] = {pink ? std::uint8_t(255 * shade) : random_byte(rng),
+                                 pink ? std::uint8_t(105 * shade) : random_byte(rng),
+                                 pink ? std::uint8_t(180 * shade) : random_byte(rng)};
+      for (int n = random_int(rng, 1, 12); n > 0; --n) rgb.insert(rgb.end(), c, c + 3);
+    }
+    rgb.resize(std::size_t(3 * width));
+    std::vector<std::uint8_t> mask(std::size_t(width), 7);
+    const int matched = model.classify_row(rgb.data(), mask.data(), width);
+    int expected = 0;
+    for (int x = 0; x < width; ++x) {
+      const std::uint8_t* p = &rgb[std::size_t(3 * x)];
+      const bool want = model.matches(p[0], p[1], p[2]);
+      expected += want ? 1 : 0;
+      ASSERT_EQ(mask[std::size_t(x)], want ? 255 : 0) << "trial " << trial << " x " << x;
+    }
+    ASSERT_EQ(matched, expected) << "trial " << trial;
+  }
+}
+
 TEST(VisionModel, MaskAndAreaEqualTheDirectPipelineOnRandomFrames) {
   const auto model = std::make_shared<const VisionModel>(config::VisionSpec{}, pink_training_bgr());
   Vision vision(model);
