@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include <bit>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -44,14 +45,25 @@ void set_render_threads_once(int threads) {
   });
 }
 
-// Each pixel is one 4-byte copy whose fourth byte the next pixel's copy
-// overwrites (the last pixel copies three): a third of the work of three
-// byte copies per pixel.
+// Four pixels at a time: two 8-byte loads, the alpha bytes masked out, one
+// 8-byte and one 4-byte store (little-endian); the rest pixel by pixel.
 void rgba_row_to_rgb(const std::uint8_t* rgba, std::uint8_t* rgb, std::size_t width_px) {
-  if (width_px == 0) return;
-  for (std::size_t col = 0; col + 1 < width_px; ++col)
-    std::memcpy(rgb + 3 * col, rgba + 4 * col, 4);
-  std::memcpy(rgb + 3 * (width_px - 1), rgba + 4 * (width_px - 1), 3);
+  std::size_t col = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    constexpr std::uint64_t kLow = 0xFFFFFFULL, kHigh = 0xFFFFFF000000ULL;
+    for (; col + 4 <= width_px; col += 4) {
+      std::uint64_t a = 0, b = 0;
+      std::memcpy(&a, rgba + 4 * col, 8);
+      std::memcpy(&b, rgba + 4 * col + 8, 8);
+      const std::uint64_t first = (a & kLow) | ((a >> 8) & kHigh);   // pixels 0, 1: 6 bytes
+      const std::uint64_t second = (b & kLow) | ((b >> 8) & kHigh);  // pixels 2, 3
+      const std::uint64_t head = first | second << 48;
+      const auto tail = static_cast<std::uint32_t>(second >> 16);
+      std::memcpy(rgb + 3 * col, &head, 8);
+      std::memcpy(rgb + 3 * col + 8, &tail, 4);
+    }
+  }
+  for (; col < width_px; ++col) std::memcpy(rgb + 3 * col, rgba + 4 * col, 3);
 }
 
 class OsMesaContext final : public GlContext {
