@@ -1,4 +1,5 @@
 // Stepping the world, ray casts and contact bookkeeping.
+#include <array>
 #include <cmath>
 
 #include "world_state.hpp"
@@ -7,10 +8,8 @@ namespace dcabot::sim {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-constexpr btScalar kTouchM = btScalar(0.001);  ///< contact points closer than this touch
-/// Added to a mesh's box before the ray-box test: a wall face lies on its
-/// box's face, where rounding could put the box entry past the hit.
-constexpr btScalar kRayBoxMarginM = btScalar(0.01);
+constexpr btScalar kTouchM = btScalar(0.001);    ///< contact points closer than this touch
+constexpr std::size_t kMaxSortedRayMeshes = 16;  ///< boxes one ray meets, sorted on the stack
 
 btVector3 bt(const Eigen::Vector3d& v) {
   return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())};
@@ -94,9 +93,10 @@ Eigen::Vector3d World::to_world(const Eigen::Vector3d& robot_point) const {
 // rayTestSingle on each proxy the ray's box meets and the filter lets through
 // (with USE_BRUTEFORCE_RAYBROADPHASE, on every proxy). Here the only proxies
 // rays may see are the sensor meshes, so they are visited directly: the same
-// rayTestSingle, the same closest-hit callback, hence the same bits. The box
-// test only skips meshes the ray cannot reach: every hit lies a margin inside
-// the grown box, so its entry comes before the hit.
+// rayTestSingle, the same closest-hit callback, hence the same bits. Meshes go
+// nearest box first, and a box entered beyond the closest hit so far is
+// skipped: every hit lies a margin inside its grown box, so neither the order
+// nor the skip changes the closest hit.
 std::optional<double> World::cast_ray(const Eigen::Vector3d& from_world,
                                       const Eigen::Vector3d& dir_world, double max_m) const {
   const btVector3 from = bt(from_world);
@@ -107,16 +107,43 @@ std::optional<double> World::cast_ray(const Eigen::Vector3d& from_world,
   from_pose.setOrigin(from);
   to_pose.setIdentity();
   to_pose.setOrigin(to);
-  for (btCollisionObject* mesh : state_->ray_meshes) {
-    if (hit.m_closestHitFraction == btScalar(0)) break;  // as btSingleRayCallback::process
-    const btBroadphaseProxy* proxy = mesh->getBroadphaseHandle();
-    const btVector3 margin(kRayBoxMarginM, kRayBoxMarginM, kRayBoxMarginM);
-    btScalar entry = hit.m_closestHitFraction;
-    btVector3 normal;
-    if (!btRayAabb(from, to, proxy->m_aabbMin - margin, proxy->m_aabbMax + margin, entry, normal))
+
+  // The slab test of Bullet's broadphase (btRayAabb2), in metres along the ray.
+  btVector3 dir = to - from;
+  const btScalar length_m = dir.length();
+  dir /= length_m;
+  btVector3 inverse;
+  unsigned int sign[3];
+  for (int k = 0; k < 3; ++k) {
+    inverse[k] = dir[k] == btScalar(0) ? btScalar(BT_LARGE_FLOAT) : btScalar(1) / dir[k];
+    sign[k] = inverse[k] < btScalar(0) ? 1U : 0U;
+  }
+  struct Candidate {
+    btScalar entry_m;
+    btCollisionObject* object;
+  };
+  std::array<Candidate, kMaxSortedRayMeshes> sorted{};
+  std::size_t count = 0;
+  for (const State::RayMesh& mesh : state_->ray_meshes) {
+    btScalar entry_m = 0;
+    if (!btRayAabb2(from, inverse, sign, mesh.box, entry_m, 0, length_m)) continue;
+    if (count == sorted.size()) {  // more boxes on one ray than sorted: test in insertion order
+      btCollisionWorld::rayTestSingle(from_pose, to_pose, mesh.object,
+                                      mesh.object->getCollisionShape(),
+                                      mesh.object->getWorldTransform(), hit);
       continue;
-    btCollisionWorld::rayTestSingle(from_pose, to_pose, mesh, mesh->getCollisionShape(),
-                                    mesh->getWorldTransform(), hit);
+    }
+    std::size_t i = count++;
+    for (; i > 0 && sorted[i - 1].entry_m > entry_m; --i) sorted[i] = sorted[i - 1];
+    sorted[i] = {entry_m, mesh.object};
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    if (hit.m_closestHitFraction == btScalar(0)) break;  // as btSingleRayCallback::process
+    if (sorted[i].entry_m >= hit.m_closestHitFraction * length_m)
+      break;  // all the rest are farther
+    btCollisionObject* object = sorted[i].object;
+    btCollisionWorld::rayTestSingle(from_pose, to_pose, object, object->getCollisionShape(),
+                                    object->getWorldTransform(), hit);
   }
   if (!hit.hasHit()) return std::nullopt;
   return double(hit.m_closestHitFraction) * max_m;

@@ -12,6 +12,9 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kGroundClearanceM = 0.02;  ///< body floats above the floor: no floor friction
 constexpr double kMarginM = 0.002;          ///< contact margin: bodies stop 2 mm apart
 constexpr int kCircleSegments = 96;         ///< cylinder polygon: within 0.06 mm of r = 0.1 m
+/// Added to a mesh's box for the rays' box test: a wall face lies on its
+/// box's face, where rounding could put the box entry past the hit.
+constexpr double kRayBoxMarginM = 0.01;
 
 btTransform at(double x_m, double y_m, double z_m, double yaw_rad = 0.0) {
   btTransform t;
@@ -78,7 +81,12 @@ void add_obstacle(World::State& s, std::unique_ptr<btCollisionShape> convex, dou
   auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
   s.meshes.push_back(std::move(mesh));
   s.add_static(std::move(shape), floor_pose, index, kSensorGroup, kRayGroup);
-  s.ray_meshes.push_back(s.statics.back().get());
+  World::State::RayMesh ray{s.statics.back().get(), {}};
+  ray.object->getCollisionShape()->getAabb(ray.object->getWorldTransform(), ray.box[0], ray.box[1]);
+  const btVector3 margin(kRayBoxMarginM, kRayBoxMarginM, kRayBoxMarginM);
+  ray.box[0] -= margin;
+  ray.box[1] += margin;
+  s.ray_meshes.push_back(ray);
 }
 
 void add_scenario(World::State& s, const config::ScenarioSpec& scenario) {

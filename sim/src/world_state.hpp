@@ -32,10 +32,16 @@ struct World::State {
   std::vector<std::unique_ptr<btTriangleMesh>> meshes;  ///< outlive the shapes using them
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
-  std::vector<btCollisionObject*> ray_meshes;  ///< the kSensorGroup objects, in insertion order
-  std::vector<std::string> names;              ///< indexed by btCollisionObject::getUserIndex()
-  std::unique_ptr<btRigidBody> robot;          ///< origin at the box centre, not the axle
-  double centre_ahead_m{0};                    ///< box centre ahead of the axle centre
+  /// A kSensorGroup object and its box grown by a margin: every hit on the
+  /// mesh lies at least the margin inside it.
+  struct RayMesh {
+    btCollisionObject* object{nullptr};
+    btVector3 box[2];  ///< min, max corners (world frame)
+  };
+  std::vector<RayMesh> ray_meshes;     ///< in insertion order
+  std::vector<std::string> names;      ///< indexed by btCollisionObject::getUserIndex()
+  std::unique_ptr<btRigidBody> robot;  ///< origin at the box centre, not the axle
+  double centre_ahead_m{0};            ///< box centre ahead of the axle centre
 
   config::BodySpec body;
   double step_s{0.01};
