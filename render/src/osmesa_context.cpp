@@ -4,7 +4,6 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
-#include <bit>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "dcabot/render/renderer.hpp"
+#include "pixels.hpp"
 
 // Mesa 21.2+ OSMesaDestroyContext never frees the context's framebuffer
 // (about 120 bytes each): not ours to fix, so LeakSanitizer is told to skip it.
@@ -43,27 +43,6 @@ void set_render_threads_once(int threads) {
   std::call_once(once, [threads] {
     setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), /*overwrite=*/0);
   });
-}
-
-// Four pixels at a time: two 8-byte loads, the alpha bytes masked out, one
-// 8-byte and one 4-byte store (little-endian); the rest pixel by pixel.
-void rgba_row_to_rgb(const std::uint8_t* rgba, std::uint8_t* rgb, std::size_t width_px) {
-  std::size_t col = 0;
-  if constexpr (std::endian::native == std::endian::little) {
-    constexpr std::uint64_t kLow = 0xFFFFFFULL, kHigh = 0xFFFFFF000000ULL;
-    for (; col + 4 <= width_px; col += 4) {
-      std::uint64_t a = 0, b = 0;
-      std::memcpy(&a, rgba + 4 * col, 8);
-      std::memcpy(&b, rgba + 4 * col + 8, 8);
-      const std::uint64_t first = (a & kLow) | ((a >> 8) & kHigh);   // pixels 0, 1: 6 bytes
-      const std::uint64_t second = (b & kLow) | ((b >> 8) & kHigh);  // pixels 2, 3
-      const std::uint64_t head = first | second << 48;
-      const auto tail = static_cast<std::uint32_t>(second >> 16);
-      std::memcpy(rgb + 3 * col, &head, 8);
-      std::memcpy(rgb + 3 * col + 8, &tail, 4);
-    }
-  }
-  for (; col < width_px; ++col) std::memcpy(rgb + 3 * col, rgba + 4 * col, 3);
 }
 
 class OsMesaContext final : public GlContext {
@@ -100,7 +79,7 @@ class OsMesaContext final : public GlContext {
       throw std::invalid_argument("read_rgb: buffer size is not w x h x 3");
     glFinish();
     for (std::size_t row = 0; row < h; ++row) {
-      rgba_row_to_rgb(buffer_.data() + (h - 1 - row) * w * 4, rgb.data() + row * w * 3, w);
+      detail::rgba_row_to_rgb(buffer_.data() + (h - 1 - row) * w * 4, rgb.data() + row * w * 3, w);
     }
   }
 
