@@ -1,6 +1,5 @@
 #include "dcabot/robot/vision_model.hpp"
 
-#include <bit>
 #include <cstring>
 
 #include <opencv2/imgcodecs.hpp>
@@ -68,54 +67,38 @@ cv::Mat VisionModel::threshold_mask(const cv::Mat& rgb) const {
 
 namespace {
 
-/// Five pixels of one colour as bytes 0..7 and 7..14, for two 8-byte compares.
-struct FiveOfOneColour {
-  std::uint64_t head{0}, tail{0};
-  void set(const std::uint8_t* rgb) {
-    if constexpr (std::endian::native == std::endian::little) {
-      // Byte k of a loaded word is bits 8k..8k+7: shifts, not a store and a
-      // wider reload (which stalls store-to-load forwarding).
-      const auto repeat = [](std::uint64_t c) { return c | c << 24 | c << 48; };
-      head =
-          repeat(std::uint64_t{rgb[0]} | std::uint64_t{rgb[1]} << 8 | std::uint64_t{rgb[2]} << 16);
-      tail =
-          repeat(std::uint64_t{rgb[1]} | std::uint64_t{rgb[2]} << 8 | std::uint64_t{rgb[0]} << 16);
-    } else {
-      std::uint8_t five[15];
-      for (int i = 0; i < 15; i += 3) std::memcpy(five + i, rgb, 3);
-      std::memcpy(&head, five, 8);
-      std::memcpy(&tail, five + 7, 8);
-    }
-  }
-  bool matches(const std::uint8_t* rgb) const {
-    std::uint64_t a = 0, b = 0;
-    std::memcpy(&a, rgb, 8);
-    std::memcpy(&b, rgb + 7, 8);
-    return a == head && b == tail;
-  }
-};
+/// Whether the five pixels at `rgb` repeat the one before them: bytes
+/// rgb - 3 .. rgb + 14 have period 3 exactly when two pairs of overlapping
+/// 8-byte words (3 bytes apart) are equal. Reads rgb - 3 .. rgb + 14.
+bool five_repeat_the_last(const std::uint8_t* rgb) {
+  std::uint64_t a = 0, b = 0, c = 0, d = 0;
+  std::memcpy(&a, rgb - 3, 8);
+  std::memcpy(&b, rgb, 8);
+  std::memcpy(&c, rgb + 4, 8);
+  std::memcpy(&d, rgb + 7, 8);
+  return a == b && c == d;
+}
 
 }  // namespace
 
 // Rendered rows are mostly runs of one colour (96% of a run's pixels repeat
 // their left neighbour), so the last colour's answer is kept, and five pixels
-// at a time that repeat it cost two 8-byte compares.
+// at a time that repeat it cost four 8-byte loads and two compares.
 int VisionModel::classify_row(const std::uint8_t* rgb, std::uint8_t* mask, int count) const {
   // Locals, because the `mask` writes could alias the vectors' pointers.
   const std::uint64_t* bits = colour_bits_.data();
   const std::uint64_t* any = green_blue_bits_.data();
   std::uint32_t last_index = 1U << 24;  // no colour yet
   std::uint8_t last_mask = 0;
-  FiveOfOneColour run;
   int matched = 0;
   for (int x = 0; x < count;) {
-    if (x > 0 && x + 5 <= count && run.matches(rgb)) {  // a run of the last colour
+    if (x > 0 && x + 5 <= count && five_repeat_the_last(rgb)) {  // a run of the last colour
       const int start = x;
       do {
         std::memset(mask + x, last_mask, 5);
         x += 5;
         rgb += 15;
-      } while (x + 5 <= count && run.matches(rgb));
+      } while (x + 5 <= count && five_repeat_the_last(rgb));
       matched += last_mask != 0 ? x - start : 0;
       continue;
     }
@@ -126,7 +109,6 @@ int VisionModel::classify_row(const std::uint8_t* rgb, std::uint8_t* mask, int c
       const bool hit = ((any[green_blue >> 6] >> (green_blue & 63U)) & 1U) != 0 &&
                        ((bits[index >> 6] >> (index & 63U)) & 1U) != 0;
       last_mask = hit ? 255 : 0;
-      run.set(rgb);
     }
     mask[x] = last_mask;
     matched += last_mask != 0 ? 1 : 0;
