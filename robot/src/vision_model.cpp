@@ -56,6 +56,10 @@ VisionModel VisionModel::from_file(const config::VisionSpec& spec) {
 cv::Mat VisionModel::threshold_mask(const cv::Mat& rgb) const {
   cv::Mat hsv;
   cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  return threshold_hsv(hsv);
+}
+
+cv::Mat VisionModel::threshold_hsv(const cv::Mat& hsv) const {
   const int channels[] = {0, 1};
   const float* ranges[] = {kHueRange, kSaturationRange};
   cv::Mat back;
@@ -119,23 +123,36 @@ int VisionModel::classify_row(const std::uint8_t* rgb, std::uint8_t* mask, int c
 }
 
 // Every pixel of the pipeline depends on its own colour only, so running it
-// once over all 2^24 colours gives its answer for any image, exactly.
+// once over all 2^24 colours gives its answer for any image, exactly. Past
+// the HSV conversion a pixel's answer depends on its hue and saturation
+// only, so back-projection and threshold run once over all 256 x 256 pairs.
 void VisionModel::build_colour_table() {
+  cv::Mat pairs(256, 256, CV_8UC3);  // row = hue, column = saturation
+  for (int h = 0; h < 256; ++h) {
+    auto* px = pairs.ptr<cv::Vec3b>(h);
+    for (int sat = 0; sat < 256; ++sat)
+      px[sat] = cv::Vec3b(std::uint8_t(h), std::uint8_t(sat), 255);
+  }
+  const cv::Mat pass = threshold_hsv(pairs);  // CV_8U, 256 x 256, continuous
+
   colour_bits_.assign(kColours / 64, 0);
   green_blue_bits_.assign(65536 / 64, 0);
   cv::Mat plane(256, 256, CV_8UC3);  // one blue level: row = green, column = red
+  for (int g = 0; g < 256; ++g) {
+    auto* px = plane.ptr<cv::Vec3b>(g);
+    for (int r = 0; r < 256; ++r) px[r] = cv::Vec3b(std::uint8_t(r), std::uint8_t(g), 0);
+  }
+  cv::Mat hsv;
   for (int b = 0; b < 256; ++b) {
+    auto* byte = plane.ptr<std::uint8_t>(0);  // continuous: 65536 pixels
+    for (int i = 0; i < 65536; ++i) byte[3 * i + 2] = std::uint8_t(b);
+    cv::cvtColor(plane, hsv, cv::COLOR_RGB2HSV);
+    const std::uint8_t* answer = pass.ptr<std::uint8_t>(0);  // continuous, 256 per hue
     for (int g = 0; g < 256; ++g) {
-      auto* px = plane.ptr<cv::Vec3b>(g);
-      for (int r = 0; r < 256; ++r)
-        px[r] = cv::Vec3b(std::uint8_t(r), std::uint8_t(g), std::uint8_t(b));
-    }
-    const cv::Mat binary = threshold_mask(plane);
-    for (int g = 0; g < 256; ++g) {
-      const std::uint8_t* row = binary.ptr<std::uint8_t>(g);
+      const std::uint8_t* row = hsv.ptr<std::uint8_t>(g);
       for (int r = 0; r < 256; ++r) {
+        if (answer[row[3 * r] * 256 + row[3 * r + 1]] == 0) continue;
         const std::uint32_t index = colour_index(std::uint8_t(r), std::uint8_t(g), std::uint8_t(b));
-        if (row[r] == 0) continue;
         colour_bits_[index >> 6] |= std::uint64_t{1} << (index & 63U);
         green_blue_bits_[index >> 14] |= std::uint64_t{1} << ((index >> 8) & 63U);
       }

@@ -49,6 +49,8 @@ class VisionModel {
   static std::uint32_t colour_index(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     return std::uint32_t{r} | (std::uint32_t{g} << 8) | (std::uint32_t{b} << 16);
   }
+  /// Back-projection and threshold of an 8-bit HSV image (threshold_mask's second half).
+  cv::Mat threshold_hsv(const cv::Mat& hsv) const;
   void build_colour_table();
 
   config::VisionSpec spec_;
