@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
+
+#include "dcabot/common/units.hpp"
 
 namespace dcabot::analysis {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 Rect wall_rect(const config::WallSpec& wall) {
   const double dx = wall.x1_m - wall.x0_m;
@@ -32,8 +31,8 @@ Rect box_rect(const config::BoxSpec& box) {
   rect.y_m = box.y_m;
   rect.half_x_m = 0.5 * box.size_x_m;
   rect.half_y_m = 0.5 * box.size_y_m;
-  rect.cos_yaw = std::cos(box.yaw_deg * kDegToRad);
-  rect.sin_yaw = std::sin(box.yaw_deg * kDegToRad);
+  rect.cos_yaw = std::cos(box.yaw_deg * kRadPerDeg);
+  rect.sin_yaw = std::sin(box.yaw_deg * kRadPerDeg);
   rect.anomalous = box.anomalous;
   return rect;
 }

@@ -6,11 +6,10 @@
 
 #include "dcabot/analysis/plot.hpp"
 #include "dcabot/common/files.hpp"
+#include "dcabot/common/units.hpp"
 
 namespace dcabot::analysis::plotdata {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 std::string point(double x, double y, const std::string& extra) {
   return format_fixed(x, 4) + ',' + format_fixed(y, 4) + extra + '\n';
@@ -40,7 +39,7 @@ std::string sector_block(double cx_m, double cy_m, double radius_m, double from_
   constexpr int kArcPoints = 6;
   std::string out = point(cx_m, cy_m, extra);
   for (int i = 0; i <= kArcPoints; ++i) {
-    const double a = (from_deg + (to_deg - from_deg) * i / kArcPoints) * kDegToRad;
+    const double a = (from_deg + (to_deg - from_deg) * i / kArcPoints) * kRadPerDeg;
     out += point(cx_m + radius_m * std::cos(a), cy_m + radius_m * std::sin(a), extra);
   }
   return out + point(cx_m, cy_m, extra) + '\n';
@@ -60,7 +59,7 @@ std::string obstacles_dat(const config::ScenarioSpec& scenario) {
   }
   for (const auto& b : scenario.boxes) {
     out += rect_block(b.x_m, b.y_m, 0.5 * b.size_x_m, 0.5 * b.size_y_m,
-                      std::cos(b.yaw_deg * kDegToRad), std::sin(b.yaw_deg * kDegToRad),
+                      std::cos(b.yaw_deg * kRadPerDeg), std::sin(b.yaw_deg * kRadPerDeg),
                       rgb_column(b.colour));
   }
   for (const auto& c : scenario.cylinders) {

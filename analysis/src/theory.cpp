@@ -4,17 +4,16 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "csv.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
+#include "dcabot/common/units.hpp"
 #include "dcabot/robot_io/antigen.hpp"
 
 namespace dcabot::analysis {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kNoHit = std::numeric_limits<double>::infinity();
 
 // Ray directions on one circle shared by all headings: heading h_j is ray
@@ -50,7 +49,7 @@ RayFan make_fan(const config::AntigenSpec& antigen, const config::AnalysisSpec& 
 std::vector<std::array<double, 2>> fan_directions(const RayFan& fan) {
   std::vector<std::array<double, 2>> dirs(static_cast<std::size_t>(fan.rays()));
   for (int i = 0; i < fan.rays(); ++i) {
-    const double angle = (fan.first_deg + i * fan.step_deg) * kDegToRad;
+    const double angle = (fan.first_deg + i * fan.step_deg) * kRadPerDeg;
     dirs[static_cast<std::size_t>(i)] = {std::cos(angle), std::sin(angle)};
   }
   return dirs;

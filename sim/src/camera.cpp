@@ -2,12 +2,11 @@
 #include "dcabot/sim/camera.hpp"
 
 #include <cmath>
-#include <numbers>
+
+#include "dcabot/common/units.hpp"
 
 namespace dcabot::sim {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 render::Colour colour(const config::Rgb& c) {
   return {static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b)};
@@ -31,7 +30,7 @@ render::Scene scene_from_scenario(const config::ScenarioSpec& scenario) {
   }
   for (const auto& b : scenario.boxes) {
     scene.boxes.push_back({b.x_m, b.y_m, b.height_m / 2, b.size_x_m, b.size_y_m, b.height_m,
-                           b.yaw_deg * kDegToRad, colour(b.colour)});
+                           b.yaw_deg * kRadPerDeg, colour(b.colour)});
   }
   for (const auto& c : scenario.cylinders) {
     scene.cylinders.push_back({c.x_m, c.y_m, c.radius_m, c.height_m, colour(c.colour)});
@@ -42,10 +41,10 @@ render::Scene scene_from_scenario(const config::ScenarioSpec& scenario) {
 }
 
 render::CameraPose camera_pose(const config::CameraSpec& spec, const config::Pose2& pose) {
-  const double yaw_rad = pose.heading_deg * kDegToRad;
+  const double yaw_rad = pose.heading_deg * kRadPerDeg;
   return {pose.x_m + spec.mount_x_m * std::cos(yaw_rad),
           pose.y_m + spec.mount_x_m * std::sin(yaw_rad), spec.mount_z_m, yaw_rad,
-          spec.tilt_deg * kDegToRad};
+          spec.tilt_deg * kRadPerDeg};
 }
 
 render::CameraModel camera_model(const config::CameraSpec& spec) {

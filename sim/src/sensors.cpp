@@ -5,10 +5,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "dcabot/common/units.hpp"
+
 namespace dcabot::sim {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kTickEpsilon = 1e-6;  ///< absorbs rounding in the summed increments
 
 Eigen::Vector3d rotate_z(const Eigen::Vector3d& v, double yaw_rad) {
@@ -22,10 +23,10 @@ robot::LaserScan scan_laser(const World& world, const config::LaserSpec& spec, d
                             Rng* noise) {
   robot::LaserScan scan;
   scan.stamp_s = stamp_s;
-  scan.angle_min_rad = -spec.fov_deg / 2 * kDegToRad;
-  scan.angle_increment_rad = spec.beams > 1 ? spec.fov_deg / (spec.beams - 1) * kDegToRad : 0;
+  scan.angle_min_rad = -spec.fov_deg / 2 * kRadPerDeg;
+  scan.angle_increment_rad = spec.beams > 1 ? spec.fov_deg / (spec.beams - 1) * kRadPerDeg : 0;
   scan.range_max_m = spec.range_max_m;
-  const double heading_rad = world.pose().heading_deg * kDegToRad;
+  const double heading_rad = world.pose().heading_deg * kRadPerDeg;
   const Eigen::Vector3d origin = world.to_world({spec.mount_x_m, 0.0, spec.height_m});
   scan.range_m.reserve(std::size_t(spec.beams));
   for (int i = 0; i < spec.beams; ++i) {
@@ -41,7 +42,7 @@ robot::LaserScan scan_laser(const World& world, const config::LaserSpec& spec, d
 }
 
 SonarRing::SonarRing(const config::SonarSpec& spec) : spec_(spec) {
-  const double half_rad = spec.cone_deg / 2 * kDegToRad;
+  const double half_rad = spec.cone_deg / 2 * kRadPerDeg;
   cone_.emplace_back(1.0, 0.0, 0.0);
   for (int ring = 1; ring <= spec.cone_rings; ++ring) {
     const double off_rad = half_rad * ring / spec.cone_rings;
@@ -56,7 +57,7 @@ SonarRing::SonarRing(const config::SonarSpec& spec) : spec_(spec) {
 double SonarRing::fire(const World& world, int index, Rng* noise) const {
   const auto& t = spec_.transducers.at(std::size_t(index));
   const Eigen::Vector3d origin = world.to_world({t.x_m, t.y_m, spec_.height_m});
-  const double yaw_rad = (world.pose().heading_deg + t.heading_deg) * kDegToRad;
+  const double yaw_rad = (world.pose().heading_deg + t.heading_deg) * kRadPerDeg;
   std::optional<double> nearest;
   for (const auto& ray : cone_) {
     const auto hit = world.cast_ray(origin, rotate_z(ray, yaw_rad), spec_.range_max_m);

@@ -28,11 +28,13 @@ SimDevice::SimDevice(const config::Config& config, std::uint64_t world_seed, Sim
                 noise_stream(config.sensors, world_seed, "encoders")),
       laser_noise_(noise_stream(config.sensors, world_seed, "laser")),
       sonar_noise_(noise_stream(config.sensors, world_seed, "sonar")) {
-  const double steps = config.sim.physics_rate_hz / config.robot.controller.rate_hz;
-  steps_per_control_ = std::llround(steps);
-  if (steps_per_control_ < 1 || std::abs(steps - double(steps_per_control_)) > 1e-6) {
+  // The schema refuses such a config with its location; this guards a Config built in code.
+  const auto steps =
+      config::physics_steps_per_cycle(config.sim.physics_rate_hz, config.robot.controller.rate_hz);
+  if (!steps) {
     throw InputError("sim.physics_rate_hz must be a whole multiple of robot.controller.rate_hz");
   }
+  steps_per_control_ = *steps;
   if (options.camera) {
     camera_ = std::make_unique<SimCamera>(config.scenario, config.sensors.camera,
                                           config.sim.render_threads);

@@ -7,6 +7,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
+#include "dcabot/common/units.hpp"
 #include "dcabot/sim/camera.hpp"
 #include "dcabot/sim/sensors.hpp"
 
@@ -63,8 +64,7 @@ std::string laser_csv(const robot::LaserScan& scan) {
   std::string out = "angle_deg,range_m\n";
   for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
     const double angle_rad = scan.angle_min_rad + double(i) * scan.angle_increment_rad;
-    out += format_fixed(angle_rad * 180.0 / 3.14159265358979323846, 3) + "," +
-           format_fixed(scan.range_m[i], 4) + "\n";
+    out += format_fixed(rad_to_deg(angle_rad), 3) + "," + format_fixed(scan.range_m[i], 4) + "\n";
   }
   return out;
 }

@@ -2,12 +2,12 @@
 #include <array>
 #include <cmath>
 
+#include "dcabot/common/units.hpp"
 #include "world_state.hpp"
 
 namespace dcabot::sim {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr btScalar kTouchM = btScalar(0.001);    ///< contact points closer than this touch
 constexpr std::size_t kMaxSortedRayMeshes = 16;  ///< boxes one ray meets, sorted on the stack
 
@@ -78,12 +78,12 @@ config::Pose2 World::pose() const {
   const btVector3 c = state_->robot->getWorldTransform().getOrigin();
   const double yaw = yaw_of(*state_->robot);
   return {double(c.x()) - state_->centre_ahead_m * std::cos(yaw),
-          double(c.y()) - state_->centre_ahead_m * std::sin(yaw), yaw * kRadToDeg};
+          double(c.y()) - state_->centre_ahead_m * std::sin(yaw), rad_to_deg(yaw)};
 }
 
 Eigen::Vector3d World::to_world(const Eigen::Vector3d& robot_point) const {
   const config::Pose2 p = pose();
-  const double yaw = p.heading_deg / kRadToDeg;
+  const double yaw = deg_to_rad(p.heading_deg);
   const double c = std::cos(yaw), s = std::sin(yaw);
   return {p.x_m + c * robot_point.x() - s * robot_point.y(),
           p.y_m + s * robot_point.x() + c * robot_point.y(), robot_point.z()};

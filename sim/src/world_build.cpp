@@ -3,12 +3,12 @@
 #include <numbers>
 #include <vector>
 
+#include "dcabot/common/units.hpp"
 #include "world_state.hpp"
 
 namespace dcabot::sim {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kGroundClearanceM = 0.02;  ///< body floats above the floor: no floor friction
 constexpr double kMarginM = 0.002;          ///< contact margin: bodies stop 2 mm apart
 constexpr int kCircleSegments = 96;         ///< cylinder polygon: within 0.06 mm of r = 0.1 m
@@ -111,7 +111,7 @@ void add_scenario(World::State& s, const config::ScenarioSpec& scenario) {
   }
   for (const auto& b : scenario.boxes) {
     add_obstacle(s, box(b.size_x_m, b.size_y_m, b.height_m), b.height_m,
-                 rectangle(b.size_x_m, b.size_y_m), at(b.x_m, b.y_m, 0, b.yaw_deg * kDegToRad),
+                 rectangle(b.size_x_m, b.size_y_m), at(b.x_m, b.y_m, 0, b.yaw_deg * kRadPerDeg),
                  b.name);
   }
 }
@@ -140,7 +140,7 @@ void World::State::add_robot(const config::Pose2& start) {
   hull->calculateLocalInertia(btScalar(body.mass_kg), inertia);
   btRigidBody::btRigidBodyConstructionInfo info(btScalar(body.mass_kg), nullptr, hull.get(),
                                                 inertia);
-  const double yaw = start.heading_deg * kDegToRad;
+  const double yaw = start.heading_deg * kRadPerDeg;
   info.m_startWorldTransform =
       at(start.x_m + centre_ahead_m * std::cos(yaw), start.y_m + centre_ahead_m * std::sin(yaw),
          kGroundClearanceM + height_m / 2, yaw);
