@@ -1,5 +1,7 @@
 #include "device.hpp"
 
+#include <fmt/format.h>
+
 #include "dcabot/p3dx/p3dx_device.hpp"
 #include "dcabot/sim/sim_device.hpp"
 
@@ -12,9 +14,17 @@ DeviceHandle make_device(const config::Config& c, std::uint64_t world_seed) {
     handle.sim = device.get();
     handle.device = std::move(device);
   } else {
-    handle.device = std::make_unique<p3dx::P3dxDevice>(c);
+    auto device = std::make_unique<p3dx::P3dxDevice>(c);
+    handle.p3dx = device.get();
+    handle.device = std::move(device);
   }
   return handle;
+}
+
+std::string device_lines(const DeviceHandle& handle) {
+  if (!handle.p3dx) return {};
+  return fmt::format("robot_model: {}\nrobot_model_from: {}\n", handle.p3dx->model().name,
+                     handle.p3dx->model_from_robot() ? "SYNC2" : "p3dx.model");
 }
 
 }  // namespace dcabot::experiment

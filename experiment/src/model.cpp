@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "dcabot/p3dx/p3dx_device.hpp"
+
 namespace dcabot::experiment {
 
 RunModel::RunModel(config::Config config, ModelOptions options)
@@ -9,6 +11,8 @@ RunModel::RunModel(config::Config config, ModelOptions options)
       vision_(options.vision ? std::optional(robot::Vision::from_file(config_.robot.vision))
                              : std::nullopt),
       theory_(analysis::compute_theory(config_.scenario, config_.robot.antigen, config_.analysis)) {
+  // The real robot's settings fail here, before any run folder exists.
+  if (config_.device == config::DeviceKind::p3dx) p3dx::check_p3dx_config(config_);
 }
 
 const robot::Vision& RunModel::vision() const {

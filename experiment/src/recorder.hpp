@@ -51,6 +51,7 @@ struct Recording {
   std::uint64_t presentations{0};
   std::uint64_t antigen_types{0};  ///< distinct antigen presented (the robot's)
   double last_t_s{0};              ///< time of the last cycle recorded
+  std::string device;              ///< run.done's device lines (device_lines), or ""
 };
 
 class Recorder {

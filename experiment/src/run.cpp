@@ -80,7 +80,8 @@ RunSummary record_and_score(const RunModel& model, const config::Config& c, cons
   }
   recorder.final_presentations(controller.finish(c.experiment.duration_s));
   const int collisions = handle.sim ? handle.sim->collision_count() : 0;
-  const Recording recording = recorder.finish(collisions);
+  Recording recording = recorder.finish(collisions);
+  recording.device = device_lines(handle);
   if (sensors) sensors->finish();
   return score_and_mark(dir, model.theory(), c, recording, collisions, seeds, header.ground_truth,
                         options.record_sensors);

@@ -182,7 +182,7 @@ RunSummary score_and_mark(const fs::path& dir, const analysis::TheoreticalModel&
         "it)\n";
   }
   write_run_marker(dir, partial ? kRunPartialFile : kRunDoneFile,
-                   head + run_done_head(summary, seeds, ground_truth), files);
+                   head + run_done_head(summary, seeds, ground_truth) + recording.device, files);
   return summary;
 }
 

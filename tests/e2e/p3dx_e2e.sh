@@ -75,6 +75,8 @@ grep -q "^p3dx: connected to .*; model p3dx (from its SYNC2 subclass; 0.485 mm p
 for f in config.yaml signals.csv trajectory.csv presentations.csv mcav.csv fpfn.csv run.done; do
   [ -s "$work/run/$f" ] || fail "run file $f missing or empty"
 done
+grep -qx "robot_model: p3dx" "$work/run/run.done" && grep -qx "robot_model_from: SYNC2" "$work/run/run.done" ||
+  fail "run.done does not record the model in use (p3dx, from SYNC2)"
 presentations=$(($(wc -l <"$work/run/presentations.csv") - 1))
 [ "$presentations" -gt 0 ] || fail "no antigen presented"
 # signals.csv: t_s,pamp,danger,safe,... (safe from the laser, danger from the sonar)

@@ -7,6 +7,7 @@
 #include "camera.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/units.hpp"
+#include "dcabot/config/locations.hpp"
 #include "lms200_reader.hpp"
 #include "sensor_watch.hpp"
 #include "stop_signals.hpp"
@@ -28,10 +29,16 @@ std::string num(double value, const char* format = "%g") {
 const RobotModel* configured_model(const config::Config& c) {
   if (c.p3dx.model == "auto") return nullptr;
   if (const RobotModel* model = find_robot_model(c.p3dx.model)) return model;
-  throw InputError(located(
-      c.source_file.empty() ? "configuration" : c.source_file, 0, 0, "p3dx.model",
-      "unknown robot model '" + c.p3dx.model + "' (known: auto, " + robot_model_names() + ")"));
+  throw config::located_error(
+      c, "p3dx.model",
+      "unknown robot model '" + c.p3dx.model + "' (known: auto, " + robot_model_names() + ")");
 }
+
+}  // namespace
+
+void check_p3dx_config(const config::Config& config) { configured_model(config); }
+
+namespace {
 
 std::unique_ptr<ByteStream> open_configured_link(const config::Config& c) {
   configured_model(c);  // bad input fails before anything is opened

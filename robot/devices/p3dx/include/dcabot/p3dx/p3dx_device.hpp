@@ -52,6 +52,10 @@ struct P3dxDeviceOptions {
   std::function<void(const std::string& line)> log;
 };
 
+/// What the device checks in config.p3dx before it opens anything (today an
+/// unknown p3dx.model): InputError at the key's file:line:column.
+void check_p3dx_config(const config::Config& config);
+
 class P3dxDevice : public robot::Device {
  public:
   /// Opens the links named in config.p3dx, connects and configures; motors
