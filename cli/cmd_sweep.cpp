@@ -17,6 +17,7 @@ struct SweepCli {
   std::string out;
   int jobs{0};
   bool force{false};
+  bool threads{false};
   bool no_figures{false};
   std::string shard;
   std::string progress{"auto"};
@@ -28,6 +29,7 @@ void sweep_command(const SweepCli& o) {
   options.out = o.out;
   options.jobs = o.jobs;
   options.force = o.force;
+  options.workers = o.threads ? experiment::Workers::threads : experiment::Workers::processes;
   options.figures = !o.no_figures;
   if (!o.shard.empty()) options.shard = experiment::parse_shard(o.shard);
   options.progress = o.progress == "bar"     ? experiment::ProgressStyle::bar
@@ -58,6 +60,9 @@ const Registrar sweep_reg{
           ->check(kNonEmpty);
       sub->add_option("-j,--jobs", o->jobs, "runs at a time (default: the number of cores)")
           ->check(CLI::Range(0, 1024));
+      sub->add_flag("--threads", o->threads,
+                    "run side by side in threads of one process, not in worker processes "
+                    "(slower: llvmpipe renders one process's cameras one at a time)");
       sub->add_flag(
           "--force", o->force,
           "use a folder that holds results of a different configuration (replacing them)");

@@ -9,17 +9,19 @@
 #include <string>
 #include <thread>
 
+#include "process_pool.hpp"
+
 namespace dcabot::experiment {
 
-class Progress {
+class Progress final : public TaskReport {
  public:
   /// `bar`: redraw one line in place; otherwise print a line per event.
   Progress(std::ostream& out, bool bar, int runs_total, double sim_s_per_run);
   ~Progress();
 
-  void add_sim_seconds(double s) { sim_ms_.fetch_add(static_cast<long long>(s * 1000.0)); }
+  void add_sim_seconds(double s) override { sim_ms_.fetch_add(static_cast<long long>(s * 1000.0)); }
   /// A run ended (ok or failed); `line` describes it for the log.
-  void run_finished(const std::string& line);
+  void run_finished(const std::string& line) override;
   void message(const std::string& line);
 
  private:

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "dcabot/analysis/fpfn.hpp"
@@ -19,6 +20,7 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/model.hpp"
 #include "paired.hpp"
+#include "process_pool.hpp"
 #include "progress.hpp"
 
 namespace dcabot::experiment {
@@ -105,6 +107,42 @@ std::string run_line(const RunKey& key, const RunSummary& s, double wall_s, doub
       sim_s / wall_s);
 }
 
+/// error.txt of a run that failed before run_one could write a fuller one.
+void write_error_note(const fs::path& run_dir, const std::string& what) {
+  std::error_code ec;
+  fs::create_directories(run_dir, ec);
+  try {
+    if (!fs::exists(run_dir / kErrorFile)) write_file_atomic(run_dir / kErrorFile, what + "\n");
+  } catch (...) {  // the failure is still reported by the caller
+  }
+}
+
+/// One run of an independent sweep, in a thread or a worker process: its line
+/// and simulated seconds go to `report`; a failure leaves error.txt and throws.
+void sweep_one(const RunModel& model, const RunKey& key, const fs::path& run_dir,
+               TaskReport& report) {
+  const double duration_s = model.config().experiment.duration_s;
+  const auto start = std::chrono::steady_clock::now();
+  double sim_s = 0;
+  try {
+    fs::remove_all(run_dir);
+    RunHooks hooks;
+    hooks.on_second = [&](double t_s) {
+      report.add_sim_seconds(t_s - sim_s);
+      sim_s = t_s;
+    };
+    const RunSummary summary = run_one(model, key, run_dir, {}, hooks);
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.run_finished(run_line(key, summary, wall_s, duration_s));
+  } catch (const std::exception& e) {
+    report.add_sim_seconds(duration_s - sim_s);
+    write_error_note(run_dir, e.what());
+    report.run_finished(fmt::format("{} FAILED: {}", key_name(key), e.what()));
+    throw;
+  }
+}
+
 }  // namespace
 
 /// The configuration a sweep folder records: the base with the first median,
@@ -136,53 +174,49 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
   log << fmt::format("sweep: {} runs ({} complete already, {} to do), {} at a time, into {}\n",
                      runs.size(), result.skipped, todo.size(), jobs, result.dir.string());
 
-  std::atomic<std::size_t> next{0};
-  std::mutex failures_mutex;
+  const bool processes = base.sweep.pairing != config::Pairing::paired && jobs > 1 &&
+                         todo.size() > 1 && options.workers == Workers::processes;
+  std::optional<ProcessPool> pool;  // forked before Progress starts its thread
+  if (processes) {
+    pool.emplace(std::min<int>(jobs, static_cast<int>(todo.size())),
+                 [&](std::size_t i, TaskReport& report) {
+                   sweep_one(model, todo[i], result.dir / run_folder(todo[i]), report);
+                 });
+  }
   {
     std::ostream null_stream(nullptr);
     Progress progress(options.progress == ProgressStyle::quiet ? null_stream : log, bar,
                       static_cast<int>(todo.size()), base.experiment.duration_s);
-    auto worker = [&] {
-      for (std::size_t i = next++; i < todo.size(); i = next++) {
-        const RunKey key = todo[i];
-        const fs::path run_dir = result.dir / run_folder(key);
-        const auto start = std::chrono::steady_clock::now();
-        double sim_s = 0;
-        try {
-          fs::remove_all(run_dir);
-          RunHooks hooks;
-          hooks.on_second = [&](double t_s) {
-            progress.add_sim_seconds(t_s - sim_s);
-            sim_s = t_s;
-          };
-          const RunSummary summary = run_one(model, key, run_dir, {}, hooks);
-          const double wall_s =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          progress.run_finished(run_line(key, summary, wall_s, base.experiment.duration_s));
-        } catch (const std::exception& e) {
-          progress.add_sim_seconds(base.experiment.duration_s - sim_s);
-          std::error_code ec;
-          fs::create_directories(run_dir, ec);
-          try {
-            if (!fs::exists(run_dir / kErrorFile))  // run_one wrote a fuller one
-              write_file_atomic(run_dir / kErrorFile, std::string(e.what()) + "\n");
-          } catch (...) {  // the failure is still reported below
-          }
-          progress.run_finished(fmt::format("{} FAILED: {}", key_name(key), e.what()));
-          std::lock_guard lock(failures_mutex);
-          result.failures.push_back({key, e.what()});
-        }
-      }
-    };
     if (base.sweep.pairing == config::Pairing::paired) {
       // One simulation per run index, every median replayed on its stream (paired.cpp).
       result.failures = run_paired(model, todo, result.dir, jobs, progress).failures;
+    } else if (pool) {
+      for (const TaskFailure& f : pool->run(todo.size(), progress)) {
+        const fs::path run_dir = result.dir / run_folder(todo[f.index]);
+        if (!fs::exists(run_dir / kErrorFile)) {  // its worker died before it could write one
+          progress.run_finished(fmt::format("{} FAILED: {}", key_name(todo[f.index]), f.what));
+          write_error_note(run_dir, f.what);
+        }
+        result.failures.push_back({todo[f.index], f.what});
+      }
     } else {
-      std::vector<std::thread> pool;
+      std::atomic<std::size_t> next{0};
+      std::mutex failures_mutex;
+      auto worker = [&] {
+        for (std::size_t i = next++; i < todo.size(); i = next++) {
+          try {
+            sweep_one(model, todo[i], result.dir / run_folder(todo[i]), progress);
+          } catch (const std::exception& e) {
+            std::lock_guard lock(failures_mutex);
+            result.failures.push_back({todo[i], e.what()});
+          }
+        }
+      };
+      std::vector<std::thread> threads;
       for (int j = 1; j < std::min<int>(jobs, static_cast<int>(todo.size())); ++j)
-        pool.emplace_back(worker);
+        threads.emplace_back(worker);
       worker();
-      for (auto& t : pool) t.join();
+      for (auto& t : threads) t.join();
     }
   }
   result.ran = static_cast<int>(todo.size() - result.failures.size());

@@ -29,9 +29,11 @@ config::Config short_sweep() {
 }
 
 SweepResult run_sweep(const config::Config& c, const fs::path& out, int jobs,
-                      std::optional<Shard> shard = std::nullopt, bool force = false) {
+                      std::optional<Shard> shard = std::nullopt, bool force = false,
+                      Workers workers = Workers::processes) {
   std::ostringstream log;
   SweepOptions o;
+  o.workers = workers;
   o.out = out, o.jobs = jobs, o.shard = shard, o.force = force, o.figures = false, o.log = &log;
   o.progress = ProgressStyle::lines;
   return sweep(c, o);
@@ -75,9 +77,17 @@ TEST_F(SweepFolders, HoldsRunsAndAggregates) {
   EXPECT_EQ(reference_->count("M015/run0/error.txt"), 0u);
 }
 
-TEST_F(SweepFolders, TwoJobsGiveTheSameBytes) {
+TEST_F(SweepFolders, TwoWorkerProcessesGiveTheSameBytes) {
   const fs::path dir = temp_dir("j2");
-  run_sweep(short_sweep(), dir, 2);
+  const auto result = run_sweep(short_sweep(), dir, 2);
+  EXPECT_EQ(result.ran, 4);
+  EXPECT_EQ(tree(dir), *reference_);
+  fs::remove_all(dir);
+}
+
+TEST_F(SweepFolders, TwoThreadsGiveTheSameBytes) {
+  const fs::path dir = temp_dir("j2threads");
+  run_sweep(short_sweep(), dir, 2, std::nullopt, false, Workers::threads);
   EXPECT_EQ(tree(dir), *reference_);
   fs::remove_all(dir);
 }

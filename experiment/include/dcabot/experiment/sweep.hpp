@@ -27,10 +27,15 @@ std::vector<RunKey> shard_runs(const std::vector<RunKey>& runs, const Shard& sha
 
 enum class ProgressStyle { automatic, bar, lines, quiet };
 
+/// What runs an independent sweep's runs side by side. Processes by default:
+/// llvmpipe renders the GL contexts of one process one at a time.
+enum class Workers { processes, threads };
+
 struct SweepOptions {
   std::filesystem::path out;  ///< sweep folder; empty: experiment.output
   int jobs{0};                ///< runs at a time; 0: the number of cores
-  bool force{false};          ///< allow a folder made with a different configuration
+  Workers workers{Workers::processes};
+  bool force{false};  ///< allow a folder made with a different configuration
   std::optional<Shard> shard;
   bool figures{true};  ///< draw figures at the end (needs gnuplot)
   ProgressStyle progress{ProgressStyle::automatic};
