@@ -19,7 +19,10 @@ set(family_eigen "^Eigen/")
 set(family_bullet "^(btBulletDynamicsCommon|btBulletCollisionCommon)\\.h$|^(LinearMath|BulletCollision|BulletDynamics)/")
 set(family_boost "^boost/")
 set(family_fuzzylite "^fl/")
-set(families opencv yaml-cpp fmt cli11 gl eigen bullet boost fuzzylite)
+# OpenCV's image and video I/O pull in ~240 shared libraries: only media (a plugin) may.
+set(family_opencv_io "^opencv2/(imgcodecs|videoio)")
+set(family_png "^png\\.h$")
+set(families opencv opencv_io yaml-cpp fmt cli11 gl eigen bullet boost fuzzylite png)
 
 # Arrows point from a module to what it may use; the header-only `common`
 # (which every module may use) is left out of the drawing.

@@ -1,5 +1,5 @@
 # The renderer: a Scene drawn offscreen by OSMesa (llvmpipe). No OpenCV here;
-# only the training-image tool links it.
+# only the training-image tool links it (and media, to write the PNG).
 file(GLOB DCABOT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(dcabot_render ${DCABOT_RENDER_SOURCES})
 add_library(dcabot::render ALIAS dcabot_render)
@@ -11,6 +11,6 @@ dcabot_set_warnings(dcabot_render)
 # Renders the pink cylinder close up and writes a crop of its surface as the
 # vision's training image (scenarios/pink_training.png).
 add_executable(dcabot_make_training_image tools/make_training_image.cpp)
-target_link_libraries(dcabot_make_training_image PRIVATE dcabot_render opencv_core opencv_imgproc
-                                                         opencv_imgcodecs)
+target_link_libraries(dcabot_make_training_image PRIVATE dcabot_render dcabot_media opencv_core
+                                                         opencv_imgproc)
 dcabot_set_warnings(dcabot_make_training_image)

@@ -6,8 +6,8 @@ add_library(dcabot_robot ${DCABOT_ROBOT_SOURCES})
 add_library(dcabot::robot ALIAS dcabot_robot)
 target_include_directories(dcabot_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Only the OpenCV modules the controller uses: its headers use core; imgproc for
-# the vision, imgcodecs to read the training image (videoio is p3dx's alone).
+# the vision; media reads the training image (without loading imgcodecs).
 target_link_libraries(dcabot_robot PUBLIC dcabot::config dcabot::dca dcabot::robot_io opencv_core
-                                   PRIVATE opencv_imgproc opencv_imgcodecs)
+                                   PRIVATE opencv_imgproc dcabot_media)
 target_include_directories(dcabot_robot SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 dcabot_set_warnings(dcabot_robot)

@@ -8,6 +8,5 @@ target_include_directories(dcabot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 # robot_io for the Device interface; OpenCV draws the top-down map.
 target_link_libraries(dcabot_sim PUBLIC dcabot::config dcabot::common dcabot::robot_io dcabot_render
                                         Eigen3::Eigen
-                                 PRIVATE PkgConfig::BULLET opencv_core opencv_imgproc
-                                         opencv_imgcodecs)
+                                 PRIVATE PkgConfig::BULLET opencv_core opencv_imgproc dcabot_media)
 dcabot_set_warnings(dcabot_sim)

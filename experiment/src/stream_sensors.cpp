@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <stdexcept>
 
 #include "blocks.hpp"
@@ -174,11 +173,8 @@ void SensorRecorder::frame(const robot::SensorFrame& f) {
   if (!video_) {
     width_px_ = image.width_px;
     height_px_ = image.height_px;
-    video_ = std::make_unique<cv::VideoWriter>((dir_ / kTempVideo).string(), cv::CAP_FFMPEG,
-                                               cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 10.0,
-                                               cv::Size(width_px_, height_px_), true);
-    if (!video_->isOpened())
-      throw std::runtime_error("cannot write an FFV1 video in " + dir_.string());
+    video_ = media::open_ffv1_sink(dir_ / kTempVideo, 10.0, width_px_, height_px_);
+    if (!video_) throw std::runtime_error("cannot write an FFV1 video in " + dir_.string());
   }
   if (image.width_px != width_px_ || image.height_px != height_px_)
     throw std::runtime_error("--record-sensors: the camera changed its image size");
@@ -238,8 +234,8 @@ RecordedDevice::RecordedDevice(const fs::path& dir, const std::string& sensors_h
   if (header.text("sensors_hash") != sensors_hash)
     reader_->fail(0, "recorded with another configuration than its stream.bin names");
   if (images_ > 0) {
-    video_ = std::make_unique<cv::VideoCapture>((dir / kCameraFile).string(), cv::CAP_FFMPEG);
-    if (!video_->isOpened()) throw InputError((dir / kCameraFile).string() + ": cannot open");
+    video_ = media::open_frame_source((dir / kCameraFile).string(), true);
+    if (!video_) throw InputError((dir / kCameraFile).string() + ": cannot open");
   }
 }
 

@@ -8,12 +8,8 @@
 #include <string>
 
 #include "blocks.hpp"
+#include "dcabot/media/media.hpp"
 #include "dcabot/robot_io/device.hpp"
-
-namespace cv {
-class VideoWriter;
-class VideoCapture;
-}  // namespace cv
 
 namespace dcabot::experiment {
 
@@ -51,7 +47,7 @@ class SensorRecorder {
   double next_flush_s_{1.0};
   std::uint64_t frames_{0};
   std::uint64_t images_{0};
-  std::unique_ptr<cv::VideoWriter> video_;
+  std::unique_ptr<media::FrameSink> video_;
   cv::Mat bgr_;
   int width_px_{0}, height_px_{0};
 };
@@ -80,7 +76,7 @@ class RecordedDevice : public robot::Device {
   std::size_t at_{0};
   std::uint64_t frames_{0};
   std::uint64_t images_{0};
-  std::unique_ptr<cv::VideoCapture> video_;
+  std::unique_ptr<media::FrameSource> video_;
 };
 
 }  // namespace dcabot::experiment

@@ -3,16 +3,20 @@
 // back-projection.
 //   dcabot_make_training_image [OUT.png] [crop_px]   (default scenarios/pink_training.png 64)
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "dcabot/common/files.hpp"
+#include "dcabot/media/media.hpp"
 #include "dcabot/render/renderer.hpp"
 
 namespace {
@@ -73,10 +77,9 @@ int main(int argc, char** argv) {
     dcabot::render::Renderer renderer(scene, model);
     // The 0.2 m diameter spans most of the 320 columns; the crop is all cylinder.
     const cv::Mat crop = centre_crop_bgr(renderer.render(facing_lit_side(scene, cyl)), crop_px);
-    if (!cv::imwrite(out, crop)) {
-      std::fprintf(stderr, "cannot write %s\n", out.c_str());
-      return 1;
-    }
+    const std::vector<std::uint8_t> png = dcabot::media::encode_image(".png", crop);
+    dcabot::write_file_atomic(
+        out, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
     std::printf("wrote %s (%dx%d)\n", out.c_str(), crop_px, crop_px);
     return 0;
   } catch (const std::exception& e) {

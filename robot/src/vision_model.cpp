@@ -2,10 +2,10 @@
 
 #include <cstring>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "dcabot/common/error.hpp"
+#include "dcabot/media/media.hpp"
 
 namespace dcabot::robot {
 namespace {
@@ -48,7 +48,7 @@ VisionModel::VisionModel(const config::VisionSpec& spec, const cv::Mat& training
 }
 
 VisionModel VisionModel::from_file(const config::VisionSpec& spec) {
-  const cv::Mat image = cv::imread(spec.training_image, cv::IMREAD_COLOR);
+  const cv::Mat image = media::read_image_bgr(spec.training_image);
   if (image.empty()) throw InputError(spec.training_image + ": cannot read training image");
   return VisionModel(spec, image);
 }

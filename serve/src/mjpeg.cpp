@@ -4,9 +4,10 @@
 
 #include <cerrno>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
+
+#include "dcabot/media/media.hpp"
 
 namespace dcabot::serve {
 namespace {
@@ -47,8 +48,7 @@ p3dx::Bytes encode_part(const robot::CameraImage& image) {
               const_cast<std::uint8_t*>(image.rgb.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  std::vector<std::uint8_t> jpeg;
-  cv::imencode(".jpg", bgr, jpeg);
+  const std::vector<std::uint8_t> jpeg = media::encode_image(".jpg", bgr);
   p3dx::Bytes part;
   append(part, std::string("--") + kBoundary + "\r\nContent-Type: image/jpeg\r\nContent-Length: " +
                    std::to_string(jpeg.size()) + "\r\n\r\n");

@@ -1,13 +1,13 @@
 // Placing the robot, reading every sensor once, and writing the files.
 #include "dcabot/sim/snapshot.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/common/units.hpp"
+#include "dcabot/media/media.hpp"
 #include "dcabot/sim/camera.hpp"
 #include "dcabot/sim/sensors.hpp"
 
@@ -33,9 +33,7 @@ void check_pose(const config::ScenarioSpec& s, const config::Pose2& p, const Wor
 }
 
 std::vector<std::uint8_t> encode_png(const cv::Mat& bgr) {
-  std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", bgr, png)) throw std::runtime_error("PNG encoding failed");
-  return png;
+  return media::encode_image(".png", bgr);
 }
 
 }  // namespace

@@ -1,5 +1,4 @@
 // The top-down map of `dcabot sense`, drawn with OpenCV (BGR, y up on paper).
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -7,6 +6,7 @@
 #include <numbers>
 
 #include "dcabot/common/files.hpp"
+#include "dcabot/media/media.hpp"
 #include "dcabot/sim/snapshot.hpp"
 
 namespace dcabot::sim {
@@ -164,9 +164,7 @@ std::vector<std::uint8_t> map_png(const config::Config& cfg, const Snapshot& sna
   draw_obstacles(img, f, s);
   draw_robot(img, f, cfg.robot.body, snap.pose);
   draw_legend(img, f, cfg, snap);
-  std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", img, png)) throw std::runtime_error("PNG encoding failed");
-  return png;
+  return media::encode_image(".png", img);
 }
 
 }  // namespace dcabot::sim

@@ -5,5 +5,5 @@ add_library(dcabot_p3dx ${DCABOT_P3DX_SOURCES})
 add_library(dcabot::p3dx ALIAS dcabot_p3dx)
 target_include_directories(dcabot_p3dx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dcabot_p3dx PUBLIC dcabot::config dcabot::robot_io Threads::Threads
-                                  PRIVATE opencv_core opencv_videoio)
+                                  PRIVATE opencv_core opencv_imgproc dcabot_media)
 dcabot_set_warnings(dcabot_p3dx)

@@ -8,11 +8,8 @@
 namespace dcabot::p3dx {
 
 Camera::Camera(const std::string& source) {
-  // A number is a device index; anything else is a path or URL.
-  const bool numeric =
-      !source.empty() && source.find_first_not_of("0123456789") == std::string::npos;
-  const bool ok = numeric ? capture_.open(std::stoi(source)) : capture_.open(source);
-  if (!ok || !capture_.isOpened()) throw LinkError("cannot open camera source " + source);
+  capture_ = media::open_frame_source(source, false);  // a number is a device index
+  if (!capture_) throw LinkError("cannot open camera source " + source);
   worker_ = std::thread([this] { loop(); });
 }
 
@@ -24,7 +21,7 @@ Camera::~Camera() {
 void Camera::loop() {
   cv::Mat frame;
   while (!quit_) {
-    if (!capture_.read(frame) || frame.empty()) {
+    if (!capture_->read(frame)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));  // end of file or a dropout
       continue;
     }

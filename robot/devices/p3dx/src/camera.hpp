@@ -7,8 +7,10 @@
 #include <string>
 #include <thread>
 
-#include <opencv2/videoio.hpp>
+#include <memory>
+#include <opencv2/core/mat.hpp>
 
+#include "dcabot/media/media.hpp"
 #include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::p3dx {
@@ -23,7 +25,7 @@ class Camera {
   std::optional<robot::CameraImage> take(double stamp_s);
 
  private:
-  cv::VideoCapture capture_;
+  std::unique_ptr<media::FrameSource> capture_;
   std::mutex mutex_;
   cv::Mat latest_;
   bool fresh_{false};

@@ -1,0 +1,50 @@
+#pragma once
+// Images and video files through OpenCV's imgcodecs and videoio, loaded only
+// when they are used. Those two libraries pull in about 240 shared libraries
+// (GDAL, GStreamer, FFmpeg...), and loading them cost every dcabot process
+// about 0.4 s of CPU, a tenth of a 600 s run. They live in a plugin
+// (libdcabot_media_plugin.so, dlopen()ed on first use); the training image, an
+// 8-bit PNG read by every run, is decoded with libpng directly.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+namespace dcabot::media {
+
+/// The image as cv::imread(path, cv::IMREAD_COLOR) gives it (8-bit BGR), or
+/// an empty Mat if it cannot be read. 8-bit RGB and grey PNGs without
+/// transparency are decoded by libpng (lossless, so the same pixels); any
+/// other file goes to OpenCV in the plugin.
+cv::Mat read_image_bgr(const std::filesystem::path& path);
+
+/// cv::imencode(extension, image): ".png", ".jpg"...; std::runtime_error if it fails.
+std::vector<std::uint8_t> encode_image(const std::string& extension, const cv::Mat& image);
+
+/// Frames from a cv::VideoCapture: a device index ("0"), a file or a URL.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  /// The next frame (BGR or grey), false at the end or on a dropout.
+  virtual bool read(cv::Mat& frame) = 0;
+};
+
+/// Frames to a cv::VideoWriter.
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void write(const cv::Mat& bgr) = 0;
+  virtual void release() = 0;  ///< finishes the file
+};
+
+/// `source` opened by cv::VideoCapture (with FFmpeg when `ffmpeg`; a number
+/// is a device index otherwise); nullptr if it does not open.
+std::unique_ptr<FrameSource> open_frame_source(const std::string& source, bool ffmpeg);
+
+/// An FFV1 file written with FFmpeg; nullptr if it does not open.
+std::unique_ptr<FrameSink> open_ffv1_sink(const std::filesystem::path& file, double fps,
+                                          int width_px, int height_px);
+
+}  // namespace dcabot::media

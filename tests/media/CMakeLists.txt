@@ -1,0 +1,3 @@
+dcabot_add_test(dcabot_media_tests SOURCES media_test.cpp LIBS dcabot_media)
+target_link_libraries(dcabot_media_tests PRIVATE opencv_imgcodecs opencv_imgproc)
+target_compile_definitions(dcabot_media_tests PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

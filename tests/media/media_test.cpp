@@ -1,0 +1,101 @@
+// media reads every image exactly as cv::imread does (libpng for plain PNGs,
+// OpenCV in the plugin for the rest) and reaches imgcodecs and videoio
+// through the plugin.
+#include "dcabot/media/media.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace dcabot::media {
+namespace {
+namespace fs = std::filesystem;
+
+bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
+}
+
+/// A test image with every channel varying: a gradient plus noise from a fixed seed.
+cv::Mat pattern(int depth, int channels, int rows = 37, int cols = 53) {
+  cv::Mat m(rows, cols, CV_MAKETYPE(depth, channels));
+  cv::RNG rng(7);
+  rng.fill(m, cv::RNG::UNIFORM, 0, depth == CV_16U ? 65536 : 256);
+  return m;
+}
+
+fs::path temp_file(const std::string& name) {
+  return fs::temp_directory_path() / ("dcabot_media_" + std::to_string(::getpid()) + "_" + name);
+}
+
+TEST(Media, TheShippedTrainingImageReadsAsImreadReadsIt) {
+  const fs::path file = fs::path(DCABOT_SOURCE_DIR) / "scenarios/pink_training.png";
+  const cv::Mat ours = read_image_bgr(file);
+  ASSERT_FALSE(ours.empty());
+  EXPECT_TRUE(same_pixels(ours, cv::imread(file.string(), cv::IMREAD_COLOR)));
+}
+
+TEST(Media, EveryKindOfPngReadsAsImreadReadsIt) {
+  // RGB and grey take the libpng path; 16-bit, alpha and JPEG go to the plugin.
+  const std::pair<const char*, cv::Mat> cases[] = {
+      {"rgb8.png", pattern(CV_8U, 3)},    {"grey8.png", pattern(CV_8U, 1)},
+      {"rgba8.png", pattern(CV_8U, 4)},   {"rgb16.png", pattern(CV_16U, 3)},
+      {"grey16.png", pattern(CV_16U, 1)}, {"rgb8.jpg", pattern(CV_8U, 3)}};
+  for (const auto& [name, image] : cases) {
+    const fs::path file = temp_file(name);
+    ASSERT_TRUE(cv::imwrite(file.string(), image)) << name;
+    const cv::Mat ours = read_image_bgr(file);
+    EXPECT_EQ(ours.type(), CV_8UC3) << name;
+    EXPECT_TRUE(same_pixels(ours, cv::imread(file.string(), cv::IMREAD_COLOR))) << name;
+    fs::remove(file);
+  }
+}
+
+TEST(Media, AMissingOrBrokenFileReadsAsEmpty) {
+  EXPECT_TRUE(read_image_bgr(temp_file("absent.png")).empty());
+  const fs::path file = temp_file("truncated.png");
+  std::vector<std::uint8_t> png;
+  ASSERT_TRUE(cv::imencode(".png", pattern(CV_8U, 3), png));
+  png.resize(png.size() / 2);
+  FILE* f = std::fopen(file.c_str(), "wb");
+  std::fwrite(png.data(), 1, png.size(), f);
+  std::fclose(f);
+  EXPECT_TRUE(read_image_bgr(file).empty());
+  fs::remove(file);
+}
+
+TEST(Media, EncodedPngDecodesToTheSamePixels) {
+  const cv::Mat image = pattern(CV_8U, 3);
+  const std::vector<std::uint8_t> png = encode_image(".png", image);
+  EXPECT_TRUE(same_pixels(cv::imdecode(png, cv::IMREAD_COLOR), image));
+  EXPECT_THROW(encode_image(".no-such-format", image), std::exception);
+}
+
+TEST(Media, AnFfv1VideoGivesBackTheFramesItWasGiven) {
+  const fs::path file = temp_file("frames.avi");
+  std::vector<cv::Mat> frames;
+  {
+    auto sink = open_ffv1_sink(file, 10.0, 64, 48);
+    ASSERT_TRUE(sink);
+    for (int i = 0; i < 3; ++i) {
+      frames.push_back(pattern(CV_8U, 3, 48, 64) + cv::Scalar(i * 40, 0, 0));
+      sink->write(frames.back());
+    }
+    sink->release();
+  }
+  auto source = open_frame_source(file.string(), true);
+  ASSERT_TRUE(source);
+  cv::Mat frame;
+  for (const cv::Mat& want : frames) {
+    ASSERT_TRUE(source->read(frame));
+    EXPECT_TRUE(same_pixels(frame, want));  // FFV1 is lossless (at even sizes: no chroma halving)
+  }
+  EXPECT_FALSE(source->read(frame));
+  EXPECT_FALSE(open_frame_source(temp_file("absent.avi").string(), true));
+  fs::remove(file);
+}
+
+}  // namespace
+}  // namespace dcabot::media
