@@ -7,7 +7,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libbullet-dev libeigen3-dev libboost-math-dev libopencv-dev libosmesa6-dev mesa-common-dev
-  libfuzzylite-dev
+  libfuzzylite-dev libpng-dev
   gnuplot-nox clang libclang-rt-14-dev
   time
 )
