@@ -18,7 +18,7 @@ set(DCABOT_MODULE_GRAPH
   "sim|sim|common,config,media,render,robot_io|bullet,eigen,opencv"
   "serve|serve|common,config,media,p3dx,robot_io,sim|opencv"
   "analysis|analysis|common,config,dca,robot_io|boost,fmt"
-  "experiment|experiment|analysis,common,config,dca,media,p3dx,robot,robot_io,sim|fmt,opencv"
+  "experiment|experiment|analysis,common,config,dca,media,p3dx,render,robot,robot_io,sim|fmt,opencv"
   "cluster|cluster|common,config|fmt"
   "cli|cli|analysis,cluster,common,config,dca,experiment,p3dx,robot,robot_io,serve,sim|cli11,fmt"
 )

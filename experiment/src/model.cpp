@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "dcabot/p3dx/p3dx_device.hpp"
+#include "dcabot/sim/camera.hpp"
 
 namespace dcabot::experiment {
 
@@ -10,7 +11,8 @@ RunModel::RunModel(config::Config config, ModelOptions options)
     : config_(std::move(config)),
       vision_(options.vision ? std::optional(robot::Vision::from_file(config_.robot.vision))
                              : std::nullopt),
-      theory_(analysis::compute_theory(config_.scenario, config_.robot.antigen, config_.analysis)) {
+      theory_(analysis::compute_theory(config_.scenario, config_.robot.antigen, config_.analysis)),
+      scene_(sim::scene_from_scenario(config_.scenario)) {
   // The real robot's settings fail here, before any run folder exists.
   if (config_.device == config::DeviceKind::p3dx) p3dx::check_p3dx_config(config_);
 }

@@ -54,7 +54,7 @@ namespace {
 RunSummary record_and_score(const RunModel& model, const config::Config& c, const RunKey& key,
                             const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
   const RunSeeds seeds = run_seeds(c, key);
-  DeviceHandle handle = make_device(c, seeds.world);
+  DeviceHandle handle = make_device(c, seeds.world, &model.scene());
   robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca);
   StreamHeader header = stream_header(c, key, seeds, handle.sim != nullptr);
   std::optional<SensorRecorder> sensors;

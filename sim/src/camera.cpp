@@ -57,8 +57,11 @@ render::CameraModel camera_model(const config::CameraSpec& spec) {
 
 SimCamera::SimCamera(const config::ScenarioSpec& scenario, const config::CameraSpec& spec,
                      int render_threads)
+    : SimCamera(scene_from_scenario(scenario), spec, render_threads) {}
+
+SimCamera::SimCamera(const render::Scene& scene, const config::CameraSpec& spec, int render_threads)
     : spec_(spec),
-      renderer_(scene_from_scenario(scenario), camera_model(spec),
+      renderer_(scene, camera_model(spec),
                 render::make_osmesa_context(spec.width_px, spec.height_px, render_threads)) {}
 
 robot::CameraImage SimCamera::capture(const config::Pose2& pose, double stamp_s) {

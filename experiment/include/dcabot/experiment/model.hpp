@@ -10,6 +10,7 @@
 
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
+#include "dcabot/render/scene.hpp"
 #include "dcabot/robot/vision.hpp"
 
 namespace dcabot::experiment {
@@ -36,11 +37,14 @@ class RunModel {
   /// The vision pipeline trained on robot.vision.training_image; std::logic_error
   /// for a model built without it.
   const robot::Vision& vision() const;
+  /// The camera's scene of the scenario (walls, boxes, cylinders, floor, light).
+  const render::Scene& scene() const { return scene_; }
 
  private:
   config::Config config_;
   std::optional<robot::Vision> vision_;  ///< before theory_: a bad image fails at once
   analysis::TheoreticalModel theory_;
+  render::Scene scene_;
 };
 
 }  // namespace dcabot::experiment

@@ -14,6 +14,7 @@
 
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/spec.hpp"
+#include "dcabot/render/scene.hpp"
 #include "dcabot/robot_io/device.hpp"
 #include "dcabot/sim/sensors.hpp"
 #include "dcabot/sim/world.hpp"
@@ -24,6 +25,9 @@ class SimCamera;
 
 struct SimOptions {
   bool camera{true};  ///< false: no OpenGL context, frames carry no image
+  /// The scenario's render scene built once (experiment::RunModel); null:
+  /// the camera builds its own. Must outlive the device's construction.
+  const render::Scene* scene{nullptr};
 };
 
 class SimDevice : public robot::Device {
