@@ -5,7 +5,7 @@ add_library(dcabot::experiment ALIAS dcabot_experiment)
 target_include_directories(dcabot_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dcabot_experiment
-  PUBLIC dcabot::config dcabot::analysis dcabot_robot
+  PUBLIC dcabot::config dcabot::analysis dcabot::classify dcabot_robot
   PRIVATE dcabot_sim dcabot_render dcabot_p3dx dcabot_media fmt::fmt Threads::Threads opencv_core
           opencv_imgproc)
 dcabot_set_warnings(dcabot_experiment)

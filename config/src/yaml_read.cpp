@@ -142,11 +142,11 @@ void Reader::path(std::string& v, const char* key, const schema::Field& f) {
   const YAML::Node n = take(key);
   if (!n.IsDefined()) {
     missing(key, f);
-    v = resolve_path(v, data_dir());  // a default names a shipped file
+    if (!v.empty()) v = resolve_path(v, data_dir());  // a default names a shipped file
     return;
   }
   read(n, key, v, f);
-  v = resolve_path(v, ctx_.base_dir);
+  if (!v.empty()) v = resolve_path(v, ctx_.base_dir);  // "" (where allowed): no file
 }
 
 void Reader::file_or_section(ScenarioSpec& s, std::string& file, const char* key,

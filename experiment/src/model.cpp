@@ -12,7 +12,8 @@ RunModel::RunModel(config::Config config, ModelOptions options)
       vision_(options.vision ? std::optional(robot::Vision::from_file(config_.robot.vision))
                              : std::nullopt),
       theory_(analysis::compute_theory(config_.scenario, config_.robot.antigen, config_.analysis)),
-      scene_(sim::scene_from_scenario(config_.scenario)) {
+      scene_(sim::scene_from_scenario(config_.scenario)),
+      classifier_models_(robot::ClassifierModels::load(config_)) {
   // The real robot's settings fail here, before any run folder exists.
   if (config_.device == config::DeviceKind::p3dx) p3dx::check_p3dx_config(config_);
 }

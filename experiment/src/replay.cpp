@@ -11,6 +11,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/experiment/train.hpp"
 #include "dcabot/robot/classifier.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/robot/vision.hpp"
@@ -118,6 +119,15 @@ StreamHeader output_header(const config::Config& config, const StreamHeader& rec
   return stream_header(config, replay_key(config, recorded), seeds, recorded.ground_truth);
 }
 
+/// The model's classifier files when `config` names the same ones, else null
+/// (the classifier loads its own: a replay with another classifier.kind).
+const robot::ClassifierModels* models_for(const RunModel& model, const config::Config& config) {
+  const config::ClassifierSpec &a = config.classifier, &b = model.config().classifier;
+  const bool same =
+      a.kind == b.kind && a.fuzzy.rules == b.fuzzy.rules && a.mlp.model == b.mlp.model;
+  return same ? &model.classifier_models() : nullptr;
+}
+
 /// An empty output folder holding the replay's config.yaml.
 void prepare_output(const fs::path& out, const config::Config& config) {
   fs::create_directories(out);
@@ -152,14 +162,18 @@ RunSeeds replay_seeds(const config::Config& config, const StreamHeader& header,
 
 RunSummary replay_stream(const RunModel& model, const config::Config& config,
                          const fs::path& stream_file, const RunSeeds& seeds, const fs::path& out,
-                         bool partial) {
+                         bool partial, const robot::ClassifierModels* models) {
   const StreamInfo info = scan_stream(stream_file, partial);
   check_hash(info.header.config_hash, config, ReplayLevel::stream, "stream");
   check_length(stream_file, info, config, partial);
+  std::optional<robot::ClassifierModels> own;  // before any output: a bad file leaves nothing
+  if (!models) models = models_for(model, config);
+  if (!models) models = &own.emplace(robot::ClassifierModels::load(config));
+  check_not_trained_on(config, models->mlp ? &*models->mlp : nullptr, seeds);
   prepare_output(out, config);
   CycleStreamReader reader(stream_file, partial);
   StreamDevice device(reader);
-  robot::Classifier classifier(config.dca, seeds.dca);
+  robot::Classifier classifier(config, seeds.dca, models);
   Recorder recorder(config, out, output_header(config, info.header, seeds));
   std::uint64_t cycle = 0;
   const CycleStep step = [&](const robot::SensorFrame&) {
@@ -193,7 +207,8 @@ RunSummary replay_sensors(const RunModel& model, const config::Config& config,
   cv::setNumThreads(1);
   RecordedDevice device(run_dir, info.header.sensors_hash);
   prepare_output(out, config);
-  robot::Controller controller(config, model.vision(), seeds.behaviour, seeds.dca);
+  robot::Controller controller(config, model.vision(), seeds.behaviour, seeds.dca,
+                               models_for(model, config));
   Recorder recorder(config, out, output_header(config, info.header, seeds));
   run_loop(device, controller_step(controller), info.records,
            [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {

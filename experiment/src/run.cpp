@@ -13,6 +13,7 @@
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/model.hpp"
+#include "dcabot/experiment/train.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/sim/sim_device.hpp"
 #include "device.hpp"
@@ -53,9 +54,12 @@ namespace {
 /// The recording of a run that is going or was cut short: the files and the stop.
 RunSummary record_and_score(const RunModel& model, const config::Config& c, const RunKey& key,
                             const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
-  const RunSeeds seeds = run_seeds(c, key);
+  const RunSeeds seeds = options.seeds ? *options.seeds : run_seeds(c, key);
+  check_not_trained_on(c, model.classifier_models().mlp ? &*model.classifier_models().mlp : nullptr,
+                       seeds);
   DeviceHandle handle = make_device(c, seeds.world, &model.scene());
-  robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca);
+  robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca,
+                               &model.classifier_models());
   StreamHeader header = stream_header(c, key, seeds, handle.sim != nullptr);
   std::optional<SensorRecorder> sensors;
   if (options.record_sensors) {

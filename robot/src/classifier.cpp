@@ -1,21 +1,84 @@
 #include "dcabot/robot/classifier.hpp"
 
-namespace dcabot::robot {
+#include <utility>
 
-Classifier::Classifier(const dca::Params& params, std::uint64_t seed) : dca_(params, seed) {}
+#include "dcabot/classify/threshold.hpp"
+#include "dcabot/config/locations.hpp"
+
+namespace dcabot::robot {
+namespace {
+
+using config::ClassifierKind;
+
+std::unique_ptr<classify::Classifier> make(const config::Config& c, std::uint64_t seed,
+                                           const ClassifierModels& models) {
+  const config::ClassifierSpec& spec = c.classifier;
+  switch (spec.kind) {
+    case ClassifierKind::dca:
+      return classify::make_dca(c.dca, seed);
+    case ClassifierKind::ddca: {
+      dca::Params params = c.dca;
+      params.variant = dca::Variant::deterministic;
+      return classify::make_dca(params, seed);
+    }
+    case ClassifierKind::threshold:
+      return classify::make_deciding(classify::make_threshold(
+          {.pamp_min = spec.threshold.pamp_min, .safe_max = spec.threshold.safe_max}));
+    case ClassifierKind::fuzzy:
+      if (!models.fuzzy) throw std::logic_error("kind fuzzy without its rule base loaded");
+      return classify::make_deciding(classify::make_fuzzy(*models.fuzzy, spec.fuzzy.decision));
+    case ClassifierKind::mlp:
+      if (!models.mlp) throw std::logic_error("kind mlp without its model loaded");
+      return classify::make_deciding(classify::make_mlp(*models.mlp));
+  }
+  throw std::logic_error("unknown classifier kind");
+}
+
+}  // namespace
+
+ClassifierModels ClassifierModels::load(const config::Config& c) {
+  ClassifierModels m;
+  try {
+    if (c.classifier.kind == ClassifierKind::fuzzy)
+      m.fuzzy.emplace(classify::FuzzyModel::from_file(c.classifier.fuzzy.rules));
+  } catch (const InputError& e) {
+    throw config::located_error(c, "classifier.fuzzy.rules", e.what());
+  }
+  try {
+    if (c.classifier.kind == ClassifierKind::mlp) {
+      if (c.classifier.mlp.model.empty())
+        throw InputError("kind mlp needs a trained model (dcabot train ... --out model.yml)");
+      m.mlp.emplace(classify::MlpModel::load(c.classifier.mlp.model));
+    }
+  } catch (const InputError& e) {
+    throw config::located_error(c, "classifier.mlp.model", e.what());
+  }
+  return m;
+}
+
+Classifier::Classifier(const dca::Params& params, std::uint64_t seed)
+    : impl_(classify::make_dca(params, seed)) {}
+
+Classifier::Classifier(const config::Config& config, std::uint64_t seed,
+                       const ClassifierModels* models) {
+  if (!models) {
+    own_ = std::make_shared<const ClassifierModels>(ClassifierModels::load(config));
+    models = own_.get();
+  }
+  impl_ = make(config, seed, *models);
+}
 
 const std::vector<dca::Presentation>& Classifier::cycle(double t_s, const dca::Signals& signals,
                                                         dca::AntigenType antigen, int copies,
                                                         std::uint64_t origin) {
   presented_.clear();
-  const dca::AntigenInput input{antigen, copies, origin};
-  dca_.cycle(t_s, signals, copies > 0 ? &input : nullptr, presented_);
+  impl_->cycle({t_s, signals, antigen, copies, origin}, presented_);
   return presented_;
 }
 
 const std::vector<dca::Presentation>& Classifier::finish(double t_s) {
   presented_.clear();
-  dca_.finish(t_s, presented_);
+  impl_->finish(t_s, presented_);
   return presented_;
 }
 

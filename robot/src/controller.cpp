@@ -12,14 +12,14 @@ Controller::Controller(const config::Config& config, std::uint64_t behaviour_see
     : Controller(config, Vision::from_file(config.robot.vision), behaviour_seed, dca_seed) {}
 
 Controller::Controller(const config::Config& config, Vision vision, std::uint64_t behaviour_seed,
-                       std::uint64_t dca_seed)
+                       std::uint64_t dca_seed, const ClassifierModels* models)
     : robot_(config.robot),
       sensors_(config.sensors),
       vision_(std::move(vision)),
       signals_(config.robot.signals, static_cast<int>(config.sensors.sonar.transducers.size())),
       odometry_(config.robot.body, config.scenario.start),
       behaviours_(config.robot.controller, behaviour_seed),
-      classifier_(config.dca, dca_seed) {}
+      classifier_(config, dca_seed, models) {}
 
 Perception Controller::perception(const SensorFrame& frame) const {
   const auto points = obstacle_points(signals_.laser(), sensors_.laser.mount_x_m,

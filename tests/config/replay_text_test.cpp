@@ -15,6 +15,7 @@ std::string hand_picked(const Config& config, bool sensors) {
   Config c = config;
   c.dca = {};
   c.analysis = {};
+  c.classifier = {};  // added with schema version 2, stream-level
   c.sweep = {};
   c.experiment.medians = {};
   c.experiment.runs_per_median = 0;
@@ -35,6 +36,7 @@ std::vector<Config> configs() {
       load_config(file, {"dca.cells=7", "dca.variant=deterministic", "analysis.truth_grid_mm=60",
                          "robot.antigen.square_mm=250", "robot.vision.pamp_scale=0.5",
                          "robot.vision.hue_bins=20", "robot.signals.fov_half_deg=30",
+                         "classifier.kind=threshold", "classifier.threshold.pamp_min=50",
                          "sweep.pairing=paired", "experiment.medians=[7]",
                          "experiment.runs_per_median=9", "experiment.output=elsewhere"}),
       load_config(file, {"scenario=scenarios/large_pen.yaml", "sensors.noise=false",

@@ -66,6 +66,7 @@ class Resetter {
     ++fields_;
     if (varies(level)) {
       v = level == Replay::sweep ? T{} : std::any_cast<const T&>(fallback);
+      if (since > 1) omitted(k);  // at its default now: left out as a newer key at its default
     } else if constexpr (Section<T>) {
       if (section(v, level, since, k)) omitted(k);
     } else if constexpr (OptionalSection<T>) {

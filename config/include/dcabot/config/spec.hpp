@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "dcabot/common/schema.hpp"
+#include "dcabot/config/classifier_spec.hpp"
 #include "dcabot/config/robot_spec.hpp"
 #include "dcabot/config/scenario.hpp"
 #include "dcabot/config/sensors_spec.hpp"
@@ -157,6 +158,7 @@ struct Config {
   SimSpec sim{};
   dca::Params dca{};
   AnalysisSpec analysis{};
+  ClassifierSpec classifier{};
   P3dxSpec p3dx{};
   /// Where each key was written (file:line:column), for errors found after
   /// loading (config/locations.hpp); null for a Config built in code.
@@ -186,6 +188,10 @@ void visit(Archive& a, Config& c) {
   a(c.sim, "sim", {.help = "the simulation"});
   a(c.dca, "dca", {.replay = Replay::stream, .help = "the Dendritic Cell Algorithm"});
   a(c.analysis, "analysis", {.replay = Replay::stream, .help = "scoring"});
+  a(c.classifier, "classifier",
+    {.replay = Replay::stream,
+     .since = 2,
+     .help = "the classifier of the antigen: the DCA or another kind"});
   a(c.p3dx, "p3dx", {.help = "the real robot (device: p3dx)"});
   a.check(physics_steps_per_cycle(c.sim.physics_rate_hz, c.robot.controller.rate_hz).has_value(),
           "sim.physics_rate_hz",

@@ -1,9 +1,9 @@
 #pragma once
 // What every run of one configuration reads and none of them changes, built
 // once (MuJoCo's mjModel; each run keeps only its own mutable state, as
-// mjData): the resolved configuration, the theoretical model of its scenario
-// and the trained vision. A sweep, a replay or a run builds one before it
-// creates any output folder (a bad training image leaves nothing behind) and
+// mjData): the resolved configuration, the theoretical model of its scenario,
+// the trained vision and the classifier's files (rule base, network). A sweep, a replay or a run
+// builds one before it creates any output folder (a bad training image leaves nothing behind) and
 // hands it to its runs by const reference; devices, controllers and
 // recorders refer to its parts and never copy them, so it must outlive them.
 #include <optional>
@@ -11,6 +11,7 @@
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/render/scene.hpp"
+#include "dcabot/robot/classifier.hpp"
 #include "dcabot/robot/vision.hpp"
 
 namespace dcabot::experiment {
@@ -39,12 +40,15 @@ class RunModel {
   const robot::Vision& vision() const;
   /// The camera's scene of the scenario (walls, boxes, cylinders, floor, light).
   const render::Scene& scene() const { return scene_; }
+  /// What config().classifier.kind reads, loaded once (InputError at the key if bad).
+  const robot::ClassifierModels& classifier_models() const { return classifier_models_; }
 
  private:
   config::Config config_;
   std::optional<robot::Vision> vision_;  ///< before theory_: a bad image fails at once
   analysis::TheoreticalModel theory_;
   render::Scene scene_;
+  robot::ClassifierModels classifier_models_;
 };
 
 }  // namespace dcabot::experiment

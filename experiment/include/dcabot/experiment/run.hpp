@@ -73,6 +73,8 @@ struct RunOptions {
   /// `dcabot run --record-sensors`: also keep the raw sensors (sensors.bin,
   /// camera.avi) so vision and signals can be replayed (experiment/STREAM-FORMAT.md).
   bool record_sensors{false};
+  /// The run's seeds instead of run_seeds(config, key) (training runs: train.hpp).
+  std::optional<RunSeeds> seeds;
 };
 
 struct RunHooks {

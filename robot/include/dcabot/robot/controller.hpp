@@ -42,16 +42,19 @@ class Controller {
   /// The controller refers to config's robot and sensors parts (never copies
   /// them), so `config` must outlive it.
   Controller(const config::Config& config, std::uint64_t behaviour_seed, std::uint64_t dca_seed);
-  /// The same with a ready vision pipeline (tests, or a caller that shares one image).
+  /// The same with a ready vision pipeline (tests, or a caller that shares one
+  /// image) and the classifier's loaded files (null: loaded here; else they
+  /// must outlive the controller).
   Controller(const config::Config& config, Vision vision, std::uint64_t behaviour_seed,
-             std::uint64_t dca_seed);
+             std::uint64_t dca_seed, const ClassifierModels* models = nullptr);
   Controller(config::Config&&, std::uint64_t, std::uint64_t) = delete;  // would dangle
-  Controller(config::Config&&, Vision, std::uint64_t, std::uint64_t) = delete;
+  Controller(config::Config&&, Vision, std::uint64_t, std::uint64_t,
+             const ClassifierModels* = nullptr) = delete;
 
   /// One control cycle on the device's latest frame.
   CycleRecord step(const SensorFrame& frame);
 
-  /// End of the run: the DCA's final presentations (with flush_at_end).
+  /// End of the run: the classifier's final presentations (the DCA's with flush_at_end).
   std::vector<dca::Presentation> finish(double t_s) { return classifier_.finish(t_s); }
 
   /// Tele-operation (ControllerSpec.teleop): drive `command` until until_s.
