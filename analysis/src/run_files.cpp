@@ -1,6 +1,7 @@
 #include "dcabot/analysis/run_files.hpp"
 
 #include <fstream>
+#include <limits>
 
 #include "csv.hpp"
 #include "dcabot/common/error.hpp"
@@ -26,7 +27,10 @@ PresentationRecord presentation_of(const csv::Reader& reader, double& last_t_s) 
   PresentationRecord r;
   r.t_s = reader.number(0);
   check_time_order(reader, r.t_s, last_t_s);
-  r.cell = static_cast<int>(reader.unsigned_int(1));
+  const std::int64_t cell = reader.signed_int(1);  // -1: a non-DCA classifier's (no cell)
+  if (cell < -1 || cell > std::numeric_limits<int>::max())
+    reader.fail("column 2: cell must be -1 or a cell index, got " + std::to_string(cell));
+  r.cell = static_cast<int>(cell);
   r.antigen = reader.unsigned_int(2);
   const std::uint64_t context = reader.unsigned_int(3);
   if (context > 1) reader.fail("column 4: context must be 0 or 1, got " + std::to_string(context));

@@ -19,7 +19,7 @@ inline constexpr std::string_view kTrajectoryHeader =
 /// One presented antigen copy, in presentation order.
 struct PresentationRecord {
   double t_s{0};                  ///< time of the cycle in which the cell migrated, s
-  int cell{0};                    ///< presenting cell's index
+  int cell{0};                    ///< presenting cell's index; -1 for a non-DCA classifier
   std::uint64_t antigen{0};       ///< the robot's (dead-reckoned) antigen
   int context{0};                 ///< 1 mature, 0 semi-mature
   std::uint64_t true_antigen{0};  ///< antigen of the true pose when the copy entered
