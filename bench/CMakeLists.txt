@@ -17,3 +17,9 @@ add_executable(dcabot_config_bench config_bench.cpp)
 target_link_libraries(dcabot_config_bench PRIVATE dcabot_config benchmark::benchmark)
 target_compile_definitions(dcabot_config_bench PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dcabot_set_warnings(dcabot_config_bench)
+
+# Classifying a recorded run per classifier kind, and training the MLP.
+add_executable(dcabot_classify_bench classify_bench.cpp)
+target_link_libraries(dcabot_classify_bench PRIVATE dcabot_experiment dcabot_render benchmark::benchmark)
+target_compile_definitions(dcabot_classify_bench PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+dcabot_set_warnings(dcabot_classify_bench)
