@@ -23,6 +23,7 @@
 #include "dcabot/experiment/cycle_stream.hpp"
 #include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/replay.hpp"
+#include "process_pool.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -104,6 +105,39 @@ void plot_kinds(const fs::path& dir, const std::vector<ClassifierKind>& kinds, b
   figure.title = std::string("FP and FN rate up to t per classifier, mean and 95% CI over runs") +
                  (truepose ? " (true pose's antigen)" : "");
   analysis::plot_bands(dir, figure, series);
+}
+
+/// Relays the workers' lines to the log.
+class LogReport final : public TaskReport {
+ public:
+  explicit LogReport(std::ostream& log) : log_(log) {}
+  void add_sim_seconds(double) override {}
+  void run_finished(const std::string& line) override { log_ << line << "\n" << std::flush; }
+
+ private:
+  std::ostream& log_;
+};
+
+/// The simulations of `todo` into dir/M030/runR, `jobs` worker processes at a
+/// time (llvmpipe renders one frame at a time per process). Before any thread.
+void simulate(const RunModel& model, const fs::path& dir, const std::vector<RunKey>& todo, int jobs,
+              std::ostream& log) {
+  if (todo.empty()) return;
+  ProcessPool pool(
+      std::min<int>(jobs, static_cast<int>(todo.size())), [&](std::size_t i, TaskReport& report) {
+        const fs::path run_dir = dir / run_folder(todo[i]);
+        fs::remove_all(run_dir);
+        const RunSummary s = run_one(model, todo[i], run_dir);
+        report.run_finished(fmt::format(
+            "sim/{} simulated: final FP {} FN {}", run_folder(todo[i]).generic_string(),
+            analysis::rate_text(s.final_fp_rate, 3), analysis::rate_text(s.final_fn_rate, 3)));
+      });
+  LogReport report(log);
+  const std::vector<TaskFailure> failures = pool.run(todo.size(), report);
+  if (!failures.empty())
+    throw std::runtime_error(fmt::format("the simulation of {} failed: {}",
+                                         run_folder(todo[failures[0].index]).generic_string(),
+                                         failures[0].what));
 }
 
 }  // namespace
@@ -196,19 +230,12 @@ CompareResult compare_classifiers(const config::Config& config, const CompareOpt
   result.dir = options.out.empty() ? fs::path(config.experiment.output) / "compare" : options.out;
   std::mutex mutex;
   const std::string sim_yaml = config::to_yaml(model.config());
-  parallel_for(static_cast<std::size_t>(runs), jobs, [&](std::size_t i) {
-    const RunKey key{median, static_cast<int>(i)};
-    const fs::path dir = result.dir / "sim" / run_folder(key);
-    if (run_complete(dir, sim_yaml)) return;
-    fs::remove_all(dir);
-    const RunSummary s = run_one(model, key, dir);
-    std::lock_guard lock(mutex);
-    ++result.simulated;
-    log << fmt::format("sim/{} simulated: final FP {} FN {}\n", run_folder(key).generic_string(),
-                       analysis::rate_text(s.final_fp_rate, 3),
-                       analysis::rate_text(s.final_fn_rate, 3))
-        << std::flush;
-  });
+  std::vector<RunKey> todo;  // run indices without a complete simulation folder
+  for (int i = 0; i < runs; ++i)
+    if (!run_complete(result.dir / "sim" / run_folder({median, i}), sim_yaml))
+      todo.push_back({median, i});
+  simulate(model, result.dir / "sim", todo, jobs, log);
+  result.simulated = static_cast<int>(todo.size());
   parallel_for(kinds.size() * static_cast<std::size_t>(runs), jobs, [&](std::size_t task) {
     const std::size_t k = task / static_cast<std::size_t>(runs);
     const RunKey key{median, static_cast<int>(task % static_cast<std::size_t>(runs))};

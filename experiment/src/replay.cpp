@@ -32,7 +32,8 @@ void check_hash(const std::string& recorded, const config::Config& config, Repla
   if (stream_config_hash(config, level) == recorded) return;
   throw InputError(fmt::format(
       "the replay's configuration differs from the recording's in keys a {} replay cannot vary "
-      "(only dca.*, analysis.*, robot.antigen.*, robot.vision.pamp_scale{} may change)",
+      "(only dca.*, classifier.*, analysis.*, robot.antigen.*, robot.vision.pamp_scale{} may "
+      "change)",
       what, level == ReplayLevel::sensors ? ", robot.vision.*, robot.signals.*" : ""));
 }
 

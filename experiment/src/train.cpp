@@ -4,10 +4,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <iostream>
-#include <mutex>
 #include <thread>
 
 #include "dcabot/common/error.hpp"
@@ -18,6 +16,7 @@
 #include "dcabot/experiment/model.hpp"
 #include "dcabot/robot/vision.hpp"
 #include "dcabot/robot_io/antigen.hpp"
+#include "process_pool.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -49,19 +48,29 @@ void add_training_stream(const fs::path& stream_file, const config::Config& c,
 
 namespace {
 
-/// Records training run `i` into `dir` unless a complete folder of the same
-/// configuration and seeds is there; true when it recorded.
-bool record_training_run(const RunModel& model, int i, const fs::path& dir) {
-  const config::Config& c = model.config();
-  const RunSeeds seeds = training_seeds(c, i);
-  if (run_complete(dir, config::to_yaml(c)) &&
-      CycleStreamReader(dir / kStreamFile).header().seeds == seeds)
-    return false;
-  fs::remove_all(dir);
-  const RunKey key{static_cast<int>(std::lround(c.dca.migration_median)), i};
-  run_one(model, key, dir, {.seeds = seeds});
-  return true;
+/// A complete folder of training run `i` with this configuration and its seeds.
+bool reusable(const RunModel& model, int i, const fs::path& dir) {
+  return run_complete(dir, config::to_yaml(model.config())) &&
+         CycleStreamReader(dir / kStreamFile).header().seeds == training_seeds(model.config(), i);
 }
+
+/// Records training run `i` into `dir`.
+void record_training_run(const RunModel& model, int i, const fs::path& dir) {
+  fs::remove_all(dir);
+  const RunKey key{static_cast<int>(std::lround(model.config().dca.migration_median)), i};
+  run_one(model, key, dir, {.seeds = training_seeds(model.config(), i)});
+}
+
+/// Relays the workers' lines to the log.
+class LogLines final : public TaskReport {
+ public:
+  explicit LogLines(std::ostream& log) : log_(log) {}
+  void add_sim_seconds(double) override {}
+  void run_finished(const std::string& line) override { log_ << line << "\n" << std::flush; }
+
+ private:
+  std::ostream& log_;
+};
 
 std::string description(const config::Config& c, const TrainOptions& o,
                         const classify::TrainingSet& set, std::size_t anomalous) {
@@ -88,22 +97,26 @@ TrainResult train_mlp(const config::Config& config, const TrainOptions& options)
   const fs::path runs_dir =
       options.runs_dir.empty() ? fs::path(c.experiment.output) / "training" : options.runs_dir;
   TrainResult result;
-  std::mutex mutex;
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int i = next++; i < options.runs; i = next++) {
-      const bool recorded = record_training_run(model, i, runs_dir / fmt::format("run{}", i));
-      std::lock_guard lock(mutex);
-      (recorded ? result.recorded : result.reused) += 1;
-      log << fmt::format("training run {} {}\n", i, recorded ? "recorded" : "reused") << std::flush;
-    }
-  };
-  const int jobs = std::max(
-      1, options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int j = 1; j < std::min(jobs, options.runs); ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  std::vector<int> todo;  // training runs without a complete folder
+  for (int i = 0; i < options.runs; ++i)
+    if (!reusable(model, i, runs_dir / fmt::format("run{}", i))) todo.push_back(i);
+  result.recorded = static_cast<int>(todo.size());
+  result.reused = options.runs - result.recorded;
+  if (!todo.empty()) {
+    const int jobs = std::max(
+        1, options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency()));
+    // Worker processes, not threads: llvmpipe renders one frame at a time per process.
+    ProcessPool pool(
+        std::min<int>(jobs, static_cast<int>(todo.size())), [&](std::size_t k, TaskReport& report) {
+          record_training_run(model, todo[k], runs_dir / fmt::format("run{}", todo[k]));
+          report.run_finished(fmt::format("training run {} recorded", todo[k]));
+        });
+    LogLines lines(log);
+    const std::vector<TaskFailure> failures = pool.run(todo.size(), lines);
+    if (!failures.empty())
+      throw std::runtime_error(
+          fmt::format("training run {} failed: {}", todo[failures[0].index], failures[0].what));
+  }
 
   classify::TrainingSet set;
   set.history = options.history;
