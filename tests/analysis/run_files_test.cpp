@@ -34,6 +34,14 @@ TEST(AnalysisRunFiles, PresentationsRoundTrip) {
   EXPECT_EQ(presentation_records_csv(records), text);
 }
 
+TEST(AnalysisRunFiles, ANonDcaClassifiersPresentationsHaveCellMinusOne) {
+  const std::string text = kHeader + "0.1,-1,1002005001,1,1002005001\n";
+  const auto records = parse_presentations(text, "p.csv");
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0].cell, -1);
+  EXPECT_EQ(presentation_records_csv(records), text);
+}
+
 TEST(AnalysisRunFiles, PresentationsRejectBadRowsNamingFileAndLine) {
   EXPECT_NE(error_of("t_s,antigen\n").find("run0/presentations.csv:1"), std::string::npos);
   EXPECT_NE(error_of(kHeader + "0.1,3,1002005001,1\n").find("presentations.csv:2"),
@@ -44,6 +52,8 @@ TEST(AnalysisRunFiles, PresentationsRejectBadRowsNamingFileAndLine) {
   EXPECT_NE(error_of(kHeader + "0.2,3,1,1,5\n0.1,3,1,1,5\n").find("before"), std::string::npos);
   EXPECT_NE(error_of(kHeader + "nan,3,1,1,5\n").find(":2"), std::string::npos);
   EXPECT_NE(error_of(kHeader + "0.1,-3,1,1,5\n").find(":2"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "0.1,-2,1,1,5\n").find("cell must be -1 or a cell index"),
+            std::string::npos);
   EXPECT_NE(error_of(kHeader + "0.1,3,1,1,5 \n").find(":2"), std::string::npos);
   EXPECT_EQ(error_of(kHeader + "0.1,3,1,1,5\n\n"), "");  // a trailing blank line is fine
 }
