@@ -85,7 +85,12 @@ std::string presentation_records_csv(std::span<const PresentationRecord> records
 }
 
 std::vector<TrajectoryRecord> parse_trajectory(std::string_view text, const std::string& name) {
-  csv::Reader reader(text, name, kTrajectoryHeader);
+  const bool estimate =
+      text.substr(0, kTrajectoryEstimateHeader.size()) == kTrajectoryEstimateHeader &&
+      text.size() > kTrajectoryEstimateHeader.size() &&
+      (text[kTrajectoryEstimateHeader.size()] == '\n' ||
+       text[kTrajectoryEstimateHeader.size()] == '\r');
+  csv::Reader reader(text, name, estimate ? kTrajectoryEstimateHeader : kTrajectoryHeader);
   std::vector<TrajectoryRecord> out;
   double last_t_s = -1e300;
   while (reader.next()) {
@@ -98,6 +103,7 @@ std::vector<TrajectoryRecord> parse_trajectory(std::string_view text, const std:
     r.dr_x_m = reader.number(4);
     r.dr_y_m = reader.number(5);
     r.dr_heading_deg = reader.number(6);
+    if (estimate) r.estimate = EstimatedPose{reader.number(7), reader.number(8), reader.number(9)};
     out.push_back(r);
   }
   return out;
@@ -115,11 +121,17 @@ void append_trajectory_row(std::string& out, const TrajectoryRecord& r) {
     out += format_double(v);
     first = false;
   }
+  if (r.estimate)
+    for (double v : {r.estimate->x_m, r.estimate->y_m, r.estimate->heading_deg}) {
+      out += ',';
+      out += format_double(v);
+    }
   out += '\n';
 }
 
 std::string trajectory_csv(std::span<const TrajectoryRecord> records) {
-  std::string out(kTrajectoryHeader);
+  const bool estimate = !records.empty() && records.front().estimate.has_value();
+  std::string out(estimate ? kTrajectoryEstimateHeader : kTrajectoryHeader);
   out += '\n';
   for (const auto& r : records) append_trajectory_row(out, r);
   return out;

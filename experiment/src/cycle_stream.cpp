@@ -29,15 +29,26 @@ constexpr const char* kFields =
     "omega_radps:f64:rad/s dr_x_m:f64:m dr_y_m:f64:m dr_heading_deg:f64:deg true_x_m:f64:m "
     "true_y_m:f64:m true_heading_deg:f64:deg antigen:u64:id copies:i32:1 behaviour:i32:id "
     "reserved:u64:-";
+constexpr const char* kEstimateFields = " est_x_m:f64:m est_y_m:f64:m est_heading_deg:f64:deg";
+
+std::size_t record_bytes(const StreamHeader& h) {
+  return h.estimate ? kStreamEstimateRecordBytes : kStreamRecordBytes;
+}
+std::string fields_text(const StreamHeader& h) {
+  return std::string(kFields) + (h.estimate ? kEstimateFields : "");
+}
 
 std::string header_text(const StreamHeader& h) {
-  return fmt::format(
+  std::string text = fmt::format(
       "source: {}\nscenario: {}\nconfig_hash: {}\nsensors_hash: {}\nexperiment_seed: {}\n"
       "median: {}\nrun: {}\nseed_world: {}\nseed_behaviour: {}\nseed_dca: {}\nperiod_s: {}\n"
       "ground_truth: {}\nrecord_bytes: {}\nfields: {}\n",
       h.source, h.scenario, h.config_hash, h.sensors_hash, h.experiment_seed, h.key.median,
       h.key.run, h.seeds.world, h.seeds.behaviour, h.seeds.dca, format_double(h.period_s),
-      h.ground_truth ? "true" : "false", kStreamRecordBytes, kFields);
+      h.ground_truth ? "true" : "false", record_bytes(h), fields_text(h));
+  if (h.estimate)  // only then: a dead-reckoning stream keeps its bytes
+    text += fmt::format("estimate: true\nseed_localisation: {}\n", h.seeds.localisation);
+  return text;
 }
 
 StreamHeader parse_header(const HeaderFields& f) {
@@ -53,12 +64,15 @@ StreamHeader parse_header(const HeaderFields& f) {
   h.period_s = f.f64("period_s");
   if (!(h.period_s > 0) || !std::isfinite(h.period_s)) f.fail("period_s: not a positive number");
   h.ground_truth = f.text("ground_truth") == "true";
-  if (f.u64("record_bytes") != kStreamRecordBytes) f.fail("record_bytes: not 128");
-  if (f.text("fields") != kFields) f.fail("fields: not the version 2 record layout");
+  h.estimate = f.has("estimate") && f.text("estimate") == "true";
+  if (h.estimate) h.seeds.localisation = f.u64("seed_localisation");
+  if (f.u64("record_bytes") != record_bytes(h))
+    f.fail(fmt::format("record_bytes: not {}", record_bytes(h)));
+  if (f.text("fields") != fields_text(h)) f.fail("fields: not the version 2 record layout");
   return h;
 }
 
-void put_record(std::string& out, const StreamRecord& r) {
+void put_record(std::string& out, const StreamRecord& r, bool estimate) {
   for (double v : {r.t_s, r.pamp, r.danger, r.safe, r.area_px, r.v_mps, r.omega_radps, r.dr_x_m,
                    r.dr_y_m, r.dr_heading_deg, r.true_x_m, r.true_y_m, r.true_heading_deg})
     binary::put_f64(out, v);
@@ -66,9 +80,11 @@ void put_record(std::string& out, const StreamRecord& r) {
   binary::put_i32(out, r.copies);
   binary::put_i32(out, r.behaviour);
   binary::put_u64(out, r.reserved);
+  if (estimate)
+    for (double v : {r.est_x_m, r.est_y_m, r.est_heading_deg}) binary::put_f64(out, v);
 }
 
-StreamRecord get_record(binary::Reader& in) {
+StreamRecord get_record(binary::Reader& in, bool estimate) {
   StreamRecord r;
   for (double* v :
        {&r.t_s, &r.pamp, &r.danger, &r.safe, &r.area_px, &r.v_mps, &r.omega_radps, &r.dr_x_m,
@@ -78,6 +94,15 @@ StreamRecord get_record(binary::Reader& in) {
   r.copies = in.i32();
   r.behaviour = in.i32();
   r.reserved = in.u64();
+  if (estimate) {
+    r.est_x_m = in.f64();
+    r.est_y_m = in.f64();
+    r.est_heading_deg = in.f64();
+  } else {
+    r.est_x_m = r.dr_x_m;
+    r.est_y_m = r.dr_y_m;
+    r.est_heading_deg = r.dr_heading_deg;
+  }
   return r;
 }
 
@@ -100,11 +125,15 @@ std::optional<std::string> record_problem(const StreamRecord& r, double previous
                           {"dr_heading_deg", r.dr_heading_deg, 0, 360},
                           {"true_x_m", r.true_x_m, -1e4, 1e4},
                           {"true_y_m", r.true_y_m, -1e4, 1e4},
-                          {"true_heading_deg", r.true_heading_deg, -1e9, 1e9}};
+                          {"true_heading_deg", r.true_heading_deg, -1e9, 1e9},
+                          {"est_x_m", r.est_x_m, -1e4, 1e4},
+                          {"est_y_m", r.est_y_m, -1e4, 1e4},
+                          {"est_heading_deg", r.est_heading_deg, 0, 360}};
   for (const Field& f : fields)
     if (!(f.value >= f.lo && f.value <= f.hi))  // NaN fails both
       return fmt::format("{} = {}: expected {}..{}", f.name, f.value, f.lo, f.hi);
   if (r.dr_heading_deg == 360) return std::string("dr_heading_deg = 360: expected [0, 360)");
+  if (r.est_heading_deg == 360) return std::string("est_heading_deg = 360: expected [0, 360)");
   if (r.t_s < previous_t_s)
     return fmt::format("t_s = {} is before the previous record's {}", r.t_s, previous_t_s);
   if (r.copies < 2 || r.copies > 102)
@@ -120,9 +149,12 @@ std::optional<std::string> record_problem(const StreamRecord& r, double previous
 
 struct CycleStreamWriter::Impl {
   Impl(const std::filesystem::path& file, const StreamHeader& header)
-      : part(file), blocks(part, kMagic, kStreamVersion, header_text(header)) {}
+      : part(file),
+        blocks(part, kMagic, kStreamVersion, header_text(header)),
+        estimate(header.estimate) {}
   PartFile part;
   BlockWriter blocks;
+  bool estimate;
   std::string record;
 };
 
@@ -132,7 +164,7 @@ CycleStreamWriter::~CycleStreamWriter() = default;
 
 void CycleStreamWriter::add(const StreamRecord& r) {
   impl_->record.clear();
-  put_record(impl_->record, r);
+  put_record(impl_->record, r, impl_->estimate);
   impl_->blocks.add(impl_->record);
 }
 
@@ -151,7 +183,8 @@ void CycleStreamWriter::abandon() {
 struct CycleStreamReader::Impl {
   Impl(const std::filesystem::path& file, bool partial)
       : blocks(file, kMagic, kStreamVersion, partial),
-        header(parse_header(HeaderFields(blocks.header_text(), file.string()))) {}
+        header(parse_header(HeaderFields(blocks.header_text(), file.string()))),
+        bytes(record_bytes(header)) {}
 
   bool next(StreamRecord& out) {
     while (index >= block.count) {
@@ -159,15 +192,14 @@ struct CycleStreamReader::Impl {
         if (blocks.complete()) read_trailer();
         return false;
       }
-      if (block.payload.size() != std::size_t{block.count} * kStreamRecordBytes)
-        blocks.fail(block.offset, "block size is not its record count x 128 bytes");
+      if (block.payload.size() != std::size_t{block.count} * bytes)
+        blocks.fail(block.offset,
+                    fmt::format("block size is not its record count x {} bytes", bytes));
       index = 0;
     }
-    const std::uint64_t offset = block.offset + 16 + index * kStreamRecordBytes;
-    binary::Reader in(
-        std::string_view(block.payload).substr(index * kStreamRecordBytes, kStreamRecordBytes),
-        blocks.name());
-    out = get_record(in);
+    const std::uint64_t offset = block.offset + 16 + index * bytes;
+    binary::Reader in(std::string_view(block.payload).substr(index * bytes, bytes), blocks.name());
+    out = get_record(in, header.estimate);
     if (const auto problem = record_problem(out, previous_t_s))
       blocks.fail(offset, fmt::format("record {}: {}", block.first_index + index, *problem));
     previous_t_s = out.t_s;
@@ -183,6 +215,7 @@ struct CycleStreamReader::Impl {
 
   BlockReader blocks;
   StreamHeader header;
+  std::size_t bytes;  ///< per record
   Block block;
   std::uint64_t index{0};
   std::uint64_t read{0};

@@ -16,6 +16,8 @@ RunModel::RunModel(config::Config config, ModelOptions options)
       classifier_models_(robot::ClassifierModels::load(config_)) {
   // The real robot's settings fail here, before any run folder exists.
   if (config_.device == config::DeviceKind::p3dx) p3dx::check_p3dx_config(config_);
+  if (options.localisation && config_.robot.localisation.method == config::LocalisationMethod::mcl)
+    localisation_map_ = std::make_unique<const robot::LocalisationMap>(config_);
 }
 
 const robot::Vision& RunModel::vision() const {

@@ -32,9 +32,13 @@ Recorder::Recorder(const config::Config& config, const fs::path& dir, const Stre
       presentations_(dir / "presentations.csv"),
       mcav_(dir / "mcav.csv"),
       stream_(dir / kStreamFile, header),
+      estimate_(header.estimate),
       report_clock_(config.analysis.report_period_s) {
+  if (estimate_ && header.ground_truth) localisation_.emplace(dir);
   signals_.append(std::string(kSignalsHeader) + "\n");
-  trajectory_.append(std::string(analysis::kTrajectoryHeader) + "\n");
+  trajectory_.append(
+      std::string(estimate_ ? analysis::kTrajectoryEstimateHeader : analysis::kTrajectoryHeader) +
+      "\n");
   presentations_.append(std::string(analysis::kPresentationsHeader) + "\n");
   mcav_.append(std::string(kMcavHeader) + "\n");
 }
@@ -51,19 +55,39 @@ void Recorder::cycle(const robot::SensorFrame& frame, const robot::CycleRecord& 
   // This cycle's copies enter the tissue before its cells migrate (Dca::cycle).
   if (r.copies > 0) in_tissue_[r.cycle] = {true_antigen, static_cast<std::uint64_t>(r.copies)};
   row_.clear();
-  analysis::append_trajectory_row(
-      row_, {r.t_s, true_pose.x_m, true_pose.y_m, wrap_deg_360(true_pose.heading_deg), r.x_m, r.y_m,
-             r.heading_deg});
+  analysis::TrajectoryRecord pose{
+      r.t_s, true_pose.x_m, true_pose.y_m, wrap_deg_360(true_pose.heading_deg),
+      r.x_m, r.y_m,         r.heading_deg};
+  if (estimate_) pose.estimate = {r.est_x_m, r.est_y_m, r.est_heading_deg};
+  analysis::append_trajectory_row(row_, pose);
   trajectory_.append(row_);
+  if (localisation_) localisation_->cycle(true_pose, r);
   signals_.append(fmt::format("{},{},{},{},{},{},{},{},{},{}\n", format_fixed(r.t_s, 3),
                               format_fixed(r.pamp, 4), format_fixed(r.danger, 4),
                               format_fixed(r.safe, 4), format_fixed(r.v_mps, 4),
                               format_fixed(r.omega_radps, 4), r.copies, r.antigen, true_antigen,
                               robot::behaviour_name(r.behaviour)));
   add_presentations(r.presentations);
-  stream_.add({r.t_s, r.pamp, r.danger, r.safe, r.area_px, r.v_mps, r.omega_radps, r.x_m, r.y_m,
-               r.heading_deg, true_pose.x_m, true_pose.y_m, true_pose.heading_deg, r.antigen,
-               r.copies, static_cast<std::int32_t>(r.behaviour), 0});
+  stream_.add({r.t_s,
+               r.pamp,
+               r.danger,
+               r.safe,
+               r.area_px,
+               r.v_mps,
+               r.omega_radps,
+               r.x_m,
+               r.y_m,
+               r.heading_deg,
+               true_pose.x_m,
+               true_pose.y_m,
+               true_pose.heading_deg,
+               r.antigen,
+               r.copies,
+               static_cast<std::int32_t>(r.behaviour),
+               0,
+               r.est_x_m,
+               r.est_y_m,
+               r.est_heading_deg});
   ++recording_.cycles;
   recording_.last_t_s = r.t_s;
   if (report_clock_.tick(r.t_s)) write_mcav_changes(r.t_s);
@@ -115,12 +139,17 @@ void Recorder::final_presentations(const std::vector<dca::Presentation>& present
 
 void Recorder::flush() {
   for (PartFile* f : {&signals_, &trajectory_, &presentations_, &mcav_}) f->flush();
+  if (localisation_) localisation_->flush();
   stream_.flush();
 }
 
 Recording Recorder::finish(int collisions) {
   closed_ = true;
   for (PartFile* f : {&signals_, &trajectory_, &presentations_, &mcav_}) f->commit();
+  if (localisation_) {
+    localisation_->commit();
+    recording_.localisation = localisation_->errors();
+  }
   stream_.finish(collisions);
   recording_.antigen_types = mcav_table_.entries().size();
   return recording_;
@@ -135,6 +164,7 @@ void Recorder::abandon() noexcept {
     }
   }
   try {
+    if (localisation_) localisation_->commit();
     stream_.abandon();
   } catch (...) {
   }
@@ -151,6 +181,7 @@ StreamHeader stream_header(const config::Config& c, const RunKey& key, const Run
   h.seeds = seeds;
   h.period_s = 1.0 / c.robot.controller.rate_hz;
   h.ground_truth = ground_truth;
+  h.estimate = c.robot.localisation.method != config::LocalisationMethod::dead_reckoning;
   return h;
 }
 

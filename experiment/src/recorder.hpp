@@ -19,6 +19,7 @@
 #include "dcabot/experiment/cycle_stream.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/robot_io/device.hpp"
+#include "localisation_log.hpp"
 #include "part_file.hpp"
 
 namespace dcabot::experiment {
@@ -52,6 +53,9 @@ struct Recording {
   std::uint64_t antigen_types{0};  ///< distinct antigen presented (the robot's)
   double last_t_s{0};              ///< time of the last cycle recorded
   std::string device;              ///< run.done's device lines (device_lines), or ""
+  /// Localisation errors (localisation.csv written): a localiser other than
+  /// dead reckoning, and ground truth.
+  std::optional<LocalisationErrors> localisation;
 };
 
 class Recorder {
@@ -92,7 +96,9 @@ class Recorder {
   const config::Config& config_;
   PartFile signals_, trajectory_, presentations_, mcav_;
   CycleStreamWriter stream_;
-  std::string row_;  ///< reused row buffer
+  bool estimate_;                                ///< trajectory.csv and stream.bin carry est_*
+  std::optional<LocalisationLog> localisation_;  ///< with estimate_ and ground truth
+  std::string row_;                              ///< reused row buffer
   dca::McavTable mcav_table_;
   std::vector<std::uint64_t> changed_;  ///< antigen presented since the last report
   std::unordered_map<std::uint64_t, InTissue> in_tissue_;  ///< by cycle (the copies' origin)

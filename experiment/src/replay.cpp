@@ -87,7 +87,10 @@ robot::CycleRecord cycle_record(const StreamRecord& s, std::uint64_t cycle,
   r.x_m = s.dr_x_m;
   r.y_m = s.dr_y_m;
   r.heading_deg = s.dr_heading_deg;
-  r.antigen = robot::antigen_id(c.robot.antigen, r.x_m, r.y_m, r.heading_deg);
+  r.est_x_m = s.est_x_m;
+  r.est_y_m = s.est_y_m;
+  r.est_heading_deg = s.est_heading_deg;
+  r.antigen = robot::antigen_id(c.robot.antigen, r.est_x_m, r.est_y_m, r.est_heading_deg);
   r.behaviour = static_cast<robot::BehaviourId>(s.behaviour);
   return r;
 }
@@ -147,6 +150,10 @@ fs::path recorded_stream(const fs::path& run_dir) {
 RunSeeds replay_seeds(const config::Config& config, const StreamHeader& header,
                       std::optional<std::uint64_t> dca_seed) {
   RunSeeds seeds = header.seeds;
+  // A recording made with dead reckoning names no localisation seed: a sensors
+  // replay with mcl takes the one a run of this key would have.
+  if (!header.estimate)
+    seeds.localisation = run_seeds(config, replay_key(config, header)).localisation;
   if (dca_seed) {
     seeds.dca = *dca_seed;
     return seeds;
@@ -209,7 +216,8 @@ RunSummary replay_sensors(const RunModel& model, const config::Config& config,
   RecordedDevice device(run_dir, info.header.sensors_hash);
   prepare_output(out, config);
   robot::Controller controller(config, model.vision(), seeds.behaviour, seeds.dca,
-                               models_for(model, config));
+                               models_for(model, config), model.localisation_map(),
+                               seeds.localisation);
   Recorder recorder(config, out, output_header(config, info.header, seeds));
   run_loop(device, controller_step(controller), info.records,
            [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
@@ -245,7 +253,8 @@ RunSummary replay_run(const fs::path& run_dir, const fs::path& out, const Replay
       !options.partial &&
       (options.source == ReplaySource::sensors ||
        (options.source == ReplaySource::automatic && !header.sensors_hash.empty()));
-  const RunModel model(config, {.vision = sensors});  // before any output folder exists
+  const RunModel model(
+      config, {.vision = sensors, .localisation = sensors});  // before any output folder exists
   return sensors ? replay_sensors(model, model.config(), run_dir, seeds, out)
                  : replay_stream(model, model.config(), stream_file, seeds, out, options.partial);
 }

@@ -36,6 +36,9 @@ RunSeeds run_seeds(const config::Config& config, const RunKey& key) {
   seeds.behaviour = paired ? derive_seed(base, "behaviour", {run})
                            : derive_seed(base, "behaviour", {median, run});
   seeds.dca = derive_seed(base, "dca", {median, run});
+  // Its own stream: the world's and the DCA's draws do not move with the method.
+  seeds.localisation = paired ? derive_seed(base, "localisation", {run})
+                              : derive_seed(base, "localisation", {median, run});
   return seeds;
 }
 
@@ -59,7 +62,8 @@ RunSummary record_and_score(const RunModel& model, const config::Config& c, cons
                        seeds);
   DeviceHandle handle = make_device(c, seeds.world, &model.scene());
   robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca,
-                               &model.classifier_models());
+                               &model.classifier_models(), model.localisation_map(),
+                               seeds.localisation);
   StreamHeader header = stream_header(c, key, seeds, handle.sim != nullptr);
   std::optional<SensorRecorder> sensors;
   if (options.record_sensors) {

@@ -120,9 +120,9 @@ void write_run_marker(const fs::path& dir, const char* marker, const std::string
 }
 
 void clear_run_folder(const fs::path& dir) {
-  std::vector<std::string> names{"config.yaml",   "fpfn.csv",  "fpfn_truepose.csv",
-                                 kSensorsFile,    kCameraFile, kRunDoneFile,
-                                 kRunPartialFile, kErrorFile,  "camera.part.avi"};
+  std::vector<std::string> names{
+      "config.yaml", "fpfn.csv",   "fpfn_truepose.csv", kLocalisationFile, kSensorsFile,
+      kCameraFile,   kRunDoneFile, kRunPartialFile,     kErrorFile,        "camera.part.avi"};
   for (const char* f : kRecordedFiles) names.emplace_back(f);
   for (const std::string& name : names) {
     fs::remove(dir / name);
@@ -162,6 +162,7 @@ RunSummary score_and_mark(const fs::path& dir, const analysis::TheoreticalModel&
   }
   std::vector<std::string> files{"config.yaml"};
   for (const char* f : kRecordedFiles) files.emplace_back(f);
+  if (recording.localisation) files.emplace_back(kLocalisationFile);
   files.emplace_back("fpfn.csv");
   if (ground_truth) files.emplace_back("fpfn_truepose.csv");
   if (sensors) {
@@ -181,8 +182,12 @@ RunSummary score_and_mark(const fs::path& dir, const analysis::TheoreticalModel&
         "# listed under files: with its size and FNV-1a 64 (dcabot checks them before trusting "
         "it)\n";
   }
-  write_run_marker(dir, partial ? kRunPartialFile : kRunDoneFile,
-                   head + run_done_head(summary, seeds, ground_truth) + recording.device, files);
+  head += run_done_head(summary, seeds, ground_truth);
+  if (recording.localisation)  // only then: a dead-reckoning run's run.done is as before
+    head += fmt::format("seed_localisation: {}\n", seeds.localisation) +
+            localisation_done_lines(config::method_name(config.robot.localisation.method),
+                                    *recording.localisation);
+  write_run_marker(dir, partial ? kRunPartialFile : kRunDoneFile, head + recording.device, files);
   return summary;
 }
 

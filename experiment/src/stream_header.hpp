@@ -28,6 +28,7 @@ class HeaderFields {
     }
   }
 
+  bool has(const std::string& key) const { return fields_.count(key) != 0; }
   const std::string& text(const std::string& key) const {
     const auto it = fields_.find(key);
     if (it == fields_.end()) fail("header has no '" + key + "'");

@@ -12,12 +12,14 @@ Controller::Controller(const config::Config& config, std::uint64_t behaviour_see
     : Controller(config, Vision::from_file(config.robot.vision), behaviour_seed, dca_seed) {}
 
 Controller::Controller(const config::Config& config, Vision vision, std::uint64_t behaviour_seed,
-                       std::uint64_t dca_seed, const ClassifierModels* models)
+                       std::uint64_t dca_seed, const ClassifierModels* models,
+                       const LocalisationMap* map, std::uint64_t localisation_seed)
     : robot_(config.robot),
       sensors_(config.sensors),
       vision_(std::move(vision)),
       signals_(config.robot.signals, static_cast<int>(config.sensors.sonar.transducers.size())),
       odometry_(config.robot.body, config.scenario.start),
+      localiser_(config, map, localisation_seed),
       behaviours_(config.robot.controller, behaviour_seed),
       classifier_(config, dca_seed, models) {}
 
@@ -37,6 +39,7 @@ CycleRecord Controller::step(const SensorFrame& frame) {
   if (frame.camera) seen_ = vision_.analyse(*frame.camera);
   signals_.update(frame);
   odometry_.update(frame);
+  localiser_.update(odometry_, frame);
 
   CycleRecord r;
   r.cycle = cycle_;
@@ -50,7 +53,11 @@ CycleRecord Controller::step(const SensorFrame& frame) {
   r.x_m = odometry_.x_m();
   r.y_m = odometry_.y_m();
   r.heading_deg = odometry_.heading_deg();
-  r.antigen = antigen_id(robot_.antigen, r.x_m, r.y_m, r.heading_deg);
+  const Estimate believed = localiser_.estimate(odometry_);
+  r.est_x_m = believed.x_m;
+  r.est_y_m = believed.y_m;
+  r.est_heading_deg = believed.heading_deg;
+  r.antigen = antigen_id(robot_.antigen, r.est_x_m, r.est_y_m, r.est_heading_deg);
   const config::ControllerSpec& c = robot_.controller;
   r.copies = antigen_copies(r.v_mps, rad_to_deg(r.omega_radps), c.v_max_mps, c.omega_max_dps);
 

@@ -194,5 +194,21 @@ TEST(ConfigReject, OverridesAreBlamedOnTheCommandLine) {
               HasSubstr("--set: robot.body.front_m: must be less than length_m"));
 }
 
+TEST(ConfigReject, LocalisationKeysAreStrict) {
+  EXPECT_THAT(
+      rejection("robot: {localisation: {method: amcl}}"),
+      HasSubstr("robot.localisation.method: expected one of dead_reckoning, mcl, got amcl"));
+  EXPECT_THAT(rejection("robot:\n  localisation:\n    z_hit: 0.95\n"),
+              HasSubstr("robot.localisation.z_rand: z_hit + z_rand must not exceed 1"));
+  EXPECT_THAT(rejection("robot: {localisation: {z_rand: 0}}"),
+              HasSubstr("robot.localisation.z_rand: expected a number in 0..1 (0 excluded)"));
+  EXPECT_THAT(rejection("robot: {localisation: {recovery_alpha_slow: 0.001}}"),
+              HasSubstr("robot.localisation.recovery_alpha_slow: must be 0 or less than "
+                        "recovery_alpha_fast"));
+  EXPECT_THAT(rejection("robot: {localisation: {partcles: 10}}"),
+              HasSubstr("did you mean 'particles'?"));
+  EXPECT_EQ(rejection("robot: {localisation: {method: mcl, particles: 50}}"), "accepted");
+}
+
 }  // namespace
 }  // namespace dcabot::config

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -15,6 +16,10 @@ namespace dcabot::analysis {
 inline constexpr std::string_view kPresentationsHeader = "t_s,cell,antigen,context,true_antigen";
 inline constexpr std::string_view kTrajectoryHeader =
     "t_s,true_x_m,true_y_m,true_heading_deg,dr_x_m,dr_y_m,dr_heading_deg";
+/// The header of a run whose localiser is not dead reckoning: its believed pose added.
+inline constexpr std::string_view kTrajectoryEstimateHeader =
+    "t_s,true_x_m,true_y_m,true_heading_deg,dr_x_m,dr_y_m,dr_heading_deg,est_x_m,est_y_m,"
+    "est_heading_deg";
 
 /// One presented antigen copy, in presentation order.
 struct PresentationRecord {
@@ -25,11 +30,17 @@ struct PresentationRecord {
   std::uint64_t true_antigen{0};  ///< antigen of the true pose when the copy entered
 };
 
-/// True and dead-reckoned pose at one time.
+/// A believed pose (robot.localisation), pen frame.
+struct EstimatedPose {
+  double x_m{0}, y_m{0}, heading_deg{0};
+};
+
+/// True and dead-reckoned pose at one time, and the localiser's when it is not dead reckoning.
 struct TrajectoryRecord {
   double t_s{0};
   double true_x_m{0}, true_y_m{0}, true_heading_deg{0};
   double dr_x_m{0}, dr_y_m{0}, dr_heading_deg{0};
+  std::optional<EstimatedPose> estimate{};  ///< the est_* columns
 };
 
 /// Rows in file order; t_s must not decrease, context must be 0 or 1.
@@ -43,10 +54,10 @@ void append_presentation_row(std::string& out, const PresentationRecord& record)
 /// The header line and every row.
 std::string presentation_records_csv(std::span<const PresentationRecord> records);
 
-/// Rows in file order; t_s must not decrease.
+/// Rows in file order; t_s must not decrease. Either header (with or without est_*).
 std::vector<TrajectoryRecord> parse_trajectory(std::string_view text, const std::string& name);
 std::vector<TrajectoryRecord> read_trajectory(const std::filesystem::path& file);
-/// One row of trajectory.csv, with its newline.
+/// One row of trajectory.csv, with its newline (and est_* when the record has an estimate).
 void append_trajectory_row(std::string& out, const TrajectoryRecord& record);
 std::string trajectory_csv(std::span<const TrajectoryRecord> records);
 

@@ -7,6 +7,7 @@
 
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/schema.hpp"
+#include "dcabot/config/localisation_spec.hpp"
 
 namespace dcabot::config {
 
@@ -163,6 +164,7 @@ struct RobotSpec {
   VisionSpec vision{};
   SignalSpec signals{};
   AntigenSpec antigen{};
+  LocalisationSpec localisation{};
 };
 
 template <class Archive>
@@ -172,6 +174,9 @@ void visit(Archive& a, RobotSpec& r) {
   a(r.vision, "vision", {.replay = Replay::sensors, .help = "PAMP from the camera"});
   a(r.signals, "signals", {.replay = Replay::sensors, .help = "safe and danger signals"});
   a(r.antigen, "antigen", {.replay = Replay::stream, .help = "the antigen grid"});
+  // It never steers, so a replay of the raw sensors may localise again.
+  a(r.localisation, "localisation",
+    {.replay = Replay::sensors, .since = 2, .help = "where the robot believes it is"});
 }
 
 }  // namespace dcabot::config

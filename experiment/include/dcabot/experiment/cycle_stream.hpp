@@ -17,6 +17,9 @@ namespace dcabot::experiment {
 inline constexpr const char* kStreamFile = "stream.bin";
 inline constexpr std::uint32_t kStreamVersion = 2;
 inline constexpr std::size_t kStreamRecordBytes = 128;
+/// A stream whose header has `estimate: true` (a localiser other than dead
+/// reckoning made the antigen) appends the believed pose to every record.
+inline constexpr std::size_t kStreamEstimateRecordBytes = 152;
 
 /// One control cycle as the controller sensed it (exact doubles, so a replay
 /// feeds the DCA the very same numbers).
@@ -38,6 +41,9 @@ struct StreamRecord {
   std::int32_t copies{0};      ///< equation 2: 2..102
   std::int32_t behaviour{0};   ///< robot::BehaviourId that won the cycle
   std::uint64_t reserved{0};   ///< zero
+  double est_x_m{0};           ///< believed pose (the antigen's), m; = dr_x_m without `estimate`
+  double est_y_m{0};           ///< m
+  double est_heading_deg{0};   ///< [0, 360)
   bool operator==(const StreamRecord&) const = default;
 };
 
@@ -52,6 +58,10 @@ struct StreamHeader {
   RunSeeds seeds{};
   double period_s{0.1};      ///< control period, s
   bool ground_truth{false};  ///< true pose columns are the simulator's
+  /// Records carry est_* (robot.localisation.method other than dead_reckoning;
+  /// the header then also names seeds.localisation). Without it the
+  /// dead-reckoned pose is the believed one, and the file is as before.
+  bool estimate{false};
   /// Contacts the simulator counted during the run: written in the end block,
   /// so 0 for a stream that was cut short.
   int collisions{0};

@@ -6,12 +6,14 @@
 // builds one before it creates any output folder (a bad training image leaves nothing behind) and
 // hands it to its runs by const reference; devices, controllers and
 // recorders refer to its parts and never copy them, so it must outlive them.
+#include <memory>
 #include <optional>
 
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/render/scene.hpp"
 #include "dcabot/robot/classifier.hpp"
+#include "dcabot/robot/localiser.hpp"
 #include "dcabot/robot/vision.hpp"
 
 namespace dcabot::experiment {
@@ -20,6 +22,8 @@ struct ModelOptions {
   /// false: no vision (a stream replay, which never sees an image, need not
   /// find the training image).
   bool vision{true};
+  /// false: no localisation map (a stream replay localises nothing).
+  bool localisation{true};
 };
 
 class RunModel {
@@ -42,6 +46,9 @@ class RunModel {
   const render::Scene& scene() const { return scene_; }
   /// What config().classifier.kind reads, loaded once (InputError at the key if bad).
   const robot::ClassifierModels& classifier_models() const { return classifier_models_; }
+  /// The map and likelihood field of robot.localisation.method mcl, built once
+  /// for every run; null with dead reckoning (or a model built without it).
+  const robot::LocalisationMap* localisation_map() const { return localisation_map_.get(); }
 
  private:
   config::Config config_;
@@ -49,6 +56,7 @@ class RunModel {
   analysis::TheoreticalModel theory_;
   render::Scene scene_;
   robot::ClassifierModels classifier_models_;
+  std::unique_ptr<const robot::LocalisationMap> localisation_map_;
 };
 
 }  // namespace dcabot::experiment

@@ -25,9 +25,10 @@ struct RunKey {
 /// Independent pairing: each depends on (median, run). Paired: the world's
 /// and behaviour's on the run index only, so every median sees the same path.
 struct RunSeeds {
-  std::uint64_t world{0};      ///< sensor noise, encoder errors
-  std::uint64_t behaviour{0};  ///< wander's random turns
-  std::uint64_t dca{0};        ///< thresholds and antigen assignment
+  std::uint64_t world{0};         ///< sensor noise, encoder errors
+  std::uint64_t behaviour{0};     ///< wander's random turns
+  std::uint64_t dca{0};           ///< thresholds and antigen assignment
+  std::uint64_t localisation{0};  ///< the particle filter's draws (robot.localisation: mcl)
   bool operator==(const RunSeeds&) const = default;
 };
 RunSeeds run_seeds(const config::Config& config, const RunKey& key);

@@ -8,6 +8,7 @@
 #include "dcabot/config/spec.hpp"
 #include "dcabot/robot/behaviours.hpp"
 #include "dcabot/robot/classifier.hpp"
+#include "dcabot/robot/localiser.hpp"
 #include "dcabot/robot/odometry.hpp"
 #include "dcabot/robot/signals.hpp"
 #include "dcabot/robot/vision.hpp"
@@ -29,7 +30,10 @@ struct CycleRecord {
   dca::AntigenType antigen{0};
   double x_m{0};  ///< dead-reckoned pose, pen frame
   double y_m{0};
-  double heading_deg{0};                         ///< [0, 360)
+  double heading_deg{0};  ///< [0, 360)
+  double est_x_m{0};      ///< the believed pose (robot.localisation; the antigen's), pen frame
+  double est_y_m{0};
+  double est_heading_deg{0};                     ///< [0, 360)
   DriveCommand command{};                        ///< what the robot is to drive
   BehaviourId behaviour{BehaviourId::none};      ///< the layer that won
   std::vector<dca::Presentation> presentations;  ///< made in this cycle
@@ -40,16 +44,20 @@ class Controller {
   /// Loads the training image named by config.robot.vision.training_image
   /// (InputError if unreadable). Seeds: derive_seed(run seed, "behaviour"/"dca").
   /// The controller refers to config's robot and sensors parts (never copies
-  /// them), so `config` must outlive it.
+  /// them), so `config` must outlive it. With robot.localisation.method mcl it
+  /// builds its own map (seed 0); runs share the RunModel's (below).
   Controller(const config::Config& config, std::uint64_t behaviour_seed, std::uint64_t dca_seed);
   /// The same with a ready vision pipeline (tests, or a caller that shares one
   /// image) and the classifier's loaded files (null: loaded here; else they
-  /// must outlive the controller).
+  /// must outlive the controller). With method mcl, `map` is the scenario's
+  /// (shared; null: built here) and `localisation_seed` derive_seed(run seed, "localisation").
   Controller(const config::Config& config, Vision vision, std::uint64_t behaviour_seed,
-             std::uint64_t dca_seed, const ClassifierModels* models = nullptr);
+             std::uint64_t dca_seed, const ClassifierModels* models = nullptr,
+             const LocalisationMap* map = nullptr, std::uint64_t localisation_seed = 0);
   Controller(config::Config&&, std::uint64_t, std::uint64_t) = delete;  // would dangle
   Controller(config::Config&&, Vision, std::uint64_t, std::uint64_t,
-             const ClassifierModels* = nullptr) = delete;
+             const ClassifierModels* = nullptr, const LocalisationMap* = nullptr,
+             std::uint64_t = 0) = delete;
 
   /// One control cycle on the device's latest frame.
   CycleRecord step(const SensorFrame& frame);
@@ -62,6 +70,9 @@ class Controller {
     behaviours_.set_teleop(command, until_s);
   }
 
+  /// The localiser (its filter, with method mcl).
+  const Localiser& localiser() const { return localiser_; }
+
  private:
   Perception perception(const SensorFrame& frame) const;
 
@@ -70,6 +81,7 @@ class Controller {
   Vision vision_;
   SignalProcessor signals_;
   DeadReckoning odometry_;
+  Localiser localiser_;
   Behaviours behaviours_;
   Classifier classifier_;
   VisionResult seen_{};      ///< the latest image's, held between camera frames
