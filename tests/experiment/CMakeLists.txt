@@ -4,3 +4,8 @@ dcabot_add_test(dcabot_experiment_tests
 target_sources(dcabot_experiment_tests PRIVATE replay_test.cpp paired_test.cpp process_pool_test.cpp
                                                train_test.cpp compare_test.cpp)
 target_include_directories(dcabot_experiment_tests PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
+# The localisation runs (two of 600 s) in their own binary, so they run beside the others.
+dcabot_add_test(dcabot_localisation_tests
+  SOURCES localisation_test.cpp localisation_log_test.cpp
+  LIBS dcabot::experiment dcabot_sim dcabot_robot)
+target_include_directories(dcabot_localisation_tests PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
