@@ -23,3 +23,10 @@ add_executable(dcabot_classify_bench classify_bench.cpp)
 target_link_libraries(dcabot_classify_bench PRIVATE dcabot_experiment dcabot_render benchmark::benchmark)
 target_compile_definitions(dcabot_classify_bench PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dcabot_set_warnings(dcabot_classify_bench)
+
+# A run with and without MCL (robot.localisation.method), in one invocation.
+add_executable(dcabot_localisation_bench localisation_bench.cpp)
+target_link_libraries(dcabot_localisation_bench PRIVATE dcabot_experiment dcabot_robot dcabot_render
+                                                       benchmark::benchmark)
+target_compile_definitions(dcabot_localisation_bench PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+dcabot_set_warnings(dcabot_localisation_bench)
