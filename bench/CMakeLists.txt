@@ -30,3 +30,8 @@ target_link_libraries(dcabot_localisation_bench PRIVATE dcabot_experiment dcabot
                                                        benchmark::benchmark)
 target_compile_definitions(dcabot_localisation_bench PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dcabot_set_warnings(dcabot_localisation_bench)
+
+# The README's comparison of dead reckoning, MCL and the true pose (bench/localisation_compare.sh).
+add_executable(dcabot_localisation_compare localisation_compare.cpp)
+target_link_libraries(dcabot_localisation_compare PRIVATE dcabot_analysis fmt::fmt)
+dcabot_set_warnings(dcabot_localisation_compare)
