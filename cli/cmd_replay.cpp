@@ -73,7 +73,7 @@ const Registrar reg{
       sub->add_option("--set", opts->overrides,
                       "override a key of RUN_DIR/config.yaml (repeatable): dca.*, classifier.*, "
                       "analysis.*, robot.antigen.*, robot.vision.pamp_scale; with raw sensors "
-                      "also robot.vision.* and robot.signals.*")
+                      "also robot.vision.*, robot.signals.* and robot.localisation.*")
           ->type_name("KEY=VALUE")
           ->allow_extra_args(false);
       sub->add_option("--out", opts->out, "output folder (default: RUN_DIR-replay beside it)")

@@ -34,7 +34,9 @@ void check_hash(const std::string& recorded, const config::Config& config, Repla
       "the replay's configuration differs from the recording's in keys a {} replay cannot vary "
       "(only dca.*, classifier.*, analysis.*, robot.antigen.*, robot.vision.pamp_scale{} may "
       "change)",
-      what, level == ReplayLevel::sensors ? ", robot.vision.*, robot.signals.*" : ""));
+      what,
+      level == ReplayLevel::sensors ? ", robot.vision.*, robot.signals.*, robot.localisation.*"
+                                    : ""));
 }
 
 /// A stream read through once: every block and record checked before any output exists.

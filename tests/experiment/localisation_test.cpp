@@ -74,6 +74,10 @@ double run_done_value(const fs::path& dir, const std::string& line, const std::s
 }
 
 TEST(Localisation, MclHoldsThePoseOver600sWhereDeadReckoningDrifts) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The sanitizer build checks memory, and the 60 s cases below run the same code there.
+  GTEST_SKIP() << "two 600 s runs: checked in the Release build";
+#endif
   const fs::path normal = run("normal", "mcl", 0.001, 600);
   const fs::path drift10 = run("drift10", "mcl", 0.01, 600);
   const auto mcl = errors_m(normal, false), mcl10 = errors_m(drift10, false);
