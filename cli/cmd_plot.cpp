@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "dcabot/analysis/plot.hpp"
+#include "dcabot/experiment/sweep.hpp"
 
 namespace dcabot::cli {
 namespace {
@@ -13,12 +13,13 @@ const Registrar plot_reg{
       auto dir = std::make_shared<std::string>();
       auto* sub = app.add_subcommand(
           "plot",
-          "Redraw a sweep folder's figures with gnuplot: figure4.png, figure4_truepose.png, "
-          "map_MXXX.png per median and truth.png, each beside its .gp script. Recomputes "
-          "fpfn_by_median*.csv and summary*.csv from the run folders if they are missing.");
+          "Redraw a sweep folder's figures with gnuplot: figure4.png, figure4_truepose.png "
+          "(with 95% bands), effect_<factor>.png, map_MXXX.png per median and truth.png, each "
+          "beside its .gp script, from the complete run folders; rewrites the CSVs and "
+          "report.md.");
       sub->add_option("dir", *dir, "sweep folder (holding M###/runN/)")->required();
       sub->callback([dir] {
-        analysis::plot_sweep(*dir);
+        experiment::merge(*dir, true, std::cerr);
         std::cout << "plot: figures written in " << *dir << "\n";
       });
     }};

@@ -38,8 +38,7 @@ void sweep_command(const SweepCli& o) {
                                              : experiment::ProgressStyle::automatic;
   const auto result = experiment::sweep(config, options);
   for (const auto& f : result.failures)
-    std::cerr << fmt::format("dcabot: run {} failed: {}\n",
-                             experiment::run_folder(f.key).generic_string(), f.error);
+    std::cerr << fmt::format("dcabot: run {} failed: {}\n", f.folder.generic_string(), f.error);
   std::cerr << fmt::format("sweep: {} ran, {} already complete, {} failed; results in {}\n",
                            result.ran, result.skipped, result.failures.size(), result.dir.string());
   if (!result.failures.empty()) set_exit_status(1);

@@ -8,4 +8,5 @@ target_link_libraries(dcabot_experiment
   PUBLIC dcabot::config dcabot::analysis dcabot::classify dcabot_robot
   PRIVATE dcabot_sim dcabot_render dcabot_p3dx dcabot_media fmt::fmt Threads::Threads opencv_core
           opencv_imgproc)
+target_compile_definitions(dcabot_experiment PRIVATE DCABOT_VERSION="${PROJECT_VERSION}")
 dcabot_set_warnings(dcabot_experiment)

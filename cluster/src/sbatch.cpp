@@ -191,8 +191,6 @@ std::uint64_t parse_job_id(std::string_view parsable_output) {
   return id;
 }
 
-int sweep_run_count(const config::Config& config) {
-  return static_cast<int>(config.experiment.medians.size()) * config.experiment.runs_per_median;
-}
+int sweep_run_count(const config::Config& config) { return config::study_run_count(config); }
 
 }  // namespace dcabot::cluster

@@ -6,6 +6,7 @@
 
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "study_read.hpp"
 #include "yaml_read.hpp"
 #include "yaml_write.hpp"
 
@@ -37,10 +38,15 @@ Config parse_config(std::string_view yaml, const std::string& name, const fs::pa
   locations->file = name;
   detail::Context ctx{name, base_dir, detail::apply_overrides(root, overrides), locations.get(),
                       ""};
+  const std::optional<detail::StudyNodes> study = detail::take_study(root, ctx);
   Config c;
   detail::Reader reader(root, ctx, "");
   visit(reader, c);
   reader.finish();
+  if (study) {
+    detail::check_levels(root, ctx, *study);
+    c.study = study->study;
+  }
   c.locations = std::move(locations);
   return c;
 }
@@ -54,8 +60,10 @@ Config load_config(const fs::path& file, const std::vector<std::string>& overrid
 
 std::string to_yaml(const Config& config, EmitKeys keys) {
   Config c = config;  // visit() takes a mutable struct
-  return emit(
+  std::string text = emit(
       c, keys == EmitKeys::stable ? schema::new_keys_at_default(c) : std::vector<std::string>{});
+  if (config.study) text += study_yaml(*config.study);  // sweep layout: after the run's keys
+  return text;
 }
 
 std::string replay_text(const Config& config, schema::Replay level) {

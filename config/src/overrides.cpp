@@ -47,12 +47,20 @@ std::set<std::string> apply_overrides(YAML::Node& root, const std::vector<std::s
     if (eq == std::string::npos || eq == 0)
       throw InputError("--set " + text + ": expected key.path=value");
     const std::string path = text.substr(0, eq);
-    check_key(path, text);
+    // study.factors.KEY: KEY is one mapping key (dots and all); study.cpp checks it.
+    std::vector<std::string> keys;
+    if (path.rfind("study.factors.", 0) == 0 && path.size() > 14) {
+      keys = {"study", "factors", path.substr(14)};
+    } else if (path == "study.runs") {
+      keys = {"study", "runs"};
+    } else {
+      check_key(path, text);
+    }
     // An empty value is YAML's null: the reader refuses it ("got nothing"), never a default.
     const YAML::Node value = parse_yaml(text.substr(eq + 1), "--set " + path);
-    std::vector<std::string> keys;
     std::stringstream split(path);
-    for (std::string key; std::getline(split, key, '.');) keys.push_back(key);
+    if (keys.empty())
+      for (std::string key; std::getline(split, key, '.');) keys.push_back(key);
     YAML::Node node;
     node.reset(root);
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {

@@ -29,7 +29,7 @@ RunSeeds run_seeds(const config::Config& config, const RunKey& key) {
   const std::uint64_t base = config.experiment.seed;
   const auto median = static_cast<std::uint64_t>(key.median);
   const auto run = static_cast<std::uint64_t>(key.run);
-  const bool paired = config.sweep.pairing == config::Pairing::paired;
+  const bool paired = config.sweep.pairing != config::Pairing::independent;
   RunSeeds seeds;
   seeds.world =
       paired ? derive_seed(base, "world", {run}) : derive_seed(base, "world", {median, run});
@@ -99,6 +99,11 @@ RunSummary record_and_score(const RunModel& model, const config::Config& c, cons
 
 RunSummary run_one(const RunModel& model, const RunKey& key, const fs::path& dir,
                    const RunOptions& options, const RunHooks& hooks) {
+  return run_one(model, run_config(model.config(), key.median), key, dir, options, hooks);
+}
+
+RunSummary run_one(const RunModel& model, const config::Config& c, const RunKey& key,
+                   const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
   cv::setNumThreads(1);  // parallel runs, not parallel pixels
   // Every camera frame allocates and frees image-sized buffers (vision): keep
   // them in the heap instead of faulting in fresh pages each frame. With a
@@ -106,7 +111,6 @@ RunSummary run_one(const RunModel& model, const RunKey& key, const fs::path& dir
   // system time per 600 s run (measured: 2.8 s against 0.2 s).
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
-  const config::Config c = run_config(model.config(), key.median);  // referred to, not copied
   fs::create_directories(dir);
   clear_run_folder(dir);
   write_file_atomic(dir / "config.yaml", config::to_yaml(c));  // first: a cut run keeps it

@@ -244,6 +244,7 @@ TEST_F(SixtySecondRun, AStoppedRunKeepsItsRecordingAndNoRunDone) {
 
 TEST(RunSeeds, DependOnMedianAndRunUnlessPaired) {
   config::Config c;
+  c.sweep.pairing = config::Pairing::independent;
   const auto a = run_seeds(c, {30, 0}), b = run_seeds(c, {60, 0}), d = run_seeds(c, {30, 1});
   EXPECT_NE(a.world, b.world);
   EXPECT_NE(a.world, d.world);

@@ -19,6 +19,7 @@
 #include "dcabot/config/robot_spec.hpp"
 #include "dcabot/config/scenario.hpp"
 #include "dcabot/config/sensors_spec.hpp"
+#include "dcabot/config/study.hpp"
 #include "dcabot/dca/params.hpp"
 
 namespace dcabot::config {
@@ -61,20 +62,26 @@ void visit(Archive& a, ExperimentSpec& e) {
                 std::to_string(e.medians[i]) + " is listed twice");
 }
 
-enum class Pairing { independent, paired };
+/// automatic: the study planner (experiment/plan.hpp): common random numbers,
+/// one simulation per run index for cells that share a world; paired: the
+/// same seeds and sharing (the name of the first version); independent: every
+/// cell its own world.
+enum class Pairing { independent, paired, automatic };
 
 struct SweepSpec {
-  Pairing pairing{Pairing::independent};
+  Pairing pairing{Pairing::automatic};
 };
 
 inline constexpr schema::Choice<Pairing> kPairings[] = {{"independent", Pairing::independent},
-                                                        {"paired", Pairing::paired}};
+                                                        {"paired", Pairing::paired},
+                                                        {"auto", Pairing::automatic}};
 
 template <class Archive>
 void visit(Archive& a, SweepSpec& s) {
   a.choice(s.pairing, "pairing", kPairings,
-           {.help = "independent: each (median, run) its own world; paired: each run index "
-                    "simulated once, every median classified on it"});
+           {.help = "auto: run r of every cell shares its seeds, cells differing only in keys "
+                    "a stream replay varies share one simulation; paired: the same; "
+                    "independent: each cell and run its own world"});
 }
 
 enum class DeviceKind { sim, p3dx };
@@ -160,6 +167,8 @@ struct Config {
   AnalysisSpec analysis{};
   ClassifierSpec classifier{};
   P3dxSpec p3dx{};
+  /// The design of a sweep (config/study.hpp); outside the schema, absent in a run's config.
+  std::optional<StudySpec> study;
   /// Where each key was written (file:line:column), for errors found after
   /// loading (config/locations.hpp); null for a Config built in code.
   std::shared_ptr<const KeyLocations> locations;

@@ -104,5 +104,11 @@ class RunStopped : public std::runtime_error {
 /// exception goes on.
 RunSummary run_one(const RunModel& model, const RunKey& key, const std::filesystem::path& dir,
                    const RunOptions& options = {}, const RunHooks& hooks = {});
+/// The same with the run's whole configuration given (a study's cell): the
+/// model must have been built from a configuration with the same scenario,
+/// antigen grid, vision and analysis.
+RunSummary run_one(const RunModel& model, const config::Config& config, const RunKey& key,
+                   const std::filesystem::path& dir, const RunOptions& options = {},
+                   const RunHooks& hooks = {});
 
 }  // namespace dcabot::experiment

@@ -1,6 +1,7 @@
 #pragma once
-// The migration-median sweep (the paper's section 4): every median x run, N
-// at a time, resumable, and reproducible whatever N is; shards for clusters.
+// The sweep of a study (design.hpp; the paper's section 4 is its one-factor
+// case): every cell x run, N at a time, simulated or replayed as the planner
+// says, resumable, and reproducible whatever N is; shards for clusters.
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
+#include "dcabot/experiment/design.hpp"
 #include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/run.hpp"
 
@@ -24,6 +26,8 @@ Shard parse_shard(const std::string& text);
 /// Medians ascending, then run indices ascending.
 std::vector<RunKey> run_list(const config::Config& config);
 std::vector<RunKey> shard_runs(const std::vector<RunKey>& runs, const Shard& shard);
+/// Job k of the list (job_list order) belongs to shard k mod count.
+std::vector<Job> shard_jobs(const std::vector<Job>& jobs, const Shard& shard);
 
 enum class ProgressStyle { automatic, bar, lines, quiet };
 
@@ -44,13 +48,15 @@ struct SweepOptions {
 
 struct RunFailure {
   RunKey key;
+  std::filesystem::path folder;  ///< relative to the sweep folder: "M030/run2"
   std::string error;
 };
 
 struct SweepResult {
   std::filesystem::path dir;
   int ran{0};
-  int skipped{0};  ///< complete already
+  int skipped{0};    ///< complete already
+  int simulated{0};  ///< of the runs made, how many were simulated (the others replayed)
   std::vector<RunFailure> failures;
 };
 
@@ -65,11 +71,12 @@ struct MergeResult {
   std::vector<RunKey> missing;  ///< runs without a complete, verified folder
 };
 
-/// Builds the sweep-level CSVs and figures from the complete run folders of
-/// `dir` (each checked by verify_run: one that fails is named in `log` and
-/// left out); lists missing runs. The model (configuration and theoretical
-/// model) is the sweep's, or else rebuilt from the first complete run folder.
+/// Builds the sweep-level CSVs, figures and report.md from the complete run
+/// folders of `dir` (each checked by verify_run: one that fails is named in
+/// `log` and left out); lists missing runs. The design is the sweep's, or else
+/// rebuilt from the sweep's config.yaml, or from the first complete run
+/// folder (a one-factor sweep of medians).
 MergeResult merge(const std::filesystem::path& dir, bool figures, std::ostream& log,
-                  const RunModel* model = nullptr);
+                  const Design* design = nullptr);
 
 }  // namespace dcabot::experiment

@@ -1,0 +1,201 @@
+// A study's figures (bands, main effects) and report.md (study_results.hpp).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "dcabot/analysis/plot_stats.hpp"
+#include "dcabot/analysis/stats.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/common/hash.hpp"
+#include "dcabot/config/load.hpp"
+#include "study_compare.hpp"
+#include "study_results.hpp"
+
+#ifndef DCABOT_VERSION
+#error "DCABOT_VERSION must be defined (the project's version)"
+#endif
+
+namespace dcabot::experiment {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Rate = std::optional<double>;
+
+/// "effect_dca.migration.median": a plain file stem for a factor's key.
+std::string effect_name(const std::string& key) {
+  std::string out = "effect_";
+  for (char c : key) out += std::isalnum(static_cast<unsigned char>(c)) || c == '.' ? c : '_';
+  return out;
+}
+
+void plot_bands_of(const fs::path& dir, const Design& design, const StudyResults& results,
+                   int source) {
+  std::vector<analysis::BandSeries> series;
+  for (std::size_t c = 0; c < design.cells.size(); ++c) {
+    const auto& runs = results.cells[c].runs[source];
+    series.push_back({design.cells[c].label,
+                      {analysis::band_over_runs(runs, &analysis::FpfnRow::fp_rate),
+                       analysis::band_over_runs(runs, &analysis::FpfnRow::fn_rate)}});
+  }
+  analysis::BandFigure figure;
+  figure.name = source == 0 ? "figure4" : "figure4_truepose";
+  figure.title = fmt::format("FP and FN rate, mean and 95% interval over {} runs{}", design.runs,
+                             source == 0 ? "" : " (true pose)");
+  analysis::plot_bands(dir, figure, series);
+}
+
+analysis::EffectPoint effect_point(const CellResults& cell, Metric m) {
+  std::vector<Rate> present;
+  for (std::size_t r = 0; r < cell.complete.size(); ++r)
+    if (cell.complete[r]) present.push_back(cell.values[0][m][r]);
+  const analysis::Summary s = analysis::summarise(present);
+  return {s.mean, s.ci};
+}
+
+void plot_effect(const fs::path& dir, const Design& design, const StudyResults& results,
+                 std::size_t f) {
+  analysis::EffectFigure figure;
+  figure.name = effect_name(design.factors[f].key);
+  figure.title = "final rates by " + design.factors[f].key + " (mean, 95% interval)";
+  figure.factor = design.factors[f].key;
+  figure.levels = design.factors[f].levels;
+  std::vector<analysis::EffectSeries> series;
+  for (const Cell& cell : design.cells) {
+    if (cell.index[f] != 0) continue;  // one series per combination of the other factors
+    analysis::EffectSeries s;
+    for (std::size_t k = 0; k < design.factors.size(); ++k)
+      if (k != f)
+        s.title += (s.title.empty() ? "" : " ") + design.factors[k].key + "=" + cell.levels[k];
+    if (s.title.empty()) s.title = "all runs";
+    s.panels.resize(2);
+    for (std::size_t level = 0; level < figure.levels.size(); ++level) {
+      std::vector<std::size_t> index = cell.index;
+      index[f] = level;
+      const CellResults& r = results.cells[cell_of(design, index)];
+      s.panels[0].push_back(effect_point(r, final_fp));
+      s.panels[1].push_back(effect_point(r, final_fn));
+    }
+    series.push_back(std::move(s));
+  }
+  analysis::plot_main_effect(dir, figure, series);
+}
+
+std::string estimate(const CellResults& cell, int source, Metric m) {
+  std::vector<Rate> present;
+  for (std::size_t r = 0; r < cell.complete.size(); ++r)
+    if (cell.complete[r]) present.push_back(cell.values[source][m][r]);
+  const analysis::Summary s = analysis::summarise(present);
+  if (!s.mean) return "undefined";
+  std::string text = format_fixed(*s.mean, 3);
+  if (s.ci)
+    text += fmt::format(" [{}, {}]", format_fixed(s.ci->lower, 3), format_fixed(s.ci->upper, 3));
+  if (s.undefined) text += fmt::format(" ({} undef.)", s.undefined);
+  return text;
+}
+
+std::string design_section(const Design& design) {
+  const config::Config& c = design.cells.front().config;
+  const char* pairing = c.sweep.pairing == config::Pairing::independent ? "independent"
+                        : c.sweep.pairing == config::Pairing::paired    ? "paired"
+                                                                        : "auto";
+  std::string out = "## Design\n\n| factor | levels |\n|---|---|\n";
+  for (const auto& f : design.factors) {
+    std::string levels;
+    for (const auto& l : f.levels) levels += (levels.empty() ? "" : ", ") + l;
+    out += fmt::format("| `{}` | {} |\n", f.key, levels);
+  }
+  const char* seeds =
+      c.sweep.pairing == config::Pairing::independent
+          ? "each cell and run its own world"
+          : "common random numbers: run r of every cell that shares a world uses its seeds, "
+            "and one simulation, replayed for the others";
+  out += fmt::format(
+      "\n- {} cells x {} runs = {} runs of {} s each\n- pairing: `{}` ({}); base seed "
+      "`experiment.seed` = {}\n- dcabot {}; configuration hash (FNV-1a 64 of config.yaml): "
+      "`{:016x}`\n\n",
+      design.cells.size(), design.runs, design.cells.size() * static_cast<std::size_t>(design.runs),
+      format_double(c.experiment.duration_s), pairing, seeds, design.seed, DCABOT_VERSION,
+      design.config_hash);
+  return out;
+}
+
+std::string summary_section(const Design& design, const StudyResults& results) {
+  std::string out =
+      "## Summary\n\nMean over the runs and Student-t 95% confidence interval "
+      "(`summary.csv`; `summary_truepose.csv` against the true pose).\n\n| cell | runs | final FP "
+      "| "
+      "final FN | time-avg FP | time-avg FN | final FP, true pose | final FN, true pose |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t c = 0; c < design.cells.size(); ++c) {
+    const CellResults& r = results.cells[c];
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", design.cells[c].label,
+                       std::count(r.complete.begin(), r.complete.end(), true),
+                       estimate(r, 0, final_fp), estimate(r, 0, final_fn), estimate(r, 0, avg_fp),
+                       estimate(r, 0, avg_fn), estimate(r, 1, final_fp), estimate(r, 1, final_fn));
+  }
+  return out + "\n";
+}
+
+std::string comparisons_section(const std::vector<ComparisonRow>& rows) {
+  std::vector<const ComparisonRow*> ranked;
+  for (const auto& row : rows)
+    if (row.comparison.result.p_value && row.comparison.difference.mean) ranked.push_back(&row);
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto* a, const auto* b) {
+    return *a->comparison.result.p_value < *b->comparison.result.p_value;
+  });
+  std::string out =
+      "## Strongest comparisons\n\nPaired by run index (common random numbers): mean of a - b, "
+      "Student-t 95% interval, two-sided sign-flip p-value. The ten smallest p-values of "
+      "`comparisons.csv`; with many comparisons some small p-values are expected by chance.\n\n";
+  if (ranked.empty())
+    return out + "No comparison has a p-value (one level per factor, or too few runs).\n\n";
+  out +=
+      "| factor | a | b | at | rate | pairs | a - b | 95% CI | p "
+      "|\n|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < std::min<std::size_t>(10, ranked.size()); ++i) {
+    const ComparisonRow& r = *ranked[i];
+    const auto& d = r.comparison.difference;
+    out += fmt::format(
+        "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.factor, r.level_a, r.level_b,
+        r.at.empty() ? "-" : r.at, kMetricNames[r.metric], r.comparison.pairs,
+        format_fixed(*d.mean, 3),
+        d.ci ? fmt::format("[{}, {}]", format_fixed(d.ci->lower, 3), format_fixed(d.ci->upper, 3))
+             : "-",
+        fmt::format("{:.3g}", *r.comparison.result.p_value));
+  }
+  return out + "\n";
+}
+
+std::string figures_section(const Design& design) {
+  std::string out =
+      "## Figures\n\nFP rate (left) and FN rate (right) over time, mean and shaded 95% interval "
+      "per cell:\n\n![Figure 4 with 95% bands](figure4.png)\n\nAgainst the true pose:\n\n"
+      "![Figure 4, true pose](figure4_truepose.png)\n\n";
+  for (const auto& f : design.factors)
+    out += fmt::format("Final rates by `{}`:\n\n![main effect of {}]({}.png)\n\n", f.key, f.key,
+                       effect_name(f.key));
+  return out;
+}
+
+}  // namespace
+
+void plot_study(const fs::path& dir, const Design& design, const StudyResults& results) {
+  plot_bands_of(dir, design, results, 0);
+  plot_bands_of(dir, design, results, 1);
+  for (std::size_t f = 0; f < design.factors.size(); ++f) plot_effect(dir, design, results, f);
+}
+
+void write_report(const fs::path& dir, const Design& design, const StudyResults& results,
+                  bool figures) {
+  std::string out = fmt::format("# Study {}\n\n", design.cells.front().config.experiment.name);
+  out += design_section(design);
+  out += summary_section(design, results);
+  out += comparisons_section(compare_levels(design, results));
+  if (figures) out += figures_section(design);
+  out += "Written by `dcabot sweep`, `merge` and `plot` from the complete run folders.\n";
+  write_file_atomic(dir / "report.md", out);
+}
+
+}  // namespace dcabot::experiment

@@ -1,0 +1,51 @@
+#pragma once
+// A study's results across runs: per cell the final and time-averaged FP and
+// FN rates of every complete run (summary.csv: n, mean, sd, Student-t 95%
+// interval, undefined count), paired comparisons between the levels of each
+// factor at every combination of the others (comparisons.csv: mean
+// difference, its t interval, sign-flip p-value with a seed derived from the
+// comparison), Figure 4 with 95% bands, a main-effect plot per factor, and
+// report.md. Memory: each complete run's fpfn rows (one per report time).
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/experiment/design.hpp"
+
+namespace dcabot::experiment {
+
+/// The rates summarised per run: final (last report) and time-averaged, FP and FN.
+enum Metric { final_fp, final_fn, avg_fp, avg_fn };
+inline constexpr std::array<const char*, 4> kMetricNames{"final_fp", "final_fn", "avg_fp",
+                                                         "avg_fn"};
+
+struct CellResults {
+  /// [0] against the robot's antigen (fpfn.csv), [1] the true pose's (fpfn_truepose.csv).
+  std::array<std::vector<analysis::RunSeries>, 2> runs;
+  /// [source][metric][run index]: none when the run is missing or the rate undefined.
+  std::array<std::array<std::vector<std::optional<double>>, 4>, 2> values;
+  std::vector<bool> complete;  ///< per run index
+};
+
+struct StudyResults {
+  std::vector<CellResults> cells;  ///< as Design::cells
+};
+
+StudyResults collect_results(const std::filesystem::path& dir, const Design& design,
+                             const std::vector<Job>& complete);
+
+/// summary.csv, summary_truepose.csv, comparisons.csv.
+void write_study_tables(const std::filesystem::path& dir, const Design& design,
+                        const StudyResults& results);
+
+/// figure4.png and figure4_truepose.png with bands, effect_<factor>.png per factor.
+void plot_study(const std::filesystem::path& dir, const Design& design,
+                const StudyResults& results);
+
+/// report.md (figures linked when `figures`).
+void write_report(const std::filesystem::path& dir, const Design& design,
+                  const StudyResults& results, bool figures);
+
+}  // namespace dcabot::experiment

@@ -1,0 +1,161 @@
+// The planner: one simulation per world and run index, every other cell
+// replayed on its stream, must give the very folders that separate run_one
+// calls give; for the medians (pairing paired) and for a stream-level factor
+// (dca.cells) under auto. independent simulates every run.
+#include "plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "dcabot/common/files.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/experiment/design.hpp"
+#include "dcabot/experiment/run.hpp"
+#include "folders.hpp"
+
+namespace dcabot::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kRoot = DCABOT_SOURCE_DIR;
+
+fs::path temp_dir(const std::string& name) { return testing::temp_dir("plan", name); }
+
+using testing::tree;
+
+config::Config base(std::vector<std::string> extra) {
+  std::vector<std::string> sets{"experiment.medians=[15, 60]", "experiment.runs_per_median=2",
+                                "experiment.duration_s=15"};
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  return config::load_config(kRoot / "experiments.yaml", sets);
+}
+
+PlanResult plan(const Design& design, const std::vector<Job>& todo, const fs::path& dir, int jobs) {
+  std::ostream null_stream(nullptr);
+  Progress progress(null_stream, false, static_cast<int>(todo.size()), 15.0);
+  return run_plan(design, todo, dir, jobs, progress);
+}
+
+/// Every job of the design as a separate run_one into `dir`.
+void run_separately(const Design& design, const fs::path& dir) {
+  for (const Job& job : job_list(design)) {
+    const Cell& cell = design.cells[job.cell];
+    run_one(*design.models[cell.model], cell.config, job_key(design, job),
+            dir / job_folder(design, job));
+  }
+}
+
+void expect_same_trees(const fs::path& a, const fs::path& b, std::size_t files) {
+  const auto ta = tree(a), tb = tree(b);
+  EXPECT_EQ(ta.size(), files);
+  ASSERT_EQ(ta.size(), tb.size());
+  for (const auto& [name, bytes] : tb) EXPECT_EQ(ta.at(name), bytes) << name;
+}
+
+TEST(Plan, PairedMediansEqualSeparateRunsByteForByte) {
+  const Design design = make_design(base({"sweep.pairing=paired"}));
+  const fs::path planned = temp_dir("paired"), separate = temp_dir("paired_separate");
+  const PlanResult result = plan(design, job_list(design), planned, 2);
+  EXPECT_TRUE(result.failures.empty());
+  EXPECT_EQ(result.simulated, 2);
+  EXPECT_EQ(result.replayed, 2);
+  run_separately(design, separate);
+  expect_same_trees(planned, separate, 4u * 9u);  // config, 6 CSVs, stream.bin, run.done per run
+  const auto p = tree(planned);
+  EXPECT_EQ(p.at("M015/run0/signals.csv"), p.at("M060/run0/signals.csv"));  // one path per run
+  EXPECT_NE(p.at("M015/run0/signals.csv"), p.at("M015/run1/signals.csv"));
+  EXPECT_NE(p.at("M015/run0/presentations.csv"), p.at("M060/run0/presentations.csv"));
+  fs::remove_all(planned), fs::remove_all(separate);
+}
+
+TEST(Plan, AutoReplaysAStreamFactorAndEqualsSeparateRuns) {
+  const Design design = make_design(
+      base({"experiment.medians=[30]", "sweep.pairing=auto", "study.factors.dca.cells=[40, 100]"}));
+  ASSERT_EQ(design.cells.size(), 2u);
+  EXPECT_EQ(design.cells[0].folder.generic_string(), "M030/dca.cells=40");
+  EXPECT_EQ(design.cells[0].world, design.cells[1].world);
+  EXPECT_EQ(design.cells[0].config.experiment.seed, 2007u);  // one world: the base seed
+  const fs::path planned = temp_dir("auto"), separate = temp_dir("auto_separate");
+  const PlanResult result = plan(design, job_list(design), planned, 2);
+  EXPECT_TRUE(result.failures.empty());
+  EXPECT_EQ(result.simulated, 2);
+  EXPECT_EQ(result.replayed, 2);
+  run_separately(design, separate);
+  expect_same_trees(planned, separate, 4u * 9u);
+  const auto p = tree(planned);
+  EXPECT_EQ(p.at("M030/dca.cells=40/run1/signals.csv"),
+            p.at("M030/dca.cells=100/run1/signals.csv"));
+  EXPECT_NE(p.at("M030/dca.cells=40/run1/presentations.csv"),
+            p.at("M030/dca.cells=100/run1/presentations.csv"));
+  fs::remove_all(planned), fs::remove_all(separate);
+}
+
+TEST(Plan, AWorldFactorGivesEachWorldItsOwnSeedAndSimulation) {
+  const Design design =
+      make_design(base({"experiment.medians=[30]", "experiment.runs_per_median=1",
+                        "study.factors.sensors.encoders.scale_error_sigma=[0.001, 0.01]"}));
+  ASSERT_EQ(design.cells.size(), 2u);
+  EXPECT_NE(design.cells[0].world, design.cells[1].world);
+  EXPECT_NE(design.cells[0].config.experiment.seed, design.cells[1].config.experiment.seed);
+  const fs::path dir = temp_dir("world");
+  const PlanResult result = plan(design, job_list(design), dir, 2);
+  EXPECT_EQ(result.simulated, 2);
+  EXPECT_EQ(result.replayed, 0);
+  fs::remove_all(dir);
+}
+
+TEST(Plan, IndependentSimulatesEveryRunWithItsOwnSeeds) {
+  const Design design =
+      make_design(base({"experiment.medians=[30]", "experiment.runs_per_median=1",
+                        "sweep.pairing=independent", "study.factors.dca.cells=[40, 100]"}));
+  EXPECT_NE(design.cells[0].config.experiment.seed, design.cells[1].config.experiment.seed);
+  const fs::path dir = temp_dir("independent");
+  const PlanResult result = plan(design, job_list(design), dir, 2);
+  EXPECT_EQ(result.simulated, 2);
+  EXPECT_EQ(result.replayed, 0);
+  EXPECT_NE(read_file(dir / "M030/dca.cells=40/run0/signals.csv"),
+            read_file(dir / "M030/dca.cells=100/run0/signals.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(Plan, ResumeReplaysACompleteFolderStreamWithoutSimulating) {
+  const Design design = make_design(base({"sweep.pairing=paired"}));
+  const fs::path dir = temp_dir("resume");
+  plan(design, job_list(design), dir, 1);
+  const auto before = tree(dir);
+  fs::remove_all(dir / "M060/run1");
+  fs::remove(dir / "M060/run0/run.done");  // interrupted before its last file
+  const PlanResult result = plan(design, {{1, 0}, {1, 1}}, dir, 2);
+  EXPECT_TRUE(result.failures.empty());
+  EXPECT_EQ(result.simulated, 0);
+  EXPECT_EQ(result.replayed, 2);
+  EXPECT_EQ(tree(dir), before);
+  fs::remove_all(dir);
+}
+
+TEST(Plan, AFailedSimulationFailsItsReplaysAndSaysWhy) {
+  const Design design = make_design(base({"sweep.pairing=paired"}));
+  const fs::path dir = temp_dir("failed");
+  fs::create_directories(dir);
+  write_file_atomic(dir / "M015", "a file where run 0's simulation should go");
+  const PlanResult result = plan(design, job_list(design), dir, 2);
+  // M015/run0 and M015/run1 simulate (and fail); M060/run0 and run1 cannot replay.
+  ASSERT_EQ(result.failures.size(), 4u);
+  for (const auto& f : result.failures)
+    if (f.key.median == 60) {
+      EXPECT_TRUE(fs::is_regular_file(dir / f.folder / "error.txt"));
+      EXPECT_NE(f.error.find("was not simulated"), std::string::npos) << f.error;
+    }
+  fs::remove_all(dir);
+}
+
+TEST(PlanModel, ABadTrainingImageFailsBeforeAnyFolder) {
+  auto c = config::load_config(kRoot / "experiments.yaml");
+  c.robot.vision.training_image = "/nonexistent/training.png";
+  EXPECT_THROW(make_design(c), InputError);
+}
+
+}  // namespace
+}  // namespace dcabot::experiment
