@@ -1,0 +1,89 @@
+// A study's tables against hand computation: summary.csv's Student-t interval
+// of a textbook sample, undefined rates counted apart, and comparisons.csv's
+// paired difference with its exact sign-flip p-value.
+#include "study_results.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "dcabot/analysis/fpfn.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/config/load.hpp"
+#include "folders.hpp"
+#include "study_compare.hpp"
+
+namespace dcabot::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kRoot = DCABOT_SOURCE_DIR;
+
+/// A run folder's fpfn.csv with one report at 1 s and one at 2 s (final).
+void write_run(const fs::path& dir, std::optional<double> fp_early, std::optional<double> fp,
+               std::optional<double> fn) {
+  std::vector<analysis::FpfnRow> rows(2);
+  rows[0].t_s = 1, rows[0].fp_rate = fp_early, rows[0].fn_rate = fn;
+  rows[1].t_s = 2, rows[1].fp_rate = fp, rows[1].fn_rate = fn;
+  fs::create_directories(dir);
+  write_file_atomic(dir / "fpfn.csv", analysis::fpfn_csv(rows));
+  write_file_atomic(dir / "fpfn_truepose.csv", analysis::fpfn_csv(rows));
+}
+
+std::string line(const std::string& text, int n) {
+  std::size_t start = 0;
+  for (int i = 0; i < n; ++i) start = text.find('\n', start) + 1;
+  return text.substr(start, text.find('\n', start) - start);
+}
+
+TEST(StudyResults, SummaryAndComparisonsMatchHandComputation) {
+  const Design design = make_design(
+      config::load_config(kRoot / "experiments.yaml",
+                          {"experiment.medians=[15, 60]", "experiment.runs_per_median=5"}),
+      false);
+  const fs::path dir = testing::temp_dir("study", "results");
+  // M15: final FP 0.1 .. 0.5 (mean 0.3, sd sqrt(0.025)); FN undefined in run 4.
+  // M60: each 0.1 lower, so every paired difference M15 - M60 is +0.1.
+  for (int r = 0; r < 5; ++r) {
+    const double fp = 0.1 * (r + 1);
+    write_run(dir / "M015" / ("run" + std::to_string(r)), 0.5, fp,
+              r == 4 ? std::nullopt : std::optional(0.25));
+    write_run(dir / "M060" / ("run" + std::to_string(r)), 0.5, fp - 0.1, 0.25);
+  }
+  const StudyResults results = collect_results(dir, design, job_list(design));
+  write_study_tables(dir, design, results);
+  const std::string summary = read_file(dir / "summary.csv");
+  EXPECT_EQ(line(summary, 0).substr(0, 60),
+            "dca.migration.median,runs,final_fp_n,final_fp_undefined,fina");
+  // t(0.975, 4) = 2.776445; half width 2.776445 * sqrt(0.025) / sqrt(5) = 0.196324.
+  EXPECT_EQ(line(summary, 1).substr(0, 78),
+            "15,5,5,0,0.300000,0.158114,0.103676,0.496324,4,1,0.250000,0.000000,0.250000,0.");
+  // The time average of run r is (0.5 + fp) / 2: mean 0.4, half the final's interval.
+  EXPECT_NE(line(summary, 1).find(",5,0,0.400000,0.079057,0.301838,0.498162,"), std::string::npos)
+      << line(summary, 1);
+  const std::string comparisons = read_file(dir / "comparisons.csv");
+  // Five differences of +0.1: only the all-plus and all-minus sign vectors are
+  // as extreme, p = 2 / 2^5 exactly; sd 0, so the interval is the point.
+  EXPECT_EQ(line(comparisons, 1),
+            "dca.migration.median,15,60,,final_fp,5,0,0.100000,0.000000,0.100000,0.100000,"
+            "0.062500,exact");
+  EXPECT_EQ(line(comparisons, 2).substr(0, 52),
+            "dca.migration.median,15,60,,final_fn,4,1,0.000000,0.");
+  fs::remove_all(dir);
+}
+
+TEST(StudyResults, CellIndexIsTheCartesianPositionLastFactorFastest) {
+  const Design design = make_design(
+      config::load_config(kRoot / "experiments.yaml",
+                          {"experiment.medians=[15, 60]", "study.factors.dca.cells=[10, 20, 30]"}),
+      false);
+  ASSERT_EQ(design.cells.size(), 6u);
+  EXPECT_EQ(design.cells[4].folder.generic_string(), "M060/dca.cells=20");
+  EXPECT_EQ(design.cells[4].config.dca.cells, 20);
+  EXPECT_EQ(design.cells[4].config.dca.migration_median, 60);
+  EXPECT_EQ(cell_of(design, {1, 1}), 4u);
+  EXPECT_EQ(design.cells[4].label, "M60 dca.cells=20");
+}
+
+}  // namespace
+}  // namespace dcabot::experiment
