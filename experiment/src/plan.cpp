@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -18,6 +16,8 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/cycle_stream.hpp"
 #include "dcabot/experiment/replay.hpp"
+#include "process_pool.hpp"
+#include "progress.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -27,182 +27,180 @@ namespace {
 struct Task {
   Job job;
   bool simulate{true};
-  std::size_t source{0};  ///< replay: the (group, run) slot whose stream it reads
+  fs::path source;  ///< replay: the folder whose stream it reads
 };
 
-/// A (group, run) slot's stream: where it is once known, or why there is none.
-struct Slot {
-  bool settled{false};
-  std::optional<fs::path> stream;
-  std::string error;
-};
-
-class Planner {
- public:
-  Planner(const Design& design, const fs::path& dir, Progress& progress)
-      : design_(design), dir_(dir), progress_(progress) {}
-
-  /// The tasks of `todo`: a simulation per group and run index unless a
-  /// complete folder has its stream, every other job of the slot a replay.
-  std::vector<Task> plan(const std::vector<Job>& todo, bool share) {
-    std::vector<Task> sims, replays;
-    std::map<std::pair<std::size_t, int>, std::size_t> slot_of;
-    for (const Job& job : todo) {
-      if (!share) {
-        sims.push_back({job, true, 0});
-        continue;
-      }
-      const auto key = std::pair(group(job.cell), job.run);
-      if (const auto it = slot_of.find(key); it != slot_of.end()) {
-        replays.push_back({job, false, it->second});
-        continue;
-      }
-      slot_of[key] = slots_.size();
-      slots_.emplace_back();
-      if (auto found = reusable_stream(job, todo)) {
-        slots_.back() = {true, std::move(found), {}};
-        replays.push_back({job, false, slot_of[key]});
-      } else {
-        sims.push_back({job, true, slot_of[key]});
-      }
+/// The tasks of `todo`, simulations first: one per group and run index unless
+/// a complete folder of the group has that run's stream; the rest replays.
+std::vector<Task> plan_tasks(const Design& design, const std::vector<Job>& todo,
+                             const fs::path& dir) {
+  const bool share = design.cells[0].config.sweep.pairing != config::Pairing::independent;
+  std::vector<Task> sims, replays;
+  std::map<std::pair<std::string, int>, fs::path> stream_of;  // (world, run) -> folder
+  for (const Job& job : todo) {
+    if (!share) {
+      sims.push_back({job, true, {}});
+      continue;
     }
-    sims.insert(sims.end(), replays.begin(), replays.end());  // every stream's maker first
-    return sims;
-  }
-
-  void perform(const Task& task) {
-    const Cell& cell = design_.cells[task.job.cell];
-    const RunModel& model = *design_.models[cell.model];
-    const RunKey key = job_key(design_, task.job);
-    if (task.simulate) {
-      double sim_s = 0;
-      const bool ok = attempt(task.job, "simulated", [&](const fs::path& run_dir) {
-        RunHooks hooks;
-        hooks.on_second = [&](double t_s) {
-          progress_.add_sim_seconds(t_s - sim_s);
-          sim_s = t_s;
-        };
-        return run_one(model, cell.config, key, run_dir, {}, hooks);
-      });
-      progress_.add_sim_seconds(cell.config.experiment.duration_s - sim_s);
-      if (!slots_.empty())
-        settle(task.source, ok ? std::optional(dir_ / job_folder(design_, task.job) / kStreamFile)
-                               : std::nullopt);
-      return;
+    const auto key = std::pair(design.cells[job.cell].world, job.run);
+    if (const auto it = stream_of.find(key); it != stream_of.end()) {
+      replays.push_back({job, false, it->second});
+      continue;
     }
-    const std::optional<fs::path> stream = wait_for(task.source);
-    attempt(task.job, "replayed", [&](const fs::path& run_dir) {
-      if (!stream)
-        throw std::runtime_error(fmt::format(
-            "run {} of this world was not simulated (its simulation failed)", task.job.run));
-      const StreamHeader header = CycleStreamReader(*stream).header();
-      return replay_stream(model, cell.config, *stream,
-                           replay_seeds(cell.config, header, std::nullopt), run_dir);
-    });
-    progress_.add_sim_seconds(cell.config.experiment.duration_s);
-  }
-
-  std::vector<RunFailure> failures() const { return failures_; }
-
- private:
-  std::size_t group(std::size_t cell) {
-    const auto [it, added] = groups_.emplace(design_.cells[cell].world, groups_.size());
-    return it->second;
-  }
-
-  /// The stream of a complete folder of the job's group and run that is not to be redone.
-  std::optional<fs::path> reusable_stream(const Job& job, const std::vector<Job>& todo) {
-    for (std::size_t c = 0; c < design_.cells.size(); ++c) {
+    for (std::size_t c = 0; c < design.cells.size(); ++c) {  // a complete folder to reuse?
       const Job other{c, job.run};
-      if (design_.cells[c].world != design_.cells[job.cell].world ||
+      if (design.cells[c].world != key.first ||
           std::find(todo.begin(), todo.end(), other) != todo.end())
         continue;
-      const fs::path folder = dir_ / job_folder(design_, other);
-      if (run_complete(folder, config::to_yaml(design_.cells[c].config)))
-        return folder / kStreamFile;
-    }
-    return std::nullopt;
-  }
-
-  void settle(std::size_t slot, std::optional<fs::path> stream) {
-    {
-      std::lock_guard lock(mutex_);
-      slots_[slot].settled = true;
-      slots_[slot].stream = std::move(stream);
-    }
-    settled_.notify_all();
-  }
-
-  /// Waits for the slot's simulation, which a worker has taken already (simulations come first).
-  std::optional<fs::path> wait_for(std::size_t slot) {
-    std::unique_lock lock(mutex_);
-    settled_.wait(lock, [&] { return slots_[slot].settled; });
-    return slots_[slot].stream;
-  }
-
-  bool attempt(const Job& job, const char* how,
-               const std::function<RunSummary(const fs::path&)>& make) {
-    const fs::path folder = job_folder(design_, job);
-    const fs::path run_dir = dir_ / folder;
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      fs::remove_all(run_dir);
-      const RunSummary s = make(run_dir);
-      const double wall_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      progress_.run_finished(fmt::format(
-          "{} done ({}): {} presentations, {} antigen types, {} collisions, final FP {} FN {} "
-          "({:.2f} s)",
-          folder.generic_string(), how, s.presentations, s.antigen_types, s.collisions,
-          analysis::rate_text(s.final_fp_rate, 3), analysis::rate_text(s.final_fn_rate, 3),
-          wall_s));
-      return true;
-    } catch (const std::exception& e) {
-      std::error_code ec;
-      fs::create_directories(run_dir, ec);
-      try {
-        if (!fs::exists(run_dir / kErrorFile))  // run_one wrote a fuller one
-          write_file_atomic(run_dir / kErrorFile, std::string(e.what()) + "\n");
-      } catch (...) {  // the failure is still reported below
+      const fs::path folder = dir / job_folder(design, other);
+      if (run_complete(folder, config::to_yaml(design.cells[c].config))) {
+        stream_of[key] = folder;
+        break;
       }
-      progress_.run_finished(fmt::format("{} FAILED: {}", folder.generic_string(), e.what()));
-      std::lock_guard lock(mutex_);
-      failures_.push_back({job_key(design_, job), folder, e.what()});
-      return false;
+    }
+    if (const auto it = stream_of.find(key); it != stream_of.end()) {
+      replays.push_back({job, false, it->second});
+    } else {
+      stream_of[key] = dir / job_folder(design, job);
+      sims.push_back({job, true, {}});
     }
   }
+  sims.insert(sims.end(), replays.begin(), replays.end());
+  return sims;
+}
 
-  const Design& design_;
-  const fs::path& dir_;
-  Progress& progress_;
-  std::map<std::string, std::size_t> groups_;
-  std::vector<Slot> slots_;
-  std::mutex mutex_;
-  std::condition_variable settled_;
-  std::vector<RunFailure> failures_;
-};
+/// error.txt of a run that failed before run_one could write a fuller one.
+void write_error_note(const fs::path& run_dir, const std::string& what) {
+  std::error_code ec;
+  fs::create_directories(run_dir, ec);
+  try {
+    if (!fs::exists(run_dir / kErrorFile)) write_file_atomic(run_dir / kErrorFile, what + "\n");
+  } catch (...) {  // the failure is still reported by the caller
+  }
+}
+
+RunSummary replay_task(const Cell& cell, const RunModel& model, const Task& task,
+                       const fs::path& run_dir) {
+  if (!fs::exists(task.source / kRunDoneFile))
+    throw std::runtime_error(
+        fmt::format("{}: this world's run {} was not simulated (its "
+                    "simulation failed)",
+                    task.source.string(), task.job.run));
+  const fs::path stream = task.source / kStreamFile;
+  const StreamHeader header = CycleStreamReader(stream).header();
+  return replay_stream(model, cell.config, stream, replay_seeds(cell.config, header, std::nullopt),
+                       run_dir);
+}
+
+/// One task, in a thread or a worker process: its line and simulated seconds
+/// go to `report`; a failure leaves error.txt and throws.
+void perform(const Design& design, const Task& task, const fs::path& dir, TaskReport& report) {
+  const Cell& cell = design.cells[task.job.cell];
+  const RunModel& model = *design.models[cell.model];
+  const fs::path folder = job_folder(design, task.job);
+  const fs::path run_dir = dir / folder;
+  const double duration_s = cell.config.experiment.duration_s;
+  const auto start = std::chrono::steady_clock::now();
+  double sim_s = 0;
+  try {
+    fs::remove_all(run_dir);
+    RunHooks hooks;
+    hooks.on_second = [&](double t_s) {
+      report.add_sim_seconds(t_s - sim_s);
+      sim_s = t_s;
+    };
+    const RunSummary s =
+        task.simulate ? run_one(model, cell.config, job_key(design, task.job), run_dir, {}, hooks)
+                      : replay_task(cell, model, task, run_dir);
+    report.add_sim_seconds(duration_s - sim_s);
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.run_finished(fmt::format(
+        "{} done ({}): {} presentations, {} antigen types, {} collisions, final FP {} FN {} "
+        "({:.2f} s)",
+        folder.generic_string(), task.simulate ? "simulated" : "replayed", s.presentations,
+        s.antigen_types, s.collisions, analysis::rate_text(s.final_fp_rate, 3),
+        analysis::rate_text(s.final_fn_rate, 3), wall_s));
+  } catch (const std::exception& e) {
+    report.add_sim_seconds(duration_s - sim_s);
+    write_error_note(run_dir, e.what());
+    report.run_finished(fmt::format("{} FAILED: {}", folder.generic_string(), e.what()));
+    throw;
+  }
+}
+
+/// A phase's tasks on threads; failures by index.
+std::vector<TaskFailure> run_threads(std::size_t n, int jobs,
+                                     const std::function<void(std::size_t)>& task) {
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::vector<TaskFailure> failures;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      try {
+        task(i);
+      } catch (const std::exception& e) {
+        std::lock_guard lock(mutex);
+        failures.push_back({i, e.what()});
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < std::min<int>(jobs, static_cast<int>(n)); ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  return failures;
+}
 
 }  // namespace
 
 PlanResult run_plan(const Design& design, const std::vector<Job>& todo, const fs::path& dir,
-                    int jobs, Progress& progress) {
-  const bool share =
-      design.cells.empty() || design.cells[0].config.sweep.pairing != config::Pairing::independent;
-  Planner planner(design, dir, progress);
-  const std::vector<Task> tasks = planner.plan(todo, share);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < tasks.size(); i = next++) planner.perform(tasks[i]);
-  };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < std::min<int>(jobs, static_cast<int>(tasks.size())); ++j)
-    pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  PlanResult result{planner.failures(), 0, 0};
-  for (const Task& t : tasks) (t.simulate ? result.simulated : result.replayed)++;
+                    int jobs, Workers workers, const ProgressSpec& spec) {
+  PlanResult result;
+  if (todo.empty()) return result;
+  const std::vector<Task> tasks = plan_tasks(design, todo, dir);
+  const auto sims = static_cast<std::size_t>(
+      std::count_if(tasks.begin(), tasks.end(), [](const Task& t) { return t.simulate; }));
+  result.simulated = static_cast<int>(sims);
+  result.replayed = static_cast<int>(tasks.size() - sims);
+  // Phases: [0, sims) simulations, [sims, n) replays; the replays need every stream.
+  const std::pair<std::size_t, std::size_t> phases[] = {{0, sims}, {sims, tasks.size()}};
+  const bool processes = workers == Workers::processes && jobs > 1;
+  std::vector<std::optional<ProcessPool>> pools(2);  // forked before Progress starts its thread
+  for (int p = 0; p < 2; ++p) {
+    const auto [begin, end] = phases[p];
+    if (processes && end - begin > 1)
+      pools[p].emplace(std::min<int>(jobs, static_cast<int>(end - begin)),
+                       [&, begin = begin](std::size_t i, TaskReport& report) {
+                         perform(design, tasks[begin + i], dir, report);
+                       });
+  }
+  std::ostream null_stream(nullptr);
+  Progress progress(spec.out ? *spec.out : null_stream, spec.bar, static_cast<int>(tasks.size()),
+                    design.cells[0].config.experiment.duration_s);
+  std::vector<std::size_t> failed;
+  for (int p = 0; p < 2; ++p) {
+    const auto [begin, end] = phases[p];
+    const std::vector<TaskFailure> failures =
+        pools[p] ? pools[p]->run(end - begin, progress)
+                 : run_threads(end - begin, jobs, [&, begin = begin](std::size_t i) {
+                     perform(design, tasks[begin + i], dir, progress);
+                   });
+    for (const TaskFailure& f : failures) {
+      const Task& task = tasks[begin + f.index];
+      const fs::path folder = job_folder(design, task.job);
+      if (!fs::exists(dir / folder / kErrorFile)) {  // its worker died before it could write one
+        progress.run_finished(fmt::format("{} FAILED: {}", folder.generic_string(), f.what));
+        write_error_note(dir / folder, f.what);
+      }
+      result.failures.push_back({job_key(design, task.job), folder, f.what});
+    }
+  }
   std::sort(result.failures.begin(), result.failures.end(),
-            [](const RunFailure& a, const RunFailure& b) { return a.folder < b.folder; });
+            [](const RunFailure& a, const RunFailure& b) {
+              return std::tuple(a.key.median, a.key.run, a.folder) <
+                     std::tuple(b.key.median, b.key.run, b.folder);
+            });
   return result;
 }
 

@@ -19,7 +19,6 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/model.hpp"
 #include "plan.hpp"
-#include "progress.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -136,14 +135,11 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
                                                  options.log == nullptr && isatty(STDERR_FILENO));
   log << fmt::format("sweep: {} runs ({} complete already, {} to do), {} at a time, into {}\n",
                      jobs.size(), result.skipped, todo.size(), workers, result.dir.string());
-  {
-    std::ostream null_stream(nullptr);
-    Progress progress(options.progress == ProgressStyle::quiet ? null_stream : log, bar,
-                      static_cast<int>(todo.size()), base.experiment.duration_s);
-    const PlanResult plan = run_plan(design, todo, result.dir, workers, progress);
-    result.failures = plan.failures;
-    result.simulated = plan.simulated;
-  }
+  const PlanResult plan =
+      run_plan(design, todo, result.dir, workers, options.workers,
+               {options.progress == ProgressStyle::quiet ? nullptr : &log, bar});
+  result.failures = plan.failures;
+  result.simulated = plan.simulated;
   result.ran = static_cast<int>(todo.size() - result.failures.size());
   if (!options.shard) merge(result.dir, options.figures, log, &design);
   return result;

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <sstream>
 
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
@@ -32,10 +31,9 @@ config::Config base(std::vector<std::string> extra) {
   return config::load_config(kRoot / "experiments.yaml", sets);
 }
 
-PlanResult plan(const Design& design, const std::vector<Job>& todo, const fs::path& dir, int jobs) {
-  std::ostream null_stream(nullptr);
-  Progress progress(null_stream, false, static_cast<int>(todo.size()), 15.0);
-  return run_plan(design, todo, dir, jobs, progress);
+PlanResult plan(const Design& design, const std::vector<Job>& todo, const fs::path& dir, int jobs,
+                Workers workers = Workers::processes) {
+  return run_plan(design, todo, dir, jobs, workers);
 }
 
 /// Every job of the design as a separate run_one into `dir`.
@@ -78,7 +76,7 @@ TEST(Plan, AutoReplaysAStreamFactorAndEqualsSeparateRuns) {
   EXPECT_EQ(design.cells[0].world, design.cells[1].world);
   EXPECT_EQ(design.cells[0].config.experiment.seed, 2007u);  // one world: the base seed
   const fs::path planned = temp_dir("auto"), separate = temp_dir("auto_separate");
-  const PlanResult result = plan(design, job_list(design), planned, 2);
+  const PlanResult result = plan(design, job_list(design), planned, 2, Workers::threads);
   EXPECT_TRUE(result.failures.empty());
   EXPECT_EQ(result.simulated, 2);
   EXPECT_EQ(result.replayed, 2);
@@ -140,7 +138,12 @@ TEST(Plan, AFailedSimulationFailsItsReplaysAndSaysWhy) {
   const fs::path dir = temp_dir("failed");
   fs::create_directories(dir);
   write_file_atomic(dir / "M015", "a file where run 0's simulation should go");
-  const PlanResult result = plan(design, job_list(design), dir, 2);
+  const PlanResult result = plan(design, job_list(design), dir, 2, Workers::threads);
+  ASSERT_EQ(result.failures.size(), 4u);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_file_atomic(dir / "M015", "a file where run 0's simulation should go");
+  EXPECT_EQ(plan(design, job_list(design), dir, 2).failures.size(), 4u);  // processes alike
   // M015/run0 and M015/run1 simulate (and fail); M060/run0 and run1 cannot replay.
   ASSERT_EQ(result.failures.size(), 4u);
   for (const auto& f : result.failures)
