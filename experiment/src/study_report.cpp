@@ -138,6 +138,41 @@ std::string summary_section(const Design& design, const StudyResults& results) {
   return out + "\n";
 }
 
+std::string coverage_section(const Design& design, const StudyResults& results) {
+  std::string out =
+      "## Coverage\n\nWhat the runs saw, so that the rates can be read (`coverage.csv` per run): "
+      "the share of the free floor the robot's body passed over, the antigen types presented "
+      "of the theoretical model's, and the theoretically anomalous types presented (the FN "
+      "rate's denominator). Mean [95% interval], and the lowest run.\n\n"
+      "| cell | area visited | types presented | anomalous types presented | fewest anomalous "
+      "in a run |\n|---|---|---|---|---|\n";
+  for (std::size_t c = 0; c < design.cells.size(); ++c) {
+    const CellResults& r = results.cells[c];
+    std::vector<double> counts;
+    std::size_t total = 0;
+    for (const auto& run : r.run_coverage)
+      if (run)
+        counts.push_back(static_cast<double>(run->presented_anomalous)),
+            total = run->anomalous_types;
+    const analysis::Summary anomalous = analysis::summarise(counts);
+    auto fraction = [&](CoverageMetric m) {
+      const analysis::Summary s = analysis::summarise(r.coverage[m]);
+      if (!s.mean) return std::string("-");
+      return format_fixed(*s.mean, 3) +
+             (s.ci ? fmt::format(" [{}, {}]", format_fixed(s.ci->lower, 3),
+                                 format_fixed(s.ci->upper, 3))
+                   : "");
+    };
+    out += fmt::format(
+        "| {} | {} | {} | {} | {} |\n", design.cells[c].label, fraction(area_visited),
+        fraction(types_presented),
+        anomalous.mean ? fmt::format("{:.1f} of {}", *anomalous.mean, total) : "-",
+        counts.empty() ? "-"
+                       : fmt::format("{:.0f}", *std::min_element(counts.begin(), counts.end())));
+  }
+  return out + "\n";
+}
+
 std::string comparisons_section(const std::vector<ComparisonRow>& rows) {
   std::vector<const ComparisonRow*> ranked;
   for (const auto& row : rows)
@@ -192,6 +227,7 @@ void write_report(const fs::path& dir, const Design& design, const StudyResults&
   std::string out = fmt::format("# Study {}\n\n", design.cells.front().config.experiment.name);
   out += design_section(design);
   out += summary_section(design, results);
+  out += coverage_section(design, results);
   out += comparisons_section(compare_levels(design, results));
   if (figures) out += figures_section(design);
   out += "Written by `dcabot sweep`, `merge` and `plot` from the complete run folders.\n";

@@ -46,6 +46,9 @@ std::string summary_table(const Design& design, const StudyResults& results, int
   for (const char* m : kMetricNames)
     for (const char* s : {"_n", "_undefined", "_mean", "_sd", "_ci_low", "_ci_high"})
       out += std::string(",") + m + s;
+  for (const char* m : kCoverageNames)
+    for (const char* s : {"_mean", "_sd", "_ci_low", "_ci_high", "_min"})
+      out += std::string(",") + m + s;
   out += '\n';
   for (std::size_t c = 0; c < design.cells.size(); ++c) {
     const CellResults& cell = results.cells[c];
@@ -60,6 +63,19 @@ std::string summary_table(const Design& design, const StudyResults& results, int
       out += fmt::format(",{},{},{},{},{},{}", s.n, s.undefined, number(s.mean), number(s.sd),
                          number(s.ci ? Rate(s.ci->lower) : std::nullopt),
                          number(s.ci ? Rate(s.ci->upper) : std::nullopt));
+    }
+    for (const auto& metric : cell.coverage) {
+      std::vector<Rate> present;
+      Rate lowest;
+      for (std::size_t r = 0; r < cell.complete.size(); ++r)
+        if (cell.complete[r]) {
+          present.push_back(metric[r]);
+          if (metric[r] && (!lowest || *metric[r] < *lowest)) lowest = metric[r];
+        }
+      const analysis::Summary s = analysis::summarise(present);
+      out += fmt::format(",{},{},{},{},{}", number(s.mean), number(s.sd),
+                         number(s.ci ? Rate(s.ci->lower) : std::nullopt),
+                         number(s.ci ? Rate(s.ci->upper) : std::nullopt), number(lowest));
     }
     out += '\n';
   }
@@ -91,6 +107,9 @@ StudyResults collect_results(const fs::path& dir, const Design& design,
   out.cells.resize(design.cells.size());
   for (CellResults& cell : out.cells) {
     cell.complete.assign(static_cast<std::size_t>(design.runs), false);
+    for (auto& metric : cell.coverage)
+      metric.assign(static_cast<std::size_t>(design.runs), std::nullopt);
+    cell.run_coverage.assign(static_cast<std::size_t>(design.runs), std::nullopt);
     for (auto& source : cell.values)
       for (auto& metric : source)
         metric.assign(static_cast<std::size_t>(design.runs), std::nullopt);
@@ -112,6 +131,7 @@ StudyResults collect_results(const fs::path& dir, const Design& design,
       cell.runs[source].push_back(std::move(series));
     }
   }
+  collect_coverage(dir, design, complete, out);
   return out;
 }
 
@@ -119,6 +139,7 @@ void write_study_tables(const fs::path& dir, const Design& design, const StudyRe
   write_file_atomic(dir / "summary.csv", summary_table(design, results, 0));
   write_file_atomic(dir / "summary_truepose.csv", summary_table(design, results, 1));
   write_file_atomic(dir / "comparisons.csv", comparisons_table(compare_levels(design, results)));
+  write_file_atomic(dir / "coverage.csv", coverage_table(design, results));
 }
 
 }  // namespace dcabot::experiment

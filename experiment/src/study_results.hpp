@@ -7,6 +7,7 @@
 // comparison), Figure 4 with 95% bands, a main-effect plot per factor, and
 // report.md. Memory: each complete run's fpfn rows (one per report time).
 #include <array>
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <vector>
@@ -21,7 +22,25 @@ enum Metric { final_fp, final_fn, avg_fp, avg_fn };
 inline constexpr std::array<const char*, 4> kMetricNames{"final_fp", "final_fn", "avg_fp",
                                                          "avg_fn"};
 
+/// What a run covered (analysis/coverage.hpp): computed by merge from its
+/// trajectory.csv (true body over the free floor) and presentations.csv (the
+/// robot's antigen against the theoretical model).
+struct RunCoverage {
+  std::optional<double> area;  ///< visited / free floor cells
+  std::size_t presented_types{0}, model_types{0};
+  std::size_t presented_anomalous{0}, anomalous_types{0};
+};
+
+/// The coverage summaries of summary.csv, in column order.
+enum CoverageMetric { area_visited, types_presented, anomalous_presented };
+inline constexpr std::array<const char*, 3> kCoverageNames{"area_visited", "types_presented",
+                                                           "anomalous_presented"};
+
 struct CellResults {
+  /// [metric][run index]: fractions (none when the run is missing or has no such file).
+  std::array<std::vector<std::optional<double>>, 3> coverage;
+  /// [run index]: the counts behind them.
+  std::vector<std::optional<RunCoverage>> run_coverage;
   /// [0] against the robot's antigen (fpfn.csv), [1] the true pose's (fpfn_truepose.csv).
   std::array<std::vector<analysis::RunSeries>, 2> runs;
   /// [source][metric][run index]: none when the run is missing or the rate undefined.
@@ -33,10 +52,18 @@ struct StudyResults {
   std::vector<CellResults> cells;  ///< as Design::cells
 };
 
+/// Reads every complete run's fpfn files, and its trajectory and presentations
+/// for coverage (the area once per world and run index: the same path).
 StudyResults collect_results(const std::filesystem::path& dir, const Design& design,
                              const std::vector<Job>& complete);
 
-/// summary.csv, summary_truepose.csv, comparisons.csv.
+/// Fills each complete run's coverage (collect_results calls it).
+void collect_coverage(const std::filesystem::path& dir, const Design& design,
+                      const std::vector<Job>& complete, StudyResults& results);
+/// coverage.csv: one row per complete run.
+std::string coverage_table(const Design& design, const StudyResults& results);
+
+/// summary.csv, summary_truepose.csv, comparisons.csv, coverage.csv.
 void write_study_tables(const std::filesystem::path& dir, const Design& design,
                         const StudyResults& results);
 
