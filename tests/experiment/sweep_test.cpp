@@ -193,3 +193,41 @@ TEST_F(SweepFolders, AFailedRunIsReportedAndSpoilsNothingElse) {
 
 }  // namespace
 }  // namespace dcabot::experiment
+
+namespace dcabot::experiment {
+namespace {
+
+// A study (issue 15): two medians x two dca.cells levels, auto planner.
+config::Config short_study() {
+  return config::load_config(
+      kRoot / "experiments.yaml",
+      {"experiment.medians=[60, 15]", "experiment.duration_s=8", "sweep.pairing=auto",
+       "study.factors.dca.cells=[40, 100]", "study.runs=2"});
+}
+
+TEST(StudySweep, ShardsMergeAndResumeGiveTheSameBytesAsOneSweep) {
+  const fs::path one = temp_dir("study_one"), sharded = temp_dir("study_shards");
+  const auto whole = run_sweep(short_study(), one, 2);
+  EXPECT_EQ(whole.ran, 8);
+  EXPECT_EQ(whole.simulated, 2);  // one world for all four cells: one simulation per run
+  const auto reference = tree(one);
+  for (const char* f : {"M015/dca.cells=40/run1/run.done", "M060/dca.cells=100/run0/fpfn.csv",
+                        "summary.csv", "comparisons.csv", "coverage.csv", "report.md"})
+    EXPECT_TRUE(reference.count(f)) << f;
+  for (int i = 0; i < 3; ++i)
+    run_sweep(short_study(), sharded, 1, Shard{i, 3}, false, Workers::threads);
+  std::ostringstream log;
+  EXPECT_TRUE(merge(sharded, false, log).missing.empty()) << log.str();
+  EXPECT_EQ(tree(sharded), reference);
+  // Killed mid-study: a replayed run lost its marker, a simulated one its stream.
+  fs::remove(one / "M015/dca.cells=100/run0/run.done");
+  fs::remove(one / "M060/dca.cells=40/run1/stream.bin");
+  const auto resumed = run_sweep(short_study(), one, 2);
+  EXPECT_EQ(resumed.skipped, 6);
+  EXPECT_EQ(resumed.ran, 2);
+  EXPECT_EQ(tree(one), reference);
+  fs::remove_all(one), fs::remove_all(sharded);
+}
+
+}  // namespace
+}  // namespace dcabot::experiment
