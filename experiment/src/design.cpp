@@ -59,7 +59,7 @@ std::string folder_text(const std::string& level) {
   return out;
 }
 
-/// The key of what a RunModel is built from (theory and vision).
+/// The key of what a RunModel is built from (theory, vision, scene, the p3dx check).
 std::string model_text(const config::Config& c) {
   config::Config k;
   k.scenario_file = c.scenario_file;
@@ -67,6 +67,8 @@ std::string model_text(const config::Config& c) {
   k.robot.antigen = c.robot.antigen;
   k.robot.vision = c.robot.vision;
   k.analysis = c.analysis;
+  k.device = c.device;
+  k.p3dx = c.p3dx;
   return config::to_yaml(k);
 }
 
