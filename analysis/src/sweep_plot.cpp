@@ -32,7 +32,11 @@ config::Config sweep_config(const fs::path& dir, const std::vector<RunFolder>& r
 }  // namespace
 
 void plot_sweep(const fs::path& sweep_dir, const Gnuplot& gnuplot) {
-  const auto runs = find_run_folders(sweep_dir);
+  plot_sweep(sweep_dir, find_run_folders(sweep_dir), gnuplot);
+}
+
+void plot_sweep(const fs::path& sweep_dir, const std::vector<RunFolder>& runs,
+                const Gnuplot& gnuplot) {
   if (runs.empty()) throw InputError(sweep_dir.string() + ": no run folders (M###/runN/)");
   if (!gnuplot_available(gnuplot)) {
     throw std::runtime_error("gnuplot not found ('" + gnuplot.program +

@@ -1,7 +1,9 @@
 // merge(): the sweep-level results from the complete run folders only.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <optional>
+#include <set>
 
 #include "dcabot/analysis/aggregate.hpp"
 #include "dcabot/analysis/plot.hpp"
@@ -59,6 +61,37 @@ std::vector<Job> complete_jobs(const fs::path& dir, const Design& design,
   return complete;
 }
 
+/// Folders in the sweep tree that are neither a run folder of the design nor
+/// on the way to one, and files inside those levels: named in `log`, never
+/// merged, plotted or deleted. (The sweep's own outputs sit at the top.)
+std::vector<std::string> foreign_entries(const fs::path& dir, const Design& design) {
+  std::set<fs::path> runs, levels;
+  for (const Job& job : job_list(design)) {
+    const fs::path folder = job_folder(design, job);
+    runs.insert(folder);
+    for (fs::path p = folder.parent_path(); !p.empty(); p = p.parent_path()) levels.insert(p);
+  }
+  std::vector<std::string> out;
+  std::vector<fs::path> pending{fs::path()};
+  while (!pending.empty()) {
+    const fs::path level = pending.back();
+    pending.pop_back();
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir / level, ec)) {
+      const fs::path relative = level / entry.path().filename();
+      const bool folder = entry.is_directory(ec);
+      if (runs.count(relative)) continue;  // merge_problem() judges it
+      if (folder && levels.count(relative)) {
+        pending.push_back(relative);
+      } else if (folder || !level.empty()) {
+        out.push_back(relative.generic_string() + (folder ? "/" : ""));
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::vector<analysis::MedianSeries> series_of(const fs::path& dir, const Design& design,
                                               const std::vector<Job>& complete,
                                               const char* fpfn_file) {
@@ -86,6 +119,11 @@ MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const De
   }
   write_file_atomic(dir / "truth.csv", analysis::theory_csv(d.models[0]->theory()));
   const std::vector<Job> complete = complete_jobs(dir, d, result.missing, log);
+  for (const std::string& entry : foreign_entries(dir, d))
+    log << fmt::format(
+        "merge: {}: not part of this sweep's design: left alone (not merged, "
+        "not plotted)\n",
+        entry);
   if (d.medians_only()) {
     for (const bool truepose : {false, true}) {
       const auto series = series_of(dir, d, complete, truepose ? "fpfn_truepose.csv" : "fpfn.csv");
@@ -96,7 +134,12 @@ MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const De
   const StudyResults results = collect_results(dir, d, complete);
   write_study_tables(dir, d, results);
   if (figures) {
-    if (d.medians_only()) analysis::plot_sweep(dir);
+    if (d.medians_only()) {
+      std::vector<analysis::RunFolder> runs;
+      for (const Job& job : complete)
+        runs.push_back({d.cells[job.cell].median, job.run, dir / job_folder(d, job)});
+      if (!runs.empty()) analysis::plot_sweep(dir, runs);
+    }
     plot_study(dir, d, results);
   }
   write_report(dir, d, results, figures);

@@ -74,6 +74,17 @@ std::vector<Job> jobs_to_do(const Design& design, const std::vector<Job>& jobs, 
   for (const Job& job : jobs) {
     const fs::path folder = job_folder(design, job);
     const fs::path run_dir = dir / folder;
+    std::error_code ec;
+    if (fs::exists(run_dir, ec) && !fs::is_directory(run_dir, ec)) {
+      if (!force) {
+        throw InputError(fmt::format(
+            "{}: a file where this run's folder belongs; dcabot deletes only what it wrote: "
+            "move it away, or --force to replace it",
+            run_dir.string()));
+      }
+      log << fmt::format("sweep: {}: a file where this run's folder belongs: replaced (--force)\n",
+                         folder.generic_string());
+    }
     if (fs::exists(run_dir / kRunDoneFile)) {
       if (const RunCheck check = verify_run(run_dir); !check) {
         log << fmt::format("sweep: {}: {}: redoing the run\n", folder.generic_string(),

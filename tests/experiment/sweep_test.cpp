@@ -229,5 +229,31 @@ TEST(StudySweep, ShardsMergeAndResumeGiveTheSameBytesAsOneSweep) {
   fs::remove_all(one), fs::remove_all(sharded);
 }
 
+TEST_F(SweepFolders, AFileWhereARunFolderBelongsIsRefusedAndKept) {
+  const fs::path dir = temp_dir("file_at_run");
+  fs::create_directories(dir / "M060");
+  write_file_atomic(dir / "M060/run1", "someone's notes");
+  EXPECT_THROW(run_sweep(short_sweep(), dir, 1), InputError);
+  EXPECT_EQ(read_file(dir / "M060/run1"), "someone's notes");
+  EXPECT_FALSE(fs::exists(dir / "M015/run0"));  // refused before any run
+  fs::remove_all(dir);
+}
+
+TEST_F(SweepFolders, MergeNamesWhatTheDesignDoesNotAndLeavesItAlone) {
+  const fs::path dir = temp_dir("foreign");
+  run_sweep(short_sweep(), dir, 1);
+  fs::create_directories(dir / "M120");
+  fs::copy(dir / "M015/run0", dir / "M120/run0");  // a complete run of another sweep
+  write_file_atomic(dir / "M015/notes.txt", "x");
+  std::ostringstream log;
+  merge(dir, false, log);
+  EXPECT_NE(log.str().find("merge: M120/: not part of this sweep's design"), std::string::npos)
+      << log.str();
+  EXPECT_NE(log.str().find("merge: M015/notes.txt: not part of"), std::string::npos) << log.str();
+  EXPECT_TRUE(fs::exists(dir / "M120/run0/run.done"));
+  EXPECT_EQ(read_file(dir / "summary.csv"), reference_->at("summary.csv"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace dcabot::experiment

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dcabot/analysis/aggregate.hpp"
 #include "dcabot/analysis/run_files.hpp"
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
@@ -67,5 +68,9 @@ void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
 /// figure4, figure4_truepose and one map per median. Throws InputError when
 /// DIR holds no run folders.
 void plot_sweep(const std::filesystem::path& sweep_dir, const Gnuplot& gnuplot = {});
+/// The same over the given run folders only (merge passes the sweep's own
+/// complete runs, so a folder the design does not name is never drawn).
+void plot_sweep(const std::filesystem::path& sweep_dir, const std::vector<RunFolder>& runs,
+                const Gnuplot& gnuplot = {});
 
 }  // namespace dcabot::analysis
