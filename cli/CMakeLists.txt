@@ -10,3 +10,6 @@ foreach(lib dca config robot_io robot sim analysis experiment p3dx serve cluster
   endif()
 endforeach()
 dcabot_set_warnings(dcabot)
+# CLI11 is header-only and slow to compile: every cmd_*.cpp includes it, so
+# parse it once (this cut the target's compile time most in CI).
+target_precompile_headers(dcabot PRIVATE <CLI/CLI.hpp> <fmt/format.h>)

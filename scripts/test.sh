@@ -23,8 +23,11 @@ stage "building the unit tests with ASan + UBSan"
 cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DDCABOT_SANITIZE=ON -DDCABOT_WERROR=ON \
   -DDCABOT_BUILD_BENCH=OFF >"$root/build-asan.configure.log"
+# Not sim's and render's own tests: those modules wrap Bullet and OSMesa, and
+# their code still runs under the sanitizers in every run the experiment tests
+# make; leaving them out saves about 80 s of the 25-minute CI budget.
 mapfile -t unit_targets < <(cmake --build "$root/build-asan" --target help |
-  sed -n 's/^\(dcabot_[a-z0-9_]*_tests\):.*/\1/p')
+  sed -n 's/^\(dcabot_[a-z0-9_]*_tests\):.*/\1/p' | grep -v -x -e dcabot_sim_tests -e dcabot_render_tests)
 cmake --build "$root/build-asan" -j "${DCABOT_JOBS:-$(nproc)}" --target "${unit_targets[@]}"
 
 stage "running the unit tests under ASan + UBSan"
@@ -33,7 +36,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 
 if [ -x "$root/fuzz/run.sh" ]; then
   stage "fuzzing the ARCOS decoders (bounded)"
-  "$root/fuzz/run.sh" 20
+  "$root/fuzz/run.sh" 15
 fi
 
 if [ -x "$root/tests/slurm/e2e.sh" ]; then

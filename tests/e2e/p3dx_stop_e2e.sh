@@ -5,7 +5,8 @@
 #     slot is free again);
 #  2. 20 short runs: each exits 0, and the server processed ENABLE 0 and CLOSE
 #     in every one of the 20 sessions (its per-session and final counts);
-#  3. SIGTERM during a run: it ends within 3 s, fails (no run.done) with the
+#  3. SIGTERM during a run: it ends within 3 s, fails (no run.done; its
+#     recording and error.txt stay, and replay --partial reads them) with the
 #     signal named, and the server processed ENABLE 0 and CLOSE;
 #  4. `serve --no-laser`: the run fails (exit 1) with the silent-laser message,
 #     having stopped the robot; an unknown p3dx.model is bad input (exit 2).
@@ -73,6 +74,12 @@ run_pid=""
 [ "$killed_status" -ne 0 ] || fail "a run stopped by SIGTERM exited 0"
 grep -q "stopped by SIGTERM at" "$work/killed.err" || fail "the run's error does not name SIGTERM"
 [ ! -e "$work/killed/run.done" ] || fail "a run stopped by SIGTERM wrote run.done"
+[ -s "$work/killed/stream.bin" ] && [ -s "$work/killed/error.txt" ] ||
+  fail "the killed real-robot run kept no stream.bin or error.txt"
+"$dcabot" replay "$work/killed" --partial --out "$work/killed_replay" >"$work/killed_replay.out" \
+  2>"$work/killed_replay.err" || fail "replay --partial of the killed run failed: $(tail -n 3 "$work/killed_replay.err")"
+grep -qx "partial: true" "$work/killed_replay/run.partial" ||
+  fail "replay --partial of the killed run did not write run.partial"
 killed_session=$((sessions + 2))
 wait_for "grep -q '^session $killed_session:' '$work/serve.out'" 5 || fail "the killed session did not end"
 [ "$(session_processed "$work/serve.out" "$killed_session" ENABLE0)" -eq 1 ] &&
