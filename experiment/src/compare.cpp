@@ -107,17 +107,6 @@ void plot_kinds(const fs::path& dir, const std::vector<ClassifierKind>& kinds, b
   analysis::plot_bands(dir, figure, series);
 }
 
-/// Relays the workers' lines to the log.
-class LogReport final : public TaskReport {
- public:
-  explicit LogReport(std::ostream& log) : log_(log) {}
-  void add_sim_seconds(double) override {}
-  void run_finished(const std::string& line) override { log_ << line << "\n" << std::flush; }
-
- private:
-  std::ostream& log_;
-};
-
 /// The simulations of `todo` into dir/M030/runR, `jobs` worker processes at a
 /// time (llvmpipe renders one frame at a time per process). Before any thread.
 void simulate(const RunModel& model, const fs::path& dir, const std::vector<RunKey>& todo, int jobs,
@@ -132,7 +121,7 @@ void simulate(const RunModel& model, const fs::path& dir, const std::vector<RunK
             "sim/{} simulated: final FP {} FN {}", run_folder(todo[i]).generic_string(),
             analysis::rate_text(s.final_fp_rate, 3), analysis::rate_text(s.final_fn_rate, 3)));
       });
-  LogReport report(log);
+  LineReport report(log);
   const std::vector<TaskFailure> failures = pool.run(todo.size(), report);
   if (!failures.empty())
     throw std::runtime_error(fmt::format("the simulation of {} failed: {}",

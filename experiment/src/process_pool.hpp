@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,17 @@ class TaskReport {
   virtual void add_sim_seconds(double s) = 0;
   /// A run ended (ok or failed); `line` describes it for the log.
   virtual void run_finished(const std::string& line) = 0;
+};
+
+/// A TaskReport that writes each finished run's line to a log (no progress bar).
+class LineReport final : public TaskReport {
+ public:
+  explicit LineReport(std::ostream& log) : log_(log) {}
+  void add_sim_seconds(double) override {}
+  void run_finished(const std::string& line) override { log_ << line << "\n" << std::flush; }
+
+ private:
+  std::ostream& log_;
 };
 
 /// One task; it throws to fail (the message is kept).

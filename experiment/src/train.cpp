@@ -61,17 +61,6 @@ void record_training_run(const RunModel& model, int i, const fs::path& dir) {
   run_one(model, key, dir, {.seeds = training_seeds(model.config(), i)});
 }
 
-/// Relays the workers' lines to the log.
-class LogLines final : public TaskReport {
- public:
-  explicit LogLines(std::ostream& log) : log_(log) {}
-  void add_sim_seconds(double) override {}
-  void run_finished(const std::string& line) override { log_ << line << "\n" << std::flush; }
-
- private:
-  std::ostream& log_;
-};
-
 std::string description(const config::Config& c, const TrainOptions& o,
                         const classify::TrainingSet& set, std::size_t anomalous) {
   std::string behaviour;
@@ -111,7 +100,7 @@ TrainResult train_mlp(const config::Config& config, const TrainOptions& options)
           record_training_run(model, todo[k], runs_dir / fmt::format("run{}", todo[k]));
           report.run_finished(fmt::format("training run {} recorded", todo[k]));
         });
-    LogLines lines(log);
+    LineReport lines(log);
     const std::vector<TaskFailure> failures = pool.run(todo.size(), lines);
     if (!failures.empty())
       throw std::runtime_error(
