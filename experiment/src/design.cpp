@@ -59,17 +59,29 @@ std::string folder_text(const std::string& level) {
   return out;
 }
 
-/// The key of what a RunModel is built from (theory, vision, scene, the p3dx check).
+/// The key of what a RunModel is built from (theory, vision, scene, the
+/// classifier's files, the localisation map, the p3dx check).
 std::string model_text(const config::Config& c) {
   config::Config k;
   k.scenario_file = c.scenario_file;
   k.scenario = c.scenario;
   k.robot.antigen = c.robot.antigen;
   k.robot.vision = c.robot.vision;
+  k.robot.localisation = c.robot.localisation;
+  k.sensors.laser = c.sensors.laser;  // the localisation map is cut at the laser's height
+  k.classifier = c.classifier;
   k.analysis = c.analysis;
   k.device = c.device;
   k.p3dx = c.p3dx;
   return config::to_yaml(k);
+}
+
+/// The text a cell's simulated world depends on: what no replay may vary.
+/// Cells that differ only in keys a replay of the raw sensors may vary (the
+/// localisation, the vision, the signals: nothing that steers) drive the same
+/// paths with the same seeds.
+std::string physical_text(const config::Config& c) {
+  return config::replay_text(c, schema::Replay::sensors);
 }
 
 Cell make_cell(const config::Config& base, const std::vector<config::Factor>& factors,
@@ -111,11 +123,14 @@ void assign_seeds(const config::Config& base, const std::vector<config::Factor>&
       cell.config.experiment.seed = derive_seed(seed, "cell", {fnv1a64(others)});
     }
   } else {
-    const bool one_world = std::all_of(cells.begin(), cells.end(),
-                                       [&](const Cell& c) { return c.world == cells[0].world; });
+    const std::string first = physical_text(cells[0].config);
+    const bool one_world = std::all_of(cells.begin(), cells.end(), [&](const Cell& c) {
+      return physical_text(c.config) == first;
+    });
     if (one_world) return;
     for (Cell& cell : cells)
-      cell.config.experiment.seed = derive_seed(seed, "world", {fnv1a64(cell.world)});
+      cell.config.experiment.seed =
+          derive_seed(seed, "world", {fnv1a64(physical_text(cell.config))});
   }
   for (Cell& cell : cells) cell.world = config::replay_text(cell.config, schema::Replay::stream);
 }

@@ -30,19 +30,61 @@ std::string effect_name(const std::string& key) {
   return out;
 }
 
+/// A file stem for a level: letters, digits and . - + kept, the rest '_'.
+std::string stem_text(const std::string& text) {
+  std::string out;
+  for (char c : text)
+    out +=
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' ? c : '_';
+  return out;
+}
+
+/// "figure4_classifier.kind_fuzzy": Figure 4 of the cells at one level of factor f.
+std::string level_figure_name(const Design& design, std::size_t f, std::size_t level) {
+  return "figure4_" + stem_text(design.factors[f].key) + "_" +
+         stem_text(design.factors[f].levels[level]);
+}
+
+/// The factors other than the median: each level gets its own Figure 4.
+std::vector<std::size_t> level_figure_factors(const Design& design) {
+  std::vector<std::size_t> out;
+  if (design.factors.size() < 2) return out;
+  for (std::size_t f = 0; f < design.factors.size(); ++f)
+    if (design.factors[f].key != config::kMedianKey) out.push_back(f);
+  return out;
+}
+
+/// Figure 4 with bands of the cells `f` == `level` (all cells when f is npos),
+/// each line labelled by its other factors' levels.
 void plot_bands_of(const fs::path& dir, const Design& design, const StudyResults& results,
-                   int source) {
+                   int source, std::size_t f = std::string::npos, std::size_t level = 0) {
   std::vector<analysis::BandSeries> series;
   for (std::size_t c = 0; c < design.cells.size(); ++c) {
+    const Cell& cell = design.cells[c];
+    if (f != std::string::npos && cell.index[f] != level) continue;
+    std::string label = cell.label;
+    if (f != std::string::npos) {
+      label.clear();
+      for (std::size_t k = 0; k < design.factors.size(); ++k) {
+        if (k == f) continue;
+        const bool median = design.factors[k].key == config::kMedianKey;
+        label += (label.empty() ? "" : " ") +
+                 (median ? "M" + cell.levels[k] : design.factors[k].key + "=" + cell.levels[k]);
+      }
+    }
     const auto& runs = results.cells[c].runs[source];
-    series.push_back({design.cells[c].label,
+    series.push_back({label,
                       {analysis::band_over_runs(runs, &analysis::FpfnRow::fp_rate),
                        analysis::band_over_runs(runs, &analysis::FpfnRow::fn_rate)}});
   }
+  const bool one_level = f != std::string::npos;
   analysis::BandFigure figure;
-  figure.name = source == 0 ? "figure4" : "figure4_truepose";
-  figure.title = fmt::format("FP and FN rate, mean and 95% interval over {} runs{}", design.runs,
-                             source == 0 ? "" : " (true pose)");
+  figure.name = (one_level ? level_figure_name(design, f, level) : std::string("figure4")) +
+                (source == 0 ? "" : "_truepose");
+  figure.title = fmt::format(
+      "FP and FN rate, mean and 95% interval over {} runs{}{}", design.runs,
+      one_level ? ", " + design.factors[f].key + "=" + design.factors[f].levels[level] : "",
+      source == 0 ? "" : " (true pose)");
   analysis::plot_bands(dir, figure, series);
 }
 
@@ -109,8 +151,10 @@ std::string design_section(const Design& design) {
   const char* seeds =
       c.sweep.pairing == config::Pairing::independent
           ? "each cell and run its own world"
-          : "common random numbers: run r of every cell that shares a world uses its seeds, "
-            "and one simulation, replayed for the others";
+          : "common random numbers: run r of every cell that drives the same world uses its "
+            "seeds (cells that differ in sensor-level keys, such as the localisation, drive "
+            "the same paths), and cells that differ in stream-level keys only share one "
+            "simulation, replayed for the others";
   out += fmt::format(
       "\n- {} cells x {} runs = {} runs of {} s each\n- pairing: `{}` ({}); base seed "
       "`experiment.seed` = {}\n- dcabot {}; configuration hash (FNV-1a 64 of config.yaml): "
@@ -208,6 +252,17 @@ std::string figures_section(const Design& design) {
       "## Figures\n\nFP rate (left) and FN rate (right) over time, mean and shaded 95% interval "
       "per cell:\n\n![Figure 4 with 95% bands](figure4.png)\n\nAgainst the true pose:\n\n"
       "![Figure 4, true pose](figure4_truepose.png)\n\n";
+  for (const std::size_t f : level_figure_factors(design)) {
+    const config::Factor& factor = design.factors[f];
+    out +=
+        fmt::format("One Figure 4 per level of `{}` (and against the true pose):\n\n", factor.key);
+    for (std::size_t level = 0; level < factor.levels.size(); ++level) {
+      const std::string name = level_figure_name(design, f, level);
+      out += fmt::format(
+          "![Figure 4, {0}={1}]({2}.png) ![Figure 4, {0}={1}, true pose]({2}_truepose.png)\n\n",
+          factor.key, factor.levels[level], name);
+    }
+  }
   for (const auto& f : design.factors)
     out += fmt::format("Final rates by `{}`:\n\n![main effect of {}]({}.png)\n\n", f.key, f.key,
                        effect_name(f.key));
@@ -217,8 +272,12 @@ std::string figures_section(const Design& design) {
 }  // namespace
 
 void plot_study(const fs::path& dir, const Design& design, const StudyResults& results) {
-  plot_bands_of(dir, design, results, 0);
-  plot_bands_of(dir, design, results, 1);
+  for (int source = 0; source < 2; ++source) {
+    plot_bands_of(dir, design, results, source);
+    for (const std::size_t f : level_figure_factors(design))
+      for (std::size_t level = 0; level < design.factors[f].levels.size(); ++level)
+        plot_bands_of(dir, design, results, source, f, level);
+  }
   for (std::size_t f = 0; f < design.factors.size(); ++f) plot_effect(dir, design, results, f);
 }
 

@@ -67,7 +67,8 @@ std::string coverage_table(const Design& design, const StudyResults& results);
 void write_study_tables(const std::filesystem::path& dir, const Design& design,
                         const StudyResults& results);
 
-/// figure4.png and figure4_truepose.png with bands, effect_<factor>.png per factor.
+/// figure4.png and figure4_truepose.png with bands (and one pair per level of each factor
+/// other than the median: figure4_<key>_<level>.png), effect_<factor>.png per factor.
 void plot_study(const std::filesystem::path& dir, const Design& design,
                 const StudyResults& results);
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
@@ -102,6 +103,62 @@ TEST(Plan, AWorldFactorGivesEachWorldItsOwnSeedAndSimulation) {
   EXPECT_EQ(result.simulated, 2);
   EXPECT_EQ(result.replayed, 0);
   fs::remove_all(dir);
+}
+
+TEST(Plan, ASensorLevelFactorKeepsTheSeedsSoTheMethodsDriveTheSamePaths) {
+  // The localisation never steers: dead reckoning and MCL run on the same
+  // world and path (common random numbers), each simulated, and differ only
+  // in the believed pose.
+  const Design design = make_design(
+      base({"experiment.medians=[30]", "experiment.runs_per_median=1", "sweep.pairing=auto",
+            "study.factors.robot.localisation.method=[dead_reckoning, mcl]"}));
+  ASSERT_EQ(design.cells.size(), 2u);
+  EXPECT_NE(design.cells[0].world, design.cells[1].world);  // a stream replay cannot relocalise
+  EXPECT_EQ(design.cells[0].config.experiment.seed, 2007u);
+  EXPECT_EQ(design.cells[1].config.experiment.seed, 2007u);
+  ASSERT_EQ(design.models.size(), 2u);  // the MCL cell's model holds the map
+  EXPECT_EQ(design.models[design.cells[0].model]->localisation_map(), nullptr);
+  EXPECT_NE(design.models[design.cells[1].model]->localisation_map(), nullptr);
+  const fs::path dir = temp_dir("sensor_factor");
+  const PlanResult result = plan(design, job_list(design), dir, 2);
+  EXPECT_TRUE(result.failures.empty());
+  EXPECT_EQ(result.simulated, 2);
+  const auto p = tree(dir);
+  const std::string dr = "M030/robot.localisation.method=dead_reckoning/run0/";
+  const std::string mcl = "M030/robot.localisation.method=mcl/run0/";
+  auto true_pose = [](const std::string& trajectory) {  // t_s and the true x, y, heading
+    std::string out;
+    std::istringstream in(trajectory);
+    for (std::string line; std::getline(in, line);) {
+      std::size_t cut = 0;
+      for (int comma = 0; comma < 4 && cut != std::string::npos; ++comma)
+        cut = line.find(',', cut + (comma > 0));
+      out += line.substr(0, cut) + "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(true_pose(p.at(dr + "trajectory.csv")), true_pose(p.at(mcl + "trajectory.csv")));
+  EXPECT_NE(p.at(dr + "trajectory.csv"), p.at(mcl + "trajectory.csv"));  // the estimates differ
+  fs::remove_all(dir);
+}
+
+TEST(Plan, AClassifierFactorLoadsEachKindsFilesAndEqualsSeparateRuns) {
+  // Each kind's model loads its own files (the fuzzy rule base), and the
+  // replayed kinds equal runs of their own.
+  const Design design =
+      make_design(base({"experiment.medians=[30]", "experiment.runs_per_median=1",
+                        "sweep.pairing=auto", "study.factors.classifier.kind=[dca, fuzzy]"}));
+  ASSERT_EQ(design.cells.size(), 2u);
+  EXPECT_EQ(design.cells[0].world, design.cells[1].world);
+  EXPECT_NE(design.cells[0].model, design.cells[1].model);
+  const fs::path planned = temp_dir("kinds"), separate = temp_dir("kinds_separate");
+  const PlanResult result = plan(design, job_list(design), planned, 2, Workers::threads);
+  EXPECT_TRUE(result.failures.empty()) << result.failures.front().error;
+  EXPECT_EQ(result.simulated, 1);
+  EXPECT_EQ(result.replayed, 1);
+  run_separately(design, separate);
+  expect_same_trees(planned, separate, 2u * 9u);
+  fs::remove_all(planned), fs::remove_all(separate);
 }
 
 TEST(Plan, IndependentSimulatesEveryRunWithItsOwnSeeds) {

@@ -229,6 +229,35 @@ TEST(StudySweep, ShardsMergeAndResumeGiveTheSameBytesAsOneSweep) {
   fs::remove_all(one), fs::remove_all(sharded);
 }
 
+TEST(StudySweep, EachLevelOfAFactorGetsItsOwnFigure4InTheReport) {
+  // classifier.kind as a factor (issue 17): one Figure 4 per kind, its lines the medians.
+  const fs::path dir = temp_dir("study_kinds");
+  std::ostringstream log;
+  SweepOptions o;
+  o.out = dir, o.jobs = 2, o.log = &log, o.progress = ProgressStyle::lines;
+  const SweepResult result =
+      sweep(config::load_config(kRoot / "experiments.yaml",
+                                {"experiment.medians=[60, 15]", "experiment.duration_s=8",
+                                 "study.factors.classifier.kind=[dca, "
+                                 "threshold]",
+                                 "study.runs=1"}),
+            o);
+  EXPECT_TRUE(result.failures.empty()) << log.str();
+  const std::string report = read_file(dir / "report.md");
+  for (const char* kind : {"dca", "threshold"}) {
+    const std::string name = std::string("figure4_classifier.kind_") + kind;
+    EXPECT_NE(report.find("(" + name + ".png)"), std::string::npos) << name;
+    EXPECT_NE(report.find("(" + name + "_truepose.png)"), std::string::npos) << name;
+    const std::string gp = read_file(dir / (name + ".gp"));
+    EXPECT_NE(gp.find("classifier.kind=" + std::string(kind)), std::string::npos) << gp;
+    EXPECT_NE(gp.find("title \"M15\""), std::string::npos) << gp;  // the lines are the medians
+    EXPECT_NE(gp.find("title \"M60\""), std::string::npos) << gp;
+    EXPECT_EQ(gp.find("title \"M15 classifier"), std::string::npos) << gp;
+  }
+  EXPECT_FALSE(fs::exists(dir / "figure4_dca.migration.median_15.gp"));  // the median has Figure 4
+  fs::remove_all(dir);
+}
+
 TEST_F(SweepFolders, AFileWhereARunFolderBelongsIsRefusedAndKept) {
   const fs::path dir = temp_dir("file_at_run");
   fs::create_directories(dir / "M060");
