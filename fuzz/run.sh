@@ -1,45 +1,77 @@
 #!/bin/sh
 # Build the ARCOS/LMS200 decoder and YAML loader fuzz targets with clang's
 # libFuzzer and run each for a bounded time. Usage: fuzz/run.sh [seconds per target, default 20]
+# The sources compile one per core, and the fuzzers run side by side (a
+# crash, leak or timeout in any of them fails the script).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(dirname "$here")
 seconds=${1:-20}
 out=${FUZZ_BUILD_DIR:-$root/build-fuzz}
-mkdir -p "$out"
+jobs=${DCABOT_JOBS:-$(nproc)}
+mkdir -p "$out/obj"
 src="$root/robot/devices/p3dx/src"
-inc="-I$root/robot/devices/p3dx/include"
-flags="-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined"
+config="$root/config/src"
+flags="-std=c++20 -O1 -g1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined"
+includes="-I$root/robot/devices/p3dx/include -I$root/config/include -I$config \
+-I$root/common/include -I$root/dca/include"
+
+# Every translation unit once, in parallel: the decoders share three, the
+# loader is config/ and the DCA's schema. -c objects carry the fuzzer's
+# instrumentation; libFuzzer's main is linked in below.
+{
+  for f in "$src/arcos_codec.cpp" "$src/arcos_messages.cpp" "$src/lms200.cpp" \
+    "$here/client_decoder_fuzz.cpp" "$here/server_decoder_fuzz.cpp" \
+    "$here/config_loader_fuzz.cpp" "$config"/*.cpp "$root/dca/src/params.cpp"; do
+    echo "$f"
+  done
+} | xargs -P "$jobs" -I{} sh -c 'f="$1"; o="$2/obj/$(echo "$f" | tr / _).o"
+  clang++ $3 $4 -DDCABOT_DATA_DIR="\"$5\"" -c "$f" -o "$o"' _ {} "$out" "$flags" \
+  "$includes" "$root"
+obj() { echo "$out/obj/$(echo "$1" | tr / _).o"; }
+codec="$(obj "$src/arcos_codec.cpp") $(obj "$src/arcos_messages.cpp") $(obj "$src/lms200.cpp")"
+for target in client_decoder server_decoder; do
+  clang++ $flags "$(obj "$here/${target}_fuzz.cpp")" $codec -o "$out/${target}_fuzz"
+done
+loader=""
+for f in "$config"/*.cpp "$root/dca/src/params.cpp"; do loader="$loader $(obj "$f")"; done
+clang++ $flags "$(obj "$here/config_loader_fuzz.cpp")" $loader -lyaml-cpp -lfmt \
+  -o "$out/config_loader_fuzz"
+
 # Seeds: the worked examples of ARCOS.md (SYNC0/PULSE, ENABLE 1, VEL -100),
 # so both decoders start from well-framed packets. Octal escapes: POSIX printf.
-seed_corpus() {
-  printf '\372\373\003\000\000\000' >"$1/seed_sync0"
-  printf '\372\373\006\004\073\001\000\005\073' >"$1/seed_enable1"
-  printf '\372\373\006\013\033\144\000\157\033' >"$1/seed_vel_minus100"
-}
-# A crash, leak or timeout makes libFuzzer exit non-zero: so does this script.
 for target in client_decoder server_decoder; do
-  clang++ $flags $inc "$here/${target}_fuzz.cpp" "$src/arcos_codec.cpp" \
-    "$src/arcos_messages.cpp" "$src/lms200.cpp" -o "$out/${target}_fuzz"
   mkdir -p "$out/corpus_$target"
-  seed_corpus "$out/corpus_$target"
-  echo "fuzz: $target for ${seconds}s"
-  "$out/${target}_fuzz" -max_total_time="$seconds" -max_len=1024 -print_final_stats=1 -artifact_prefix="$out/" \
-    "$out/corpus_$target" 2>"$out/$target.log" || { tail -40 "$out/$target.log"; exit 1; }
-  grep -E "stat::number_of_executed_units|Done" "$out/$target.log" | head -2
+  printf '\372\373\003\000\000\000' >"$out/corpus_$target/seed_sync0"
+  printf '\372\373\006\004\073\001\000\005\073' >"$out/corpus_$target/seed_enable1"
+  printf '\372\373\006\013\033\144\000\157\033' >"$out/corpus_$target/seed_vel_minus100"
 done
-
-# The YAML loader: config/ and the DCA's schema, with yaml-cpp and fmt; seeded
-# with the shipped files and the hostile-input corpus (tests/hostile/cases).
-config="$root/config/src"
-clang++ $flags -I"$root/config/include" -I"$config" -I"$root/common/include" \
-  -I"$root/dca/include" -DDCABOT_DATA_DIR="\"$root\"" "$here/config_loader_fuzz.cpp" \
-  "$config"/*.cpp "$root/dca/src/params.cpp" -lyaml-cpp -lfmt -o "$out/config_loader_fuzz"
+# The loader: the shipped files and the hostile-input corpus (tests/hostile/cases).
 mkdir -p "$out/corpus_config_loader"
 find "$root/experiments.yaml" "$root/scenarios" "$root/tests/hostile/cases" -name '*.yaml' \
   -size -8k -exec cp {} "$out/corpus_config_loader/" \;
-echo "fuzz: config_loader for ${seconds}s"
-"$out/config_loader_fuzz" -max_total_time="$seconds" -max_len=8192 -print_final_stats=1 \
-  -artifact_prefix="$out/" "$out/corpus_config_loader" 2>"$out/config_loader.log" ||
-  { tail -40 "$out/config_loader.log"; exit 1; }
-grep -E "stat::number_of_executed_units|Done" "$out/config_loader.log" | head -2
+
+# target max_len: each fuzzer in the background, then every status checked.
+fuzz() {
+  echo "fuzz: $1 for ${seconds}s"
+  "$out/$1_fuzz" -max_total_time="$seconds" -max_len="$2" -print_final_stats=1 \
+    -artifact_prefix="$out/" "$out/corpus_$1" 2>"$out/$1.log"
+}
+fuzz client_decoder 1024 &
+client=$!
+fuzz server_decoder 1024 &
+server=$!
+fuzz config_loader 8192 &
+loader_pid=$!
+failed=0
+for t in client_decoder:$client server_decoder:$server config_loader:$loader_pid; do
+  name=${t%%:*}
+  if wait "${t##*:}"; then
+    grep -E "stat::number_of_executed_units|Done" "$out/$name.log" | head -2 | sed "s/^/$name: /"
+  else
+    echo "fuzz: $name FAILED"
+    tail -40 "$out/$name.log"
+    failed=1
+  fi
+done
+exit "$failed"
