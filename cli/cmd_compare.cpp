@@ -1,6 +1,7 @@
-// dcabot compare: every classifier kind on one simulation per run index.
+// dcabot compare: a study of classifier.kind at one median (compare.hpp).
 #include <fmt/format.h>
 
+#include <iostream>
 #include <memory>
 
 #include "command.hpp"
@@ -29,10 +30,13 @@ void compare_command(const CompareCliOptions& o) {
   options.jobs = o.jobs;
   options.figures = !o.no_figures;
   const auto r = experiment::compare_classifiers(load(o.experiment), options);
-  fmt::print(
-      "{}: {} classifiers on {} runs ({} simulated now); comparisons.csv, "
-      "summary_by_kind.csv\n",
-      r.dir.string(), r.rates.size(), r.rates.empty() ? 0 : r.rates[0].fp.size(), r.simulated);
+  for (const auto& f : r.failures)
+    std::cerr << fmt::format("dcabot: run {} failed: {}\n", f.folder.generic_string(), f.error);
+  std::cerr << fmt::format(
+      "compare: {} ran ({} simulated, the rest replayed), {} already complete, {} failed; "
+      "report.md, summary.csv and comparisons.csv in {}\n",
+      r.ran, r.simulated, r.skipped, r.failures.size(), r.dir.string());
+  if (!r.failures.empty()) set_exit_status(1);
 }
 
 const Registrar reg{
@@ -40,17 +44,17 @@ const Registrar reg{
       auto opts = std::make_shared<CompareCliOptions>();
       auto* sub = app.add_subcommand(
           "compare",
-          "Compare classifiers: one simulation per run index (at dca.migration.median, seeds as "
-          "dcabot run), every kind replayed on its recorded stream; Figure 4 per kind, "
-          "summary_by_kind.csv (final FP and FN, 95% CI) and comparisons.csv (each kind minus "
-          "the first, paired by run, 95% CI and sign-flip p)");
+          "Compare classifiers: a study of the factor classifier.kind at dca.migration.median, "
+          "each run index simulated once and every other kind replayed on its recorded stream; "
+          "report.md, summary.csv (final FP and FN, 95% CI), comparisons.csv (every pair of "
+          "kinds, paired by run, 95% CI and sign-flip p), Figure 4 per kind");
       add_experiment_options(sub, opts->experiment);
       sub->add_option("--kinds", opts->kinds,
-                      "comma-separated, first is the baseline (default: dca,ddca,threshold,fuzzy "
-                      "and mlp when classifier.mlp.model is set)");
+                      "comma-separated, the factor's levels in order (default: "
+                      "dca,ddca,threshold,fuzzy and mlp when classifier.mlp.model is set)");
       sub->add_option("--out", opts->out, "folder (default: <experiment.output>/compare)")
           ->check(kNonEmpty);
-      sub->add_option("--runs", opts->runs, "run indices (default: experiment.runs_per_median)");
+      sub->add_option("--runs", opts->runs, "runs per kind (default: experiment.runs_per_median)");
       sub->add_option("-j,--jobs", opts->jobs, "at a time (default: the number of cores)");
       sub->add_flag("--no-figures", opts->no_figures, "CSVs only (no gnuplot)");
       sub->callback([opts] { compare_command(*opts); });

@@ -1,7 +1,6 @@
-// dcabot compare: one simulation per run index, each kind replayed on it;
-// kind dca is the simulation's own run, a deciding kind's MCAV is the
-// copy-weighted fraction of its anomalous cycles, and the CSVs' statistics
-// are the hand-computed ones.
+// dcabot compare is a study of classifier.kind at one median: one simulation
+// per run index, each other kind replayed on it; a deciding kind's MCAV is
+// the copy-weighted fraction of its anomalous cycles.
 #include "dcabot/experiment/compare.hpp"
 
 #include <gtest/gtest.h>
@@ -24,6 +23,27 @@ namespace fs = std::filesystem;
 const fs::path kRoot = DCABOT_SOURCE_DIR;
 using config::ClassifierKind;
 
+TEST(Compare, IsAStudyOfTheKindAtTheConfiguredMedian) {
+  const config::Config base = config::load_config(kRoot / "experiments.yaml");
+  CompareOptions o;
+  o.kinds = {ClassifierKind::threshold, ClassifierKind::dca};
+  o.runs = 7;
+  const config::Config c = compare_study(base, o);
+  ASSERT_TRUE(c.study);
+  ASSERT_EQ(c.study->factors.size(), 1u);
+  EXPECT_EQ(c.study->factors[0].key, "classifier.kind");
+  EXPECT_EQ(c.study->factors[0].levels, (std::vector<std::string>{"threshold", "dca"}));
+  EXPECT_EQ(c.study->runs, 7);
+  EXPECT_EQ(c.experiment.medians, std::vector<int>{30});  // dca.migration.median
+  EXPECT_EQ(c.sweep.pairing, config::Pairing::automatic);
+  EXPECT_EQ(fs::path(c.experiment.output), fs::path(base.experiment.output) / "compare");
+  EXPECT_EQ(compare_study(base, {}).study->factors[0].levels,
+            (std::vector<std::string>{"dca", "ddca", "threshold", "fuzzy"}));  // no MLP model
+  const config::Config study =
+      config::load_config(kRoot / "experiments.yaml", {"study.factors.dca.cells=[50, 100]"});
+  EXPECT_THROW(compare_study(study, o), InputError);  // a study of its own: run the sweep
+}
+
 TEST(Compare, EveryKindOnTheSameSimulation) {
   const config::Config c =
       config::load_config(kRoot / "experiments.yaml", {"experiment.duration_s=8"});
@@ -36,15 +56,17 @@ TEST(Compare, EveryKindOnTheSameSimulation) {
   o.figures = false;
   std::ostringstream log;
   o.log = &log;
-  const CompareResult r = compare_classifiers(c, o);
-  EXPECT_EQ(r.simulated, 2);
-  ASSERT_EQ(r.rates.size(), 2U);
-  for (const char* f : {"presentations.csv", "mcav.csv", "fpfn.csv", "fpfn_truepose.csv",
-                        "signals.csv", "config.yaml"})
-    EXPECT_EQ(read_file(dir / "dca/M030/run1" / f), read_file(dir / "sim/M030/run1" / f)) << f;
+  const SweepResult r = compare_classifiers(c, o);
+  EXPECT_TRUE(r.failures.empty()) << log.str();
+  EXPECT_EQ(r.ran, 4);
+  EXPECT_EQ(r.simulated, 2);  // one per run index; threshold replayed on it
+  const fs::path dca = dir / "M030/classifier.kind=dca",
+                 threshold = dir / "M030/classifier.kind=threshold";
+  for (const char* f : {"signals.csv", "trajectory.csv"})
+    EXPECT_EQ(read_file(dca / "run1" / f), read_file(threshold / "run1" / f)) << f;
 
   // The threshold kind by hand from the recorded stream: PAMP >= 20 and safe < 20.
-  const CycleStream stream = read_cycle_stream(dir / "sim/M030/run0" / kStreamFile);
+  const CycleStream stream = read_cycle_stream(dca / "run0" / kStreamFile);
   std::map<std::uint64_t, std::pair<double, double>> copies;  // anomalous, all
   for (const StreamRecord& s : stream.records) {
     auto& [anomalous, all] = copies[s.antigen];
@@ -53,44 +75,24 @@ TEST(Compare, EveryKindOnTheSameSimulation) {
   }
   // The score's input: presentations.csv, whose context fraction per type is its MCAV.
   std::map<std::uint64_t, std::pair<double, double>> presented;  // mature, all
-  for (const auto& p :
-       analysis::read_presentations(dir / "threshold/M030/run0/presentations.csv")) {
+  for (const auto& p : analysis::read_presentations(threshold / "run0/presentations.csv")) {
     ASSERT_EQ(p.cell, -1);
     presented[p.antigen].first += p.context;
     presented[p.antigen].second += 1;
   }
   ASSERT_EQ(presented.size(), copies.size());
   for (const auto& [antigen, counts] : copies) EXPECT_EQ(presented.at(antigen), counts) << antigen;
-  EXPECT_NE(read_file(dir / "summary_by_kind.csv").find("threshold,final_fn_rate,2,"),
+  const std::string summary = read_file(dir / "summary.csv");
+  EXPECT_NE(summary.find("\n30,threshold,2,2,"), std::string::npos) << summary;
+  EXPECT_NE(read_file(dir / "comparisons.csv")
+                .find("classifier.kind,dca,threshold,dca.migration.median=30,final_fp,2,"),
             std::string::npos);
-  EXPECT_NE(read_file(dir / "comparisons.csv").find("threshold,dca,final_fp_rate,"),
-            std::string::npos);
-  // Again: the simulations are reused, the replays give the same numbers.
-  const std::string summary = read_file(dir / "summary_by_kind.csv");
-  EXPECT_EQ(compare_classifiers(c, o).simulated, 0);
-  EXPECT_EQ(read_file(dir / "summary_by_kind.csv"), summary);
+  // Again: nothing is run, the tables are the same.
+  const SweepResult again = compare_classifiers(c, o);
+  EXPECT_EQ(again.ran, 0);
+  EXPECT_EQ(again.skipped, 4);
+  EXPECT_EQ(read_file(dir / "summary.csv"), summary);
   fs::remove_all(dir);
-}
-
-TEST(Compare, CsvStatisticsAreTheHandComputedOnes) {
-  KindRates dca{ClassifierKind::dca, {0.1, 0.1}, {0.5, std::nullopt}, {0.1, 0.1}, {0.5, 0.5}};
-  KindRates fuzzy{ClassifierKind::fuzzy, {0.2, 0.4}, {0.5, 0.5}, {0.1, 0.1}, {0.5, 0.5}};
-  const std::string summary = summary_by_kind_csv({dca, fuzzy});
-  // Mean 0.3, sd 0.141421, half-width t(0.975, 1) = 12.7062 x 0.141421 / sqrt 2 = 1.270620.
-  EXPECT_NE(summary.find("fuzzy,final_fp_rate,2,0,0.300000,0.141421,-0.970620,1.570620\n"),
-            std::string::npos)
-      << summary;
-  EXPECT_NE(summary.find("dca,final_fn_rate,1,1,0.500000,,,\n"), std::string::npos) << summary;
-  const std::string comparisons = comparisons_csv({dca, fuzzy}, 7);
-  // Differences 0.1 and 0.3: mean 0.2, the same half-width; sign flips: |sums| 0.4, 0.2, 0.2,
-  // 0.4, so p = 2 / 4.
-  EXPECT_NE(comparisons.find(
-                "fuzzy,dca,final_fp_rate,2,0.200000,-1.070620,1.470620,0.500000,sign_flip_exact\n"),
-            std::string::npos)
-      << comparisons;
-  EXPECT_NE(comparisons.find("fuzzy,dca,final_fn_rate,1,0.000000,,,1.000000,sign_flip_exact\n"),
-            std::string::npos)
-      << comparisons;
 }
 
 TEST(Compare, KindsAreParsedAndBadOnesNamed) {
