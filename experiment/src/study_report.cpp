@@ -45,33 +45,37 @@ std::string level_figure_name(const Design& design, std::size_t f, std::size_t l
          stem_text(design.factors[f].levels[level]);
 }
 
-/// The factors other than the median: each level gets its own Figure 4.
+/// The factors other than the median with two levels or more: each level gets its own Figure 4.
 std::vector<std::size_t> level_figure_factors(const Design& design) {
   std::vector<std::size_t> out;
   if (design.factors.size() < 2) return out;
   for (std::size_t f = 0; f < design.factors.size(); ++f)
-    if (design.factors[f].key != config::kMedianKey) out.push_back(f);
+    if (design.factors[f].key != config::kMedianKey && design.factors[f].levels.size() > 1)
+      out.push_back(f);
   return out;
 }
 
-/// Figure 4 with bands of the cells `f` == `level` (all cells when f is npos),
-/// each line labelled by its other factors' levels.
+/// A line's title: the levels of the factors other than `skip` that have more
+/// than one level ("M30 classifier.kind=fuzzy"); the cell's label when none has.
+std::string line_title(const Design& design, const Cell& cell, std::size_t skip) {
+  std::string title;
+  for (std::size_t k = 0; k < design.factors.size(); ++k) {
+    if (k == skip || design.factors[k].levels.size() < 2) continue;
+    const bool median = design.factors[k].key == config::kMedianKey;
+    title += (title.empty() ? "" : " ") +
+             (median ? "M" + cell.levels[k] : design.factors[k].key + "=" + cell.levels[k]);
+  }
+  return title.empty() ? cell.label : title;
+}
+
+/// Figure 4 with bands of the cells `f` == `level` (all cells when f is npos).
 void plot_bands_of(const fs::path& dir, const Design& design, const StudyResults& results,
                    int source, std::size_t f = std::string::npos, std::size_t level = 0) {
   std::vector<analysis::BandSeries> series;
   for (std::size_t c = 0; c < design.cells.size(); ++c) {
     const Cell& cell = design.cells[c];
     if (f != std::string::npos && cell.index[f] != level) continue;
-    std::string label = cell.label;
-    if (f != std::string::npos) {
-      label.clear();
-      for (std::size_t k = 0; k < design.factors.size(); ++k) {
-        if (k == f) continue;
-        const bool median = design.factors[k].key == config::kMedianKey;
-        label += (label.empty() ? "" : " ") +
-                 (median ? "M" + cell.levels[k] : design.factors[k].key + "=" + cell.levels[k]);
-      }
-    }
+    const std::string label = line_title(design, cell, f);
     const auto& runs = results.cells[c].runs[source];
     series.push_back({label,
                       {analysis::band_over_runs(runs, &analysis::FpfnRow::fp_rate),
@@ -264,8 +268,9 @@ std::string figures_section(const Design& design) {
     }
   }
   for (const auto& f : design.factors)
-    out += fmt::format("Final rates by `{}`:\n\n![main effect of {}]({}.png)\n\n", f.key, f.key,
-                       effect_name(f.key));
+    if (f.levels.size() > 1)
+      out += fmt::format("Final rates by `{}`:\n\n![main effect of {}]({}.png)\n\n", f.key, f.key,
+                         effect_name(f.key));
   return out;
 }
 
@@ -278,7 +283,8 @@ void plot_study(const fs::path& dir, const Design& design, const StudyResults& r
       for (std::size_t level = 0; level < design.factors[f].levels.size(); ++level)
         plot_bands_of(dir, design, results, source, f, level);
   }
-  for (std::size_t f = 0; f < design.factors.size(); ++f) plot_effect(dir, design, results, f);
+  for (std::size_t f = 0; f < design.factors.size(); ++f)
+    if (design.factors[f].levels.size() > 1) plot_effect(dir, design, results, f);
 }
 
 void write_report(const fs::path& dir, const Design& design, const StudyResults& results,
