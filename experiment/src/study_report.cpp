@@ -56,14 +56,16 @@ std::vector<std::size_t> level_figure_factors(const Design& design) {
 }
 
 /// A line's title: the levels of the factors other than `skip` that have more
-/// than one level ("M30 classifier.kind=fuzzy"); the cell's label when none has.
+/// than one level, each key by its last name ("M30 kind=fuzzy": the report's
+/// tables give the whole keys); the cell's label when none has.
 std::string line_title(const Design& design, const Cell& cell, std::size_t skip) {
   std::string title;
   for (std::size_t k = 0; k < design.factors.size(); ++k) {
     if (k == skip || design.factors[k].levels.size() < 2) continue;
-    const bool median = design.factors[k].key == config::kMedianKey;
+    const std::string& key = design.factors[k].key;
+    const std::string name = key.substr(key.rfind('.') + 1);  // npos + 1 = 0: the whole key
     title += (title.empty() ? "" : " ") +
-             (median ? "M" + cell.levels[k] : design.factors[k].key + "=" + cell.levels[k]);
+             (key == config::kMedianKey ? "M" + cell.levels[k] : name + "=" + cell.levels[k]);
   }
   return title.empty() ? cell.label : title;
 }
