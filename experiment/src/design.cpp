@@ -49,16 +49,6 @@ int median_of(const std::string& level) {
   return static_cast<int>(v);
 }
 
-/// A level as a folder name: letters, digits and . _ - + kept, the rest '_'.
-std::string folder_text(const std::string& level) {
-  std::string out;
-  for (char ch : level)
-    out += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+')
-               ? ch
-               : '_';
-  return out;
-}
-
 /// The key of what a RunModel is built from (theory, vision, scene, the
 /// classifier's files, the localisation map, the p3dx check).
 std::string model_text(const config::Config& c) {
@@ -99,7 +89,7 @@ Cell make_cell(const config::Config& base, const std::vector<config::Factor>& fa
       cell.label += (cell.label.empty() ? "M" : " M") + std::to_string(cell.median);
     } else {
       others.emplace_back(factors[f].key, level);
-      folder /= factors[f].key + "=" + folder_text(level);
+      folder /= factors[f].key + "=" + file_text(level);
       cell.label += (cell.label.empty() ? "" : " ") + factors[f].key + "=" + level;
     }
   }
@@ -136,6 +126,15 @@ void assign_seeds(const config::Config& base, const std::vector<config::Factor>&
 }
 
 }  // namespace
+
+std::string file_text(const std::string& level) {
+  std::string out;
+  for (char ch : level)
+    out += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+')
+               ? ch
+               : '_';
+  return out;
+}
 
 fs::path job_folder(const Design& design, const Job& job) {
   return design.cells[job.cell].folder / fmt::format("run{}", job.run);

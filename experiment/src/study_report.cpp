@@ -30,19 +30,10 @@ std::string effect_name(const std::string& key) {
   return out;
 }
 
-/// A file stem for a level: letters, digits and . - + kept, the rest '_'.
-std::string stem_text(const std::string& text) {
-  std::string out;
-  for (char c : text)
-    out +=
-        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' ? c : '_';
-  return out;
-}
-
 /// "figure4_classifier.kind_fuzzy": Figure 4 of the cells at one level of factor f.
 std::string level_figure_name(const Design& design, std::size_t f, std::size_t level) {
-  return "figure4_" + stem_text(design.factors[f].key) + "_" +
-         stem_text(design.factors[f].levels[level]);
+  return "figure4_" + file_text(design.factors[f].key) + "_" +
+         file_text(design.factors[f].levels[level]);
 }
 
 /// The factors other than the median with two levels or more: each level gets its own Figure 4.
@@ -70,20 +61,22 @@ std::string line_title(const Design& design, const Cell& cell, std::size_t skip)
   return title.empty() ? cell.label : title;
 }
 
-/// Figure 4 with bands of the cells `f` == `level` (all cells when f is npos).
+constexpr std::size_t kEveryCell = static_cast<std::size_t>(-1);
+
+/// Figure 4 with bands of the cells at `level` of factor `f` (every cell: kEveryCell).
 void plot_bands_of(const fs::path& dir, const Design& design, const StudyResults& results,
-                   int source, std::size_t f = std::string::npos, std::size_t level = 0) {
+                   int source, std::size_t f = kEveryCell, std::size_t level = 0) {
   std::vector<analysis::BandSeries> series;
   for (std::size_t c = 0; c < design.cells.size(); ++c) {
     const Cell& cell = design.cells[c];
-    if (f != std::string::npos && cell.index[f] != level) continue;
+    if (f != kEveryCell && cell.index[f] != level) continue;
     const std::string label = line_title(design, cell, f);
     const auto& runs = results.cells[c].runs[source];
     series.push_back({label,
                       {analysis::band_over_runs(runs, &analysis::FpfnRow::fp_rate),
                        analysis::band_over_runs(runs, &analysis::FpfnRow::fn_rate)}});
   }
-  const bool one_level = f != std::string::npos;
+  const bool one_level = f != kEveryCell;
   analysis::BandFigure figure;
   figure.name = (one_level ? level_figure_name(design, f, level) : std::string("figure4")) +
                 (source == 0 ? "" : "_truepose");

@@ -51,6 +51,9 @@ struct Job {
 };
 
 /// "M030/dca.cells=50/run2".
+/// A level as a folder or file name: letters, digits and . _ - + kept, the rest '_'.
+std::string file_text(const std::string& level);
+
 std::filesystem::path job_folder(const Design& design, const Job& job);
 RunKey job_key(const Design& design, const Job& job);
 
