@@ -13,7 +13,9 @@
 #     the served true path agree (the units round-trip);
 #  5. SIGTERM stops the server cleanly (exit status 0), and its count shows the
 #     run's ENABLE 0 and CLOSE processed;
-#  6. the recording replays for every median.
+#  6. the recording replays for every median;
+#  7. and for every other classifier kind (ddca, threshold, fuzzy, and an MLP
+#     trained on two short simulated runs).
 set -euo pipefail
 
 dcabot=$(realpath "${1:?usage: p3dx_e2e.sh PATH/TO/dcabot}")
@@ -149,4 +151,21 @@ cmp -s "$work/replay_M30/presentations.csv" "$work/run/presentations.csv" ||
 ! cmp -s "$work/replay_M240/presentations.csv" "$work/run/presentations.csv" ||
   fail "replaying at M240 gave the same presentations as M30"
 step "replayed the recording for M15..M240"
+
+# --- 7. the recording replayed with every other classifier kind -------------
+"$dcabot" train "$root/experiments.yaml" --runs 2 --duration 10 -j 2 --runs-dir "$work/training" \
+  --out "$work/mlp.yml" >"$work/train.out" 2>&1 || { cat "$work/train.out"; fail "train failed"; }
+for kind in ddca threshold fuzzy mlp; do
+  "$dcabot" replay "$work/run" --set "classifier.kind=$kind" --set "classifier.mlp.model=$work/mlp.yml" \
+    --out "$work/replay_$kind" >"$work/replay_$kind.out" 2>&1 ||
+    { cat "$work/replay_$kind.out"; fail "replay with kind $kind failed"; }
+  [ -s "$work/replay_$kind/run.done" ] && [ -s "$work/replay_$kind/fpfn.csv" ] ||
+    fail "replay with kind $kind wrote no complete run folder"
+  ! cmp -s "$work/replay_$kind/presentations.csv" "$work/run/presentations.csv" ||
+    fail "kind $kind presented exactly what the DCA did"
+done
+# A deciding kind presents each cycle's copies at once, as cell -1.
+awk -F, 'NR > 1 && $2 != -1 { bad = 1 } END { exit bad }' "$work/replay_threshold/presentations.csv" ||
+  fail "the threshold kind's presentations are not all cell -1"
+step "replayed the recording with ddca, threshold, fuzzy and mlp"
 step "PASS ($presentations presentations)"
