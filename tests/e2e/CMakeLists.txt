@@ -5,6 +5,11 @@ if(TARGET dcabot)
   # time (a real-time run): motion, sensors, units, replay.
   add_test(NAME p3dx_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/p3dx_e2e.sh $<TARGET_FILE:dcabot>)
   set_tests_properties(p3dx_e2e PROPERTIES LABELS e2e TIMEOUT 120 RUN_SERIAL TRUE)
+  # MCL on the p3dx path: the estimate beside the SIP pose, and localised again
+  # offline from sensors.bin; about 15 s.
+  add_test(NAME p3dx_mcl_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/p3dx_mcl_e2e.sh
+                                     $<TARGET_FILE:dcabot>)
+  set_tests_properties(p3dx_mcl_e2e PROPERTIES LABELS e2e TIMEOUT 120 RUN_SERIAL TRUE)
   # How a p3dx run ends: sync timeout, 20 stop sequences, SIGTERM, silent laser;
   # about 60 s.
   add_test(NAME p3dx_stop_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/p3dx_stop_e2e.sh
