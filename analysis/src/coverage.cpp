@@ -19,8 +19,10 @@ struct Pose {
   double x_m{0}, y_m{0}, heading_rad{0};
 };
 
+}  // namespace
+
 // Free and visited flags of the cells of the arena bounds, row-major from (min_x, min_y).
-class Raster {
+class AreaTracker::Raster {
  public:
   Raster(const World2d& world, double cell_m)
       : x0_(world.min_x_m), y0_(world.min_y_m), cell_(cell_m) {
@@ -39,6 +41,7 @@ class Raster {
     }
   }
 
+  double cell_m() const { return cell_; }
   double cx(std::size_t i) const { return x0_ + (static_cast<double>(i) + 0.5) * cell_; }
   double cy(std::size_t j) const { return y0_ + (static_cast<double>(j) + 0.5) * cell_; }
 
@@ -100,55 +103,61 @@ class Raster {
   std::vector<unsigned char> free_, visited_;
 };
 
-bool finite(const TrajectoryRecord& r) {
-  return std::isfinite(r.true_x_m) && std::isfinite(r.true_y_m) &&
-         std::isfinite(r.true_heading_deg);
-}
-
-}  // namespace
-
 std::optional<double> AreaCoverage::fraction() const {
   if (free_cells == 0) return std::nullopt;
   return static_cast<double>(visited_cells) / static_cast<double>(free_cells);
 }
 
+AreaTracker::AreaTracker(const World2d& world, const config::BodySpec& body,
+                         const AreaCoverageOptions& options)
+    : rear_m_(body.front_m - body.length_m),
+      front_m_(body.front_m),
+      half_w_m_(0.5 * body.width_m),
+      whole_body_(options.footprint == Footprint::body) {
+  if (!(options.cell_m > 0)) throw std::invalid_argument("coverage cell_m must be positive");
+  raster_ = std::make_unique<Raster>(world, options.cell_m);
+  // How far a footprint point can be from the pose point: a turn of dh moves it by reach * dh.
+  reach_m_ =
+      whole_body_ ? std::hypot(std::max(std::abs(rear_m_), std::abs(front_m_)), half_w_m_) : 0.0;
+}
+
+AreaTracker::~AreaTracker() = default;
+AreaTracker::AreaTracker(AreaTracker&&) noexcept = default;
+AreaTracker& AreaTracker::operator=(AreaTracker&&) noexcept = default;
+
+void AreaTracker::add(double x_m, double y_m, double heading_deg) {
+  if (!std::isfinite(x_m) || !std::isfinite(y_m) || !std::isfinite(heading_deg)) return;
+  auto mark = [&](const Pose& p) {
+    if (whole_body_) {
+      raster_->mark_body(p, rear_m_, front_m_, half_w_m_);
+    } else {
+      raster_->mark_centre(p);
+    }
+  };
+  if (!last_) {
+    mark({x_m, y_m, heading_deg * kRadPerDeg});
+  } else {
+    const double dx = x_m - last_->true_x_m, dy = y_m - last_->true_y_m;
+    const double dh_rad = std::remainder(heading_deg - last_->true_heading_deg, 360.0) * kRadPerDeg;
+    const double moved_m = std::hypot(dx, dy) + std::abs(dh_rad) * reach_m_;
+    const double steps = std::max(1.0, std::ceil(moved_m / (0.5 * raster_->cell_m())));
+    for (double k = 1; k <= steps; ++k) {
+      const double f = k / steps;
+      mark({last_->true_x_m + f * dx, last_->true_y_m + f * dy,
+            last_->true_heading_deg * kRadPerDeg + f * dh_rad});
+    }
+  }
+  last_ = TrajectoryRecord{0, x_m, y_m, heading_deg, 0, 0, 0};
+}
+
+AreaCoverage AreaTracker::result() const { return raster_->result(); }
+
 AreaCoverage area_coverage(const World2d& world, const config::BodySpec& body,
                            std::span<const TrajectoryRecord> trajectory,
                            const AreaCoverageOptions& options) {
-  if (!(options.cell_m > 0)) throw std::invalid_argument("coverage cell_m must be positive");
-  Raster raster(world, options.cell_m);
-  const double rear_m = body.front_m - body.length_m, half_w_m = 0.5 * body.width_m;
-  const bool whole_body = options.footprint == Footprint::body;
-  // How far a footprint point can be from the pose point: a turn of dh moves it by reach * dh.
-  const double reach_m =
-      whole_body ? std::hypot(std::max(std::abs(rear_m), std::abs(body.front_m)), half_w_m) : 0.0;
-  auto mark = [&](const Pose& p) {
-    if (whole_body) {
-      raster.mark_body(p, rear_m, body.front_m, half_w_m);
-    } else {
-      raster.mark_centre(p);
-    }
-  };
-  const TrajectoryRecord* last = nullptr;
-  for (const auto& r : trajectory) {
-    if (!finite(r)) continue;
-    if (last == nullptr) {
-      mark({r.true_x_m, r.true_y_m, r.true_heading_deg * kRadPerDeg});
-    } else {
-      const double dx = r.true_x_m - last->true_x_m, dy = r.true_y_m - last->true_y_m;
-      const double dh_rad =
-          std::remainder(r.true_heading_deg - last->true_heading_deg, 360.0) * kRadPerDeg;
-      const double moved_m = std::hypot(dx, dy) + std::abs(dh_rad) * reach_m;
-      const double steps = std::max(1.0, std::ceil(moved_m / (0.5 * options.cell_m)));
-      for (double k = 1; k <= steps; ++k) {
-        const double f = k / steps;
-        mark({last->true_x_m + f * dx, last->true_y_m + f * dy,
-              last->true_heading_deg * kRadPerDeg + f * dh_rad});
-      }
-    }
-    last = &r;
-  }
-  return raster.result();
+  AreaTracker tracker(world, body, options);
+  for (const auto& r : trajectory) tracker.add(r.true_x_m, r.true_y_m, r.true_heading_deg);
+  return tracker.result();
 }
 
 std::optional<double> AntigenCoverage::fraction_presented() const {
@@ -167,6 +176,13 @@ AntigenCoverage antigen_coverage(std::span<const PresentationRecord> presentatio
   for (const auto& p : presentations) {
     presented.insert(source == AntigenSource::robot ? p.antigen : p.true_antigen);
   }
+  const std::vector<std::uint64_t> types(presented.begin(), presented.end());
+  return antigen_coverage(types, theory);
+}
+
+AntigenCoverage antigen_coverage(std::span<const std::uint64_t> presented_types,
+                                 const TheoreticalModel& theory) {
+  const std::unordered_set<std::uint64_t> presented(presented_types.begin(), presented_types.end());
   AntigenCoverage out;
   out.model_types = theory.entries.size();
   for (const auto& e : theory.entries) {

@@ -132,6 +132,11 @@ MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const De
     }
   }
   const StudyResults results = collect_results(dir, d, complete);
+  if (const std::size_t n = results.coverage_from_files.size(); n > 0)
+    log << fmt::format(
+        "merge: {} of the runs ({} first) have a run.done without coverage (an older dcabot): "
+        "theirs is computed from trajectory.csv and presentations.csv\n",
+        n, job_folder(d, results.coverage_from_files.front()).generic_string());
   write_study_tables(dir, d, results);
   if (figures) {
     if (d.medians_only()) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dcabot/analysis/geometry.hpp"
 #include "dcabot/analysis/run_files.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/units.hpp"
@@ -35,6 +36,11 @@ Recorder::Recorder(const config::Config& config, const fs::path& dir, const Stre
       estimate_(header.estimate),
       report_clock_(config.analysis.report_period_s) {
   if (estimate_ && header.ground_truth) localisation_.emplace(dir);
+  if (header.ground_truth) {
+    analysis::AreaCoverageOptions area;
+    area.cell_m = config.analysis.truth_grid_mm / 1000.0;
+    area_.emplace(analysis::make_world(config.scenario), config.robot.body, area);
+  }
   signals_.append(std::string(kSignalsHeader) + "\n");
   trajectory_.append(
       std::string(estimate_ ? analysis::kTrajectoryEstimateHeader : analysis::kTrajectoryHeader) +
@@ -61,6 +67,8 @@ void Recorder::cycle(const robot::SensorFrame& frame, const robot::CycleRecord& 
   if (estimate_) pose.estimate = {r.est_x_m, r.est_y_m, r.est_heading_deg};
   analysis::append_trajectory_row(row_, pose);
   trajectory_.append(row_);
+  // The pose as trajectory.csv holds it (its doubles round-trip): the same area merge computed.
+  if (area_ && frame.true_pose) area_->add(pose.true_x_m, pose.true_y_m, pose.true_heading_deg);
   if (localisation_) localisation_->cycle(true_pose, r);
   signals_.append(fmt::format("{},{},{},{},{},{},{},{},{},{}\n", format_fixed(r.t_s, 3),
                               format_fixed(r.pamp, 4), format_fixed(r.danger, 4),
@@ -152,6 +160,10 @@ Recording Recorder::finish(int collisions) {
   }
   stream_.finish(collisions);
   recording_.antigen_types = mcav_table_.entries().size();
+  if (area_) recording_.area = area_->result();
+  recording_.presented_types.clear();
+  for (const auto& [antigen, entry] : mcav_table_.entries())
+    recording_.presented_types.push_back(antigen);
   return recording_;
 }
 

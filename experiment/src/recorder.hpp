@@ -4,8 +4,11 @@
 // its presentations rows of presentations.csv, and, at each report time, the
 // MCAVs that changed in mcav.csv. Files are NAME.part until finish() (or
 // abandon()) renames them, and are flushed at least once a second of run time.
-// Memory is O(antigen types + antigen in the tissue), whatever the duration.
-// The recorder scores nothing: the analysis does that from presentations.csv.
+// Memory is O(antigen types + antigen in the tissue), whatever the duration,
+// plus the coverage raster of the pen (two bytes per truth-grid cell). The
+// recorder scores nothing (the analysis does that from presentations.csv); it
+// does keep what the run covered: the cells the true body passed over and
+// the distinct antigen presented (the MCAV table's types).
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -14,6 +17,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "dcabot/analysis/coverage.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/dca/mcav.hpp"
 #include "dcabot/experiment/cycle_stream.hpp"
@@ -56,6 +60,11 @@ struct Recording {
   /// Localisation errors (localisation.csv written): a localiser other than
   /// dead reckoning, and ground truth.
   std::optional<LocalisationErrors> localisation;
+  /// The free floor cells the true body passed over (analysis::AreaTracker
+  /// over trajectory.csv's true pose); none without ground truth (a real
+  /// robot: its trajectory.csv's "true" pose is the dead-reckoned one).
+  std::optional<analysis::AreaCoverage> area;
+  std::vector<std::uint64_t> presented_types;  ///< distinct robot antigen presented, ascending
 };
 
 class Recorder {
@@ -102,6 +111,7 @@ class Recorder {
   dca::McavTable mcav_table_;
   std::vector<std::uint64_t> changed_;  ///< antigen presented since the last report
   std::unordered_map<std::uint64_t, InTissue> in_tissue_;  ///< by cycle (the copies' origin)
+  std::optional<analysis::AreaTracker> area_;              ///< with ground truth
   ReportClock report_clock_;
   double next_flush_s_{1.0};
   Recording recording_;

@@ -10,10 +10,12 @@
 
 #include <algorithm>
 
+#include "dcabot/analysis/coverage.hpp"
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/hash.hpp"
 #include "part_file.hpp"
+#include "run_coverage.hpp"
 #include "stream_sensors.hpp"
 
 namespace dcabot::experiment {
@@ -183,6 +185,8 @@ RunSummary score_and_mark(const fs::path& dir, const analysis::TheoreticalModel&
         "it)\n";
   }
   head += run_done_head(summary, seeds, ground_truth);
+  head += coverage_lines({ground_truth ? recording.area : std::nullopt,
+                          analysis::antigen_coverage(recording.presented_types, theory)});
   if (recording.localisation)  // only then: a dead-reckoning run's run.done is as before
     head += fmt::format("seed_localisation: {}\n", seeds.localisation) +
             localisation_done_lines(config::method_name(config.robot.localisation.method),

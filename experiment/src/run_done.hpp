@@ -43,7 +43,8 @@ struct PartialRun {
 /// presentations.csv into fpfn.csv (and fpfn_truepose.csv with ground truth)
 /// up to the configured duration (a partial run: up to its last cycle), then
 /// writes run.done (a partial run: run.partial, `partial: true`) with the
-/// manifest of every file. Returns the run's summary.
+/// recording's coverage (run_coverage.hpp; its area only with ground truth)
+/// and the manifest of every file. Returns the run's summary.
 RunSummary score_and_mark(const std::filesystem::path& dir,
                           const analysis::TheoreticalModel& theory, const config::Config& config,
                           const Recording& recording, int collisions, const RunSeeds& seeds,

@@ -22,9 +22,9 @@ enum Metric { final_fp, final_fn, avg_fp, avg_fn };
 inline constexpr std::array<const char*, 4> kMetricNames{"final_fp", "final_fn", "avg_fp",
                                                          "avg_fn"};
 
-/// What a run covered (analysis/coverage.hpp): computed by merge from its
-/// trajectory.csv (true body over the free floor) and presentations.csv (the
-/// robot's antigen against the theoretical model).
+/// What a run covered (analysis/coverage.hpp), as its run.done records it
+/// (run_coverage.hpp): the true body over the free floor (none without a
+/// true pose) and the robot's antigen against the theoretical model.
 struct RunCoverage {
   std::optional<double> area;  ///< visited / free floor cells
   std::size_t presented_types{0}, model_types{0};
@@ -50,14 +50,18 @@ struct CellResults {
 
 struct StudyResults {
   std::vector<CellResults> cells;  ///< as Design::cells
+  /// Complete runs whose run.done records no coverage (an older dcabot):
+  /// theirs was computed from trajectory.csv and presentations.csv.
+  std::vector<Job> coverage_from_files;
 };
 
-/// Reads every complete run's fpfn files, and its trajectory and presentations
-/// for coverage (the area once per world and run index: the same path).
+/// Reads every complete run's fpfn files, and its coverage from run.done (or,
+/// for an older run.done without it, from its trajectory and presentations).
 StudyResults collect_results(const std::filesystem::path& dir, const Design& design,
                              const std::vector<Job>& complete);
 
-/// Fills each complete run's coverage (collect_results calls it).
+/// Fills each complete run's coverage (collect_results calls it). InputError
+/// when a run.done's coverage lines are malformed.
 void collect_coverage(const std::filesystem::path& dir, const Design& design,
                       const std::vector<Job>& complete, StudyResults& results);
 /// coverage.csv: one row per complete run.

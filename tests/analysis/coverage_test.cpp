@@ -52,6 +52,38 @@ TEST(AnalysisCoverage, StraightPathInAnEmptyPen) {
   EXPECT_EQ(area_coverage(pen, square_body(), dense, cells(0.03)).visited_cells, 700U);
 }
 
+TEST(AnalysisCoverage, TrackerFedOnePoseAtATimeIsTheWholePath) {
+  // The straight path above, fed as a recorder feeds it: 700 cells of 10000
+  // (columns 26..75 x rows 43..56 at 30 mm), whether sampled at its ends or
+  // every 0.1 m, and a tracker moved mid-path keeps what it marked.
+  const World2d pen = make_world(testing::pen(3.0, 3.0));
+  AreaTracker ends(pen, square_body(), cells(0.03));
+  ends.add(1.02, 1.5, 0);
+  EXPECT_EQ(ends.result().visited_cells, 16U * 14U);  // the body alone: columns 26..41
+  ends.add(2.02, 1.5, 0);
+  EXPECT_EQ(ends.result().free_cells, 10000U);
+  EXPECT_EQ(ends.result().visited_cells, 700U);
+  AreaTracker dense(pen, square_body(), cells(0.03));
+  for (int k = 0; k <= 5; ++k) dense.add(1.02 + 0.1 * k, 1.5, 0);
+  AreaTracker moved = std::move(dense);
+  for (int k = 6; k <= 10; ++k) moved.add(1.02 + 0.1 * k, 1.5, 0);
+  EXPECT_EQ(moved.result().visited_cells, 700U);
+  // A wandering path with turns and a gap: the same cells as area_coverage.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<TrajectoryRecord> path;
+  AreaTracker tracker(pen, square_body(), cells(0.03));
+  for (int k = 0; k < 200; ++k) {
+    const double t = 0.1 * k;
+    path.push_back(pose(t, 1.5 + std::cos(t) * (0.3 + 0.04 * t), 1.5 + std::sin(2 * t) * 0.8,
+                        k == 50 ? nan : std::fmod(37.0 * t, 360.0)));
+    tracker.add(path.back().true_x_m, path.back().true_y_m, path.back().true_heading_deg);
+  }
+  const AreaCoverage whole = area_coverage(pen, square_body(), path, cells(0.03));
+  EXPECT_GT(whole.visited_cells, 700U);
+  EXPECT_EQ(tracker.result().visited_cells, whole.visited_cells);
+  EXPECT_THROW(AreaTracker(pen, square_body(), cells(0.0)), std::invalid_argument);
+}
+
 TEST(AnalysisCoverage, CentreFootprintMarksTheCellsOfThePath) {
   // x from 1.02 to 2.02 in row y = 1.5: cells floor(10.2) .. floor(20.2), 11 of 900.
   const World2d pen = make_world(testing::pen(3.0, 3.0));
@@ -153,6 +185,18 @@ TEST(AnalysisCoverage, AntigenTypesPresented) {
   const auto rows = compute_fpfn(presented, AntigenSource::robot, truth, 0.6, 1.0, 3.0);
   EXPECT_EQ(rows.back().tp + rows.back().fn, robot.presented_anomalous);
   EXPECT_EQ(rows.back().types_seen, robot.presented_types + robot.outside_types);
+}
+
+TEST(AnalysisCoverage, AntigenTypesFromTheDistinctTypesPresented) {
+  // The robot's types of the presentations above, as a run's MCAV table holds them.
+  const TheoreticalModel truth = three_anomalous_two_normal();
+  const std::vector<std::uint64_t> types{type(1, 0), type(1, 1), type(1, 3), type(-1, 0)};
+  const AntigenCoverage c = antigen_coverage(types, truth);
+  EXPECT_EQ(c.model_types, 5U);
+  EXPECT_EQ(c.presented_types, 3U);
+  EXPECT_EQ(c.outside_types, 1U);
+  EXPECT_EQ(c.anomalous_types, 3U);
+  EXPECT_EQ(c.presented_anomalous, 2U);
 }
 
 TEST(AnalysisCoverage, AntigenFractionsUndefinedWithoutTypes) {

@@ -1,5 +1,6 @@
 // The sweep: shards, -j independence, resume after an interruption, refusal
 // to mix configurations, a failed run that spoils nothing, and merge.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/sweep.hpp"
 #include "folders.hpp"
+#include "run_coverage.hpp"
 
 namespace dcabot::experiment {
 namespace {
@@ -281,6 +283,56 @@ TEST_F(SweepFolders, MergeNamesWhatTheDesignDoesNotAndLeavesItAlone) {
   EXPECT_NE(log.str().find("merge: M015/notes.txt: not part of"), std::string::npos) << log.str();
   EXPECT_TRUE(fs::exists(dir / "M120/run0/run.done"));
   EXPECT_EQ(read_file(dir / "summary.csv"), reference_->at("summary.csv"));
+  fs::remove_all(dir);
+}
+
+// coverage.csv's row of a run: "M015,0,0.631240,309,1200,27,84".
+std::string coverage_row(const std::string& cell, int run, const RunDoneCoverage& c) {
+  return fmt::format("{},{},{},{},{},{},{}", cell, run, format_fixed(*c.area->fraction(), 6),
+                     c.types.presented_types, c.types.model_types, c.types.presented_anomalous,
+                     c.types.anomalous_types);
+}
+
+TEST_F(SweepFolders, MergeTakesCoverageFromRunDoneElseFromTheRunsFiles) {
+  const fs::path dir = temp_dir("coverage");
+  run_sweep(short_sweep(), dir, 1);
+  // Every row of coverage.csv is what its run's run.done says.
+  std::istringstream rows(read_file(dir / "coverage.csv"));
+  std::string row;
+  std::getline(rows, row);
+  int n = 0;
+  for (; std::getline(rows, row); ++n) {
+    const std::string cell = row.substr(0, row.find(','));
+    const int run = std::stoi(row.substr(cell.size() + 1));
+    const auto c = read_run_coverage(dir / cell / fmt::format("run{}", run));
+    ASSERT_TRUE(c && c->area) << row;
+    EXPECT_EQ(row, coverage_row(cell, run, *c));
+    EXPECT_GT(c->types.presented_types, 0U);
+  }
+  EXPECT_EQ(n, 4);
+  // Run.done files without coverage (an older dcabot): merge computes it from
+  // trajectory.csv and presentations.csv, and the same bytes come out.
+  for (const char* run : {"M015/run0", "M015/run1", "M060/run0", "M060/run1"}) {
+    std::string text = read_file(dir / run / kRunDoneFile);
+    const auto from = text.find("coverage_area: "), to = text.find("files:\n");
+    ASSERT_NE(from, std::string::npos);
+    write_file_atomic(dir / run / kRunDoneFile, text.erase(from, to - from));
+    ASSERT_FALSE(read_run_coverage(dir / run));
+  }
+  std::ostringstream log;
+  EXPECT_TRUE(merge(dir, false, log).missing.empty()) << log.str();
+  EXPECT_NE(log.str().find("merge: 4 of the runs (M015/run0 first) have a run.done without "
+                           "coverage (an older dcabot)"),
+            std::string::npos)
+      << log.str();
+  for (const char* f : {"coverage.csv", "summary.csv", "report.md"})
+    EXPECT_EQ(read_file(dir / f), reference_->at(f)) << f;
+  // A damaged coverage line is refused, naming it.
+  std::string text = read_file(dir / "M060/run1" / kRunDoneFile);
+  write_file_atomic(
+      dir / "M060/run1" / kRunDoneFile,
+      text.insert(text.find("files:\n"), "coverage_area: lots\ncoverage_types: {}\n"));
+  EXPECT_THROW(merge(dir, false, log), InputError);
   fs::remove_all(dir);
 }
 

@@ -19,6 +19,8 @@
 // of the floor the robot has been over", up to 1. The centre footprint is
 // offered for comparison with the antigen grid (whose squares are the centre's).
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 
@@ -48,6 +50,29 @@ struct AreaCoverage {
   std::optional<double> fraction() const;
 };
 
+/// The cells of `world` the footprint passed over, fed one true pose at a
+/// time (a run's recorder, as it goes): after the same poses, result() equals
+/// area_coverage of the trajectory they make. Memory: two bytes per cell.
+class AreaTracker {
+ public:
+  /// std::invalid_argument when cell_m is not positive or the raster would exceed 10^8 cells.
+  AreaTracker(const World2d& world, const config::BodySpec& body,
+              const AreaCoverageOptions& options = {});
+  ~AreaTracker();
+  AreaTracker(AreaTracker&&) noexcept;
+  AreaTracker& operator=(AreaTracker&&) noexcept;
+  /// The next pose of the path (m, m, degrees); one with a non-finite coordinate is skipped.
+  void add(double x_m, double y_m, double heading_deg);
+  AreaCoverage result() const;
+
+ private:
+  class Raster;
+  std::unique_ptr<Raster> raster_;
+  double rear_m_, front_m_, half_w_m_, reach_m_;
+  bool whole_body_;
+  std::optional<TrajectoryRecord> last_;  ///< the last finite pose added
+};
+
 /// The cells of `world` the true trajectory's footprint passed over. Poses
 /// with a non-finite coordinate are skipped. std::invalid_argument when
 /// cell_m is not positive or the raster would exceed 10^8 cells.
@@ -73,5 +98,8 @@ struct AntigenCoverage {
 /// counts them theoretically normal.
 AntigenCoverage antigen_coverage(std::span<const PresentationRecord> presentations,
                                  AntigenSource source, const TheoreticalModel& theory);
+/// The same from the distinct types presented (a run's MCAV table: its keys).
+AntigenCoverage antigen_coverage(std::span<const std::uint64_t> presented_types,
+                                 const TheoreticalModel& theory);
 
 }  // namespace dcabot::analysis
