@@ -37,6 +37,13 @@ void plot_sweep(const fs::path& sweep_dir, const Gnuplot& gnuplot) {
 
 void plot_sweep(const fs::path& sweep_dir, const std::vector<RunFolder>& runs,
                 const Gnuplot& gnuplot) {
+  plot_sweep_maps(sweep_dir, runs, gnuplot);
+  plot_figure4(sweep_dir, false, gnuplot);
+  plot_figure4(sweep_dir, true, gnuplot);
+}
+
+void plot_sweep_maps(const fs::path& sweep_dir, const std::vector<RunFolder>& runs,
+                     const Gnuplot& gnuplot) {
   if (runs.empty()) throw InputError(sweep_dir.string() + ": no run folders (M###/runN/)");
   if (!gnuplot_available(gnuplot)) {
     throw std::runtime_error("gnuplot not found ('" + gnuplot.program +
@@ -52,8 +59,6 @@ void plot_sweep(const fs::path& sweep_dir, const std::vector<RunFolder>& runs,
     write_file_atomic(sweep_dir / "truth.csv", theory_csv(theory));
   }
   plot_truth(sweep_dir, config.scenario, config.robot.antigen, theory, gnuplot);
-  plot_figure4(sweep_dir, false, gnuplot);
-  plot_figure4(sweep_dir, true, gnuplot);
   int last_median = -1;
   for (const auto& run : runs) {  // the lowest-numbered complete run of each median
     if (run.median == last_median || !fs::is_regular_file(run.dir / "trajectory.csv") ||

@@ -72,5 +72,9 @@ void plot_sweep(const std::filesystem::path& sweep_dir, const Gnuplot& gnuplot =
 /// complete runs, so a folder the design does not name is never drawn).
 void plot_sweep(const std::filesystem::path& sweep_dir, const std::vector<RunFolder>& runs,
                 const Gnuplot& gnuplot = {});
+/// plot_sweep without figure4 and figure4_truepose: the truth map and one map
+/// per median (merge, which draws Figure 4 with its bands itself).
+void plot_sweep_maps(const std::filesystem::path& sweep_dir, const std::vector<RunFolder>& runs,
+                     const Gnuplot& gnuplot = {});
 
 }  // namespace dcabot::analysis
