@@ -35,10 +35,10 @@ config::Config sweep_config(const fs::path& dir) {
 }
 
 /// Why a run folder cannot be merged, or "" when it can.
-std::string merge_problem(const fs::path& run_dir, const config::Config& config) {
+std::string merge_problem(const fs::path& run_dir, const std::string& config_yaml) {
   if (!fs::exists(run_dir)) return "missing";
   if (const RunCheck check = verify_run(run_dir); !check) return check.problem;
-  if (read_file(run_dir / "config.yaml") != config::to_yaml(config))
+  if (read_file(run_dir / "config.yaml") != config_yaml)
     return "config.yaml: made with a different configuration";
   return {};
 }
@@ -46,10 +46,12 @@ std::string merge_problem(const fs::path& run_dir, const config::Config& config)
 /// The jobs of the design whose folders verify; the others go to `missing`, named in `log`.
 std::vector<Job> complete_jobs(const fs::path& dir, const Design& design,
                                std::vector<RunKey>& missing, std::ostream& log) {
+  std::vector<std::string> config_yaml;  // per cell, not per run
+  for (const Cell& cell : design.cells) config_yaml.push_back(config::to_yaml(cell.config));
   std::vector<Job> complete;
   for (const Job& job : job_list(design)) {
     const fs::path folder = job_folder(design, job);
-    const std::string problem = merge_problem(dir / folder, design.cells[job.cell].config);
+    const std::string problem = merge_problem(dir / folder, config_yaml[job.cell]);
     if (problem.empty()) {
       complete.push_back(job);
       continue;
@@ -92,16 +94,16 @@ std::vector<std::string> foreign_entries(const fs::path& dir, const Design& desi
   return out;
 }
 
-std::vector<analysis::MedianSeries> series_of(const fs::path& dir, const Design& design,
-                                              const std::vector<Job>& complete,
-                                              const char* fpfn_file) {
+/// Figure 4's series of a design of medians only (one cell per median): the
+/// fpfn rows collect_results read, each run's once.
+std::vector<analysis::MedianSeries> series_of(const Design& design, const StudyResults& results,
+                                              int source) {
   std::vector<analysis::MedianSeries> series;
-  for (const Job& job : complete) {
-    const int median = design.cells[job.cell].median;
-    const fs::path file = dir / job_folder(design, job) / fpfn_file;
-    if (series.empty() || series.back().median != median) series.push_back({median, {}});
-    if (fs::is_regular_file(file))
-      series.back().runs.push_back({job.run, analysis::read_fpfn(file)});
+  for (std::size_t c = 0; c < design.cells.size(); ++c) {
+    const CellResults& cell = results.cells[c];
+    if (std::find(cell.complete.begin(), cell.complete.end(), true) == cell.complete.end())
+      continue;
+    series.push_back({design.cells[c].median, cell.runs[source]});
   }
   return series;
 }
@@ -124,14 +126,12 @@ MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const De
         "merge: {}: not part of this sweep's design: left alone (not merged, "
         "not plotted)\n",
         entry);
-  if (d.medians_only()) {
-    for (const bool truepose : {false, true}) {
-      const auto series = series_of(dir, d, complete, truepose ? "fpfn_truepose.csv" : "fpfn.csv");
-      write_file_atomic(dir / fmt::format("fpfn_by_median{}.csv", truepose ? "_truepose" : ""),
-                        analysis::fpfn_by_median_csv(series));
-    }
-  }
   const StudyResults results = collect_results(dir, d, complete);
+  if (d.medians_only()) {
+    for (const int source : {0, 1})
+      write_file_atomic(dir / fmt::format("fpfn_by_median{}.csv", source ? "_truepose" : ""),
+                        analysis::fpfn_by_median_csv(series_of(d, results, source)));
+  }
   if (const std::size_t n = results.coverage_from_files.size(); n > 0)
     log << fmt::format(
         "merge: {} of the runs ({} first) have a run.done without coverage (an older dcabot): "
