@@ -79,6 +79,10 @@ for f in config.yaml signals.csv trajectory.csv presentations.csv mcav.csv fpfn.
 done
 grep -qx "robot_model: p3dx" "$work/run/run.done" && grep -qx "robot_model_from: SYNC2" "$work/run/run.done" ||
   fail "run.done does not record the model in use (p3dx, from SYNC2)"
+grep -q "^coverage_area: none" "$work/run/run.done" ||
+  fail "run.done claims an area covered without a true pose"
+grep -q "^coverage_types: {presented: [1-9]" "$work/run/run.done" ||
+  fail "run.done does not count the antigen types the p3dx run presented"
 presentations=$(($(wc -l <"$work/run/presentations.csv") - 1))
 [ "$presentations" -gt 0 ] || fail "no antigen presented"
 # signals.csv: t_s,pamp,danger,safe,... (safe from the laser, danger from the sonar)
