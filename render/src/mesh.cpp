@@ -23,23 +23,11 @@ void add_quad(Mesh& mesh, const V3& a, const V3& b, const V3& c, const V3& d, co
   for (const V3* p : {&a, &b, &c, &a, &c, &d}) add_vertex(mesh, *p, n, colour);
 }
 
-// A grid rather than two triangles, because lighting is evaluated per vertex.
 void add_floor(Mesh& mesh, const Scene& scene) {
-  const double size_x = scene.floor_max_x_m - scene.floor_min_x_m;
-  const double size_y = scene.floor_max_y_m - scene.floor_min_y_m;
-  if (size_x <= 0.0 || size_y <= 0.0) return;
-  constexpr double kCell_m = 0.5;
-  const int nx = std::clamp(static_cast<int>(std::ceil(size_x / kCell_m)), 1, 16);
-  const int ny = std::clamp(static_cast<int>(std::ceil(size_y / kCell_m)), 1, 16);
   const V3 up{0, 0, 1};
-  for (int i = 0; i < nx; ++i) {
-    const double x0 = scene.floor_min_x_m + size_x * i / nx;
-    const double x1 = scene.floor_min_x_m + size_x * (i + 1) / nx;
-    for (int j = 0; j < ny; ++j) {
-      const double y0 = scene.floor_min_y_m + size_y * j / ny;
-      const double y1 = scene.floor_min_y_m + size_y * (j + 1) / ny;
-      add_quad(mesh, {x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}, up, scene.floor_colour);
-    }
+  for (const FloorCell& c : floor_cells(scene)) {
+    const double x0 = c.min_x_m, x1 = c.max_x_m, y0 = c.min_y_m, y1 = c.max_y_m;
+    add_quad(mesh, {x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}, up, scene.floor_colour);
   }
 }
 
@@ -83,6 +71,27 @@ void add_cylinder(Mesh& mesh, const Cylinder& cyl) {
 }
 
 }  // namespace
+
+// A grid rather than two triangles, because lighting is evaluated per vertex.
+std::vector<FloorCell> floor_cells(const Scene& scene) {
+  const double size_x = scene.floor_max_x_m - scene.floor_min_x_m;
+  const double size_y = scene.floor_max_y_m - scene.floor_min_y_m;
+  if (size_x <= 0.0 || size_y <= 0.0) return {};
+  constexpr double kCell_m = 0.5;
+  const int nx = std::clamp(static_cast<int>(std::ceil(size_x / kCell_m)), 1, 16);
+  const int ny = std::clamp(static_cast<int>(std::ceil(size_y / kCell_m)), 1, 16);
+  std::vector<FloorCell> cells;
+  for (int i = 0; i < nx; ++i) {
+    const double x0 = scene.floor_min_x_m + size_x * i / nx;
+    const double x1 = scene.floor_min_x_m + size_x * (i + 1) / nx;
+    for (int j = 0; j < ny; ++j) {
+      const double y0 = scene.floor_min_y_m + size_y * j / ny;
+      const double y1 = scene.floor_min_y_m + size_y * (j + 1) / ny;
+      cells.push_back({x0, y0, x1, y1});
+    }
+  }
+  return cells;
+}
 
 Mesh build_mesh(const Scene& scene) {
   Mesh mesh;

@@ -18,6 +18,14 @@ struct Mesh {
 /// Segments around a cylinder: the inscribed polygon keeps 99.4% of the disc's area.
 inline constexpr int kCylinderSegments = 32;
 
+/// One cell of the floor grid (two triangles), in the order build_mesh emits them.
+struct FloorCell {
+  double min_x_m{0}, min_y_m{0}, max_x_m{0}, max_y_m{0};
+};
+std::vector<FloorCell> floor_cells(const Scene& scene);
+
+/// The floor first (six corners per cell, in floor_cells order), then the
+/// boxes, then the cylinders.
 Mesh build_mesh(const Scene& scene);
 
 /// The same triangles over shared vertices, for glDrawElements: GL lights each

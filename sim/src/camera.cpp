@@ -35,6 +35,11 @@ render::Scene scene_from_scenario(const config::ScenarioSpec& scenario) {
   for (const auto& c : scenario.cylinders) {
     scene.cylinders.push_back({c.x_m, c.y_m, c.radius_m, c.height_m, colour(c.colour)});
   }
+  if (scenario.pen) {  // its four walls (the first in `walls`) close [0, width] x [0, depth]
+    const config::PenSpec& pen = *scenario.pen;
+    scene.enclosure = render::Enclosure{
+        0.0, 0.0, pen.width_m, pen.depth_m, pen.wall_height_m, pen.wall_thickness_m};
+  }
   const auto& l = scenario.light;
   scene.light = {l.x_m, l.y_m, l.z_m, static_cast<float>(l.ambient), static_cast<float>(l.diffuse)};
   return scene;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analytic.hpp"
+#include "dcabot/config/load.hpp"
 #include "dcabot/sim/camera.hpp"
 
 namespace dcabot::sim {
@@ -114,6 +115,37 @@ TEST(Camera, PoseFollowsTheMount) {
   EXPECT_EQ(p.z_m, spec.mount_z_m);
   EXPECT_NEAR(p.yaw_rad, 90 * test::kDeg, 1e-12);
   EXPECT_NEAR(p.pitch_rad, spec.tilt_deg * test::kDeg, 1e-12);
+}
+
+// A pen's walls close its rectangle, so the scene says so (and the renderer
+// may leave out the floor beyond them); walls given one by one do not.
+TEST(Camera, APenMakesAnEnclosureOfItsInnerFaces) {
+  config::ScenarioSpec scenario;
+  scenario.pen = config::PenSpec{4.0, 2.5, 0.4, 0.03, {}};
+  scenario.cylinders = {{"A", 0.9, 2.1, 0.10, 0.25, {1.0, 0.41, 0.71}, true}};
+  config::after_reading(scenario);
+  const render::Scene scene = scene_from_scenario(scenario);
+  ASSERT_TRUE(scene.enclosure.has_value());
+  EXPECT_EQ(scene.enclosure->min_x_m, 0.0);
+  EXPECT_EQ(scene.enclosure->min_y_m, 0.0);
+  EXPECT_EQ(scene.enclosure->max_x_m, 4.0);
+  EXPECT_EQ(scene.enclosure->max_y_m, 2.5);
+  EXPECT_EQ(scene.enclosure->height_m, 0.4);
+  EXPECT_EQ(scene.enclosure->thickness_m, 0.03);
+  // The first four boxes are the pen's walls: 0.03 m thick, 0.4 m tall, inner faces on the bounds.
+  ASSERT_GE(scene.boxes.size(), 4u);
+  EXPECT_NEAR(scene.boxes[0].cy_m + scene.boxes[0].size_y_m / 2, 0.0, 1e-12);  // south
+  EXPECT_NEAR(scene.boxes[1].cy_m - scene.boxes[1].size_y_m / 2, 2.5, 1e-12);  // north
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(scene.boxes[std::size_t(i)].size_z_m, 0.4);
+  // Same frames with and without it.
+  render::Scene open = scene;
+  open.enclosure.reset();
+  SimCamera fast(scene, {}, 0), plain(open, {}, 0);
+  for (const config::Pose2& pose :
+       {config::Pose2{2.0, 1.2, 30}, config::Pose2{0.3, 0.3, 225}, config::Pose2{3.6, 2.2, 100}}) {
+    EXPECT_EQ(fast.capture(pose, 0.0).rgb, plain.capture(pose, 0.0).rgb);
+  }
+  EXPECT_FALSE(scene_from_scenario(test::oates_pen()).enclosure.has_value());
 }
 
 }  // namespace

@@ -45,6 +45,8 @@ class Renderer {
   /// The same into the caller's buffer (width_px * height_px * 3 bytes), with no copy between.
   void render(const CameraPose& pose, std::span<std::uint8_t> rgb);
   const CameraModel& model() const;
+  /// Triangles the last frame sent to GL (fewer inside a scene's enclosure).
+  int triangles_drawn() const;
 
  private:
   struct State;

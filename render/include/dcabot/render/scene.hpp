@@ -2,6 +2,7 @@
 // What the renderer draws: plain geometry in the world frame (metres, z up).
 // The renderer knows nothing of scenarios or physics; sim builds this.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace dcabot::render {
@@ -32,6 +33,17 @@ struct Light {
   float diffuse{0.65f};
 };
 
+/// Walls on all four sides of the rectangle [min_x, max_x] x [min_y, max_y]
+/// (their inner faces), at least thickness_m thick and height_m tall, each
+/// reaching past the corners: a closed pen. From a camera inside it and below
+/// the wall tops no floor beyond the walls shows, so the renderer leaves those
+/// floor cells out (whole cells: every pixel stays the same).
+struct Enclosure {
+  double min_x_m{0}, min_y_m{0}, max_x_m{0}, max_y_m{0};
+  double height_m{0};     ///< wall height above the floor
+  double thickness_m{0};  ///< wall thickness beyond the inner faces
+};
+
 struct Scene {
   double floor_min_x_m{-1}, floor_min_y_m{-1}, floor_max_x_m{4}, floor_max_y_m{4};
   Colour floor_colour{0.35f, 0.35f, 0.35f};
@@ -40,6 +52,8 @@ struct Scene {
   Light light{};
   /// Colour where nothing is drawn (0..1): a pale grey-blue that no HSV test reads as pink.
   Colour background_colour{0.62f, 0.66f, 0.72f};
+  /// Set only where `boxes` really close such a pen (sim: a scenario's pen).
+  std::optional<Enclosure> enclosure;
 };
 
 /// Pinhole camera: square pixels, vertical FOV follows from the aspect ratio.
