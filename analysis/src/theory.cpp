@@ -77,15 +77,34 @@ void cast_fan(const World2d& world, const RayFan& fan,
   }
 }
 
-// Whether the nearest hit in the field around heading j is anomalous.
-bool field_anomalous(const RayFan& fan, const std::vector<RayHit>& padded, int heading) {
-  const auto first = static_cast<std::size_t>(heading * fan.rays_per_heading);
-  const auto last = first + static_cast<std::size_t>(2 * fan.half_field_rays);
-  const RayHit* nearest = &padded[first];
-  for (std::size_t i = first + 1; i <= last; ++i) {
-    if (padded[i].distance_m < nearest->distance_m) nearest = &padded[i];
+// Whether the nearest hit in the field around each heading is anomalous, the
+// first of equal nearest hits deciding. A field starts on a multiple of
+// rays_per_heading, so it is whole blocks of that many rays and a tail: each
+// block's first nearest hit is found once and shared by the fields over it.
+void anomalous_fields(const RayFan& fan, const std::vector<RayHit>& padded,
+                      std::vector<const RayHit*>& block_nearest, std::vector<char>& out) {
+  const auto block = static_cast<std::size_t>(fan.rays_per_heading);
+  const std::size_t field = static_cast<std::size_t>(2 * fan.half_field_rays) + 1;
+  const std::size_t whole = field / block, tail = field % block;
+  block_nearest.resize(padded.size() / block);
+  for (std::size_t b = 0; b < block_nearest.size(); ++b) {
+    const RayHit* nearest = &padded[b * block];
+    for (std::size_t i = b * block + 1; i < (b + 1) * block; ++i) {
+      if (padded[i].distance_m < nearest->distance_m) nearest = &padded[i];
+    }
+    block_nearest[b] = nearest;
   }
-  return nearest->anomalous;
+  out.resize(static_cast<std::size_t>(fan.segments * fan.headings_per_segment));
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    const RayHit* nearest = &padded[j * block];
+    for (std::size_t b = j; b < j + whole; ++b) {
+      if (block_nearest[b]->distance_m < nearest->distance_m) nearest = block_nearest[b];
+    }
+    for (std::size_t i = (j + whole) * block; i < (j + whole) * block + tail; ++i) {
+      if (padded[i].distance_m < nearest->distance_m) nearest = &padded[i];
+    }
+    out[j] = nearest->anomalous ? 1 : 0;
+  }
 }
 
 }  // namespace
@@ -110,6 +129,8 @@ std::vector<TheoreticalEntry> theory_for_square(const World2d& world, int square
   int positions = 0;
   const auto dirs = fan_directions(fan);
   std::vector<RayHit> ray_hits;
+  std::vector<const RayHit*> block_nearest;
+  std::vector<char> anomalous;
   for (int ix = 0; ix < grid; ++ix) {
     for (int iy = 0; iy < grid; ++iy) {
       const double x_m = (square_x + (ix + 0.5) / grid) * square_m;
@@ -117,9 +138,9 @@ std::vector<TheoreticalEntry> theory_for_square(const World2d& world, int square
       if (blocked(world, x_m, y_m, options.clearance_m)) continue;
       ++positions;
       cast_fan(nearby(world, x_m, y_m, range_m), fan, dirs, x_m, y_m, range_m, ray_hits);
-      for (int j = 0; j < fan.segments * fan.headings_per_segment; ++j) {
-        if (field_anomalous(fan, ray_hits, j))
-          ++hits[static_cast<std::size_t>(j / fan.headings_per_segment)];
+      anomalous_fields(fan, ray_hits, block_nearest, anomalous);
+      for (std::size_t j = 0; j < anomalous.size(); ++j) {
+        if (anomalous[j]) ++hits[j / static_cast<std::size_t>(fan.headings_per_segment)];
       }
     }
   }

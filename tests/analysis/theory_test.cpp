@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/robot_io/antigen.hpp"
@@ -168,6 +169,63 @@ TEST(AnalysisTruth, WorksForAnotherPen) {
   // The tall cylinder is not anomalous: facing it from square (1, 3) (x 0.3..0.6,
   // y 0.9..1.2; it is at 0..90 deg) segment 1 gives nothing.
   EXPECT_DOUBLE_EQ(table.find(robot::encode_antigen({1, 3, 1}))->mcav, 0.0);
+}
+
+// Every field's nearest hit found ray by ray, the first of equal ones deciding,
+// against the table's block-wise search: same MCAV to the bit, for fields of
+// fewer rays than one heading step (0.2, 1 deg), of a few steps and the paper's.
+double brute_mcav(const World2d& world, int square_x, int square_y, int segment,
+                  const config::AnalysisSpec& analysis) {
+  const int segments = 12,
+            per_segment = static_cast<int>(std::lround(30.0 / analysis.truth_heading_step_deg));
+  const double heading_step = 30.0 / per_segment;
+  const int per_heading = static_cast<int>(std::ceil(heading_step / 0.5 - 1e-9));
+  const double step = heading_step / per_heading, first = 0.5 * heading_step;
+  const int rays = segments * per_segment * per_heading;
+  const int half = static_cast<int>(std::floor(analysis.truth_fov_half_deg / step + 1e-9));
+  const double range_m = analysis.truth_range_mm / 1000.0;
+  int poses = 0, hits = 0;
+  for (int ix = 0; ix < 10; ++ix) {
+    for (int iy = 0; iy < 10; ++iy) {
+      const double x = (square_x + (ix + 0.5) / 10) * 0.3, y = (square_y + (iy + 0.5) / 10) * 0.3;
+      if (blocked(world, x, y)) continue;
+      for (int h = segment * per_segment; h < (segment + 1) * per_segment; ++h) {
+        ++poses;
+        double nearest = std::numeric_limits<double>::infinity();
+        bool anomalous = false;
+        for (int r = h * per_heading - half; r <= h * per_heading + half; ++r) {
+          const double deg = first + ((r % rays + rays) % rays) * step;
+          const auto hit = cast_ray(world, x, y, std::cos(deg * M_PI / 180),
+                                    std::sin(deg * M_PI / 180), range_m);
+          if (hit && hit->distance_m < nearest) {
+            nearest = hit->distance_m;
+            anomalous = hit->anomalous;
+          }
+        }
+        hits += anomalous ? 1 : 0;
+      }
+    }
+  }
+  return static_cast<double>(hits) / poses;
+}
+
+TEST(AnalysisTruth, FieldSearchEqualsRayByRay) {
+  const World2d world = make_world(testing::oates2007());
+  for (double half_deg : {0.2, 1.0, 2.9, 22.0}) {
+    for (double heading_step_deg : {3.0, 2.0}) {
+      config::AnalysisSpec analysis;
+      analysis.truth_fov_half_deg = half_deg;
+      analysis.truth_heading_step_deg = heading_step_deg;
+      for (const auto& [sx, sy] : {std::pair{2, 5}, std::pair{1, 1}, std::pair{6, 2}}) {
+        const auto square = theory_for_square(world, sx, sy, kAntigen, analysis);
+        ASSERT_EQ(square.size(), 12u);
+        for (int segment = 0; segment < 12; ++segment) {
+          EXPECT_EQ(mcav_of(square, segment), brute_mcav(world, sx, sy, segment, analysis))
+              << half_deg << ' ' << heading_step_deg << ' ' << sx << ' ' << sy << ' ' << segment;
+        }
+      }
+    }
+  }
 }
 
 TEST(AnalysisTruth, ReaderRejectsBadRows) {
