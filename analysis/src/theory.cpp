@@ -55,16 +55,69 @@ std::vector<std::array<double, 2>> fan_directions(const RayFan& fan) {
   return dirs;
 }
 
+// Marks the rays whose angle lies in [lo_deg, hi_deg] (any turn), widened by a
+// margin far above the rounding of a ray's direction and of the hit tests.
+void mark_span(const RayFan& fan, double lo_deg, double hi_deg, std::vector<char>& candidate) {
+  constexpr double kMarginDeg = 1e-4;
+  const int n = fan.rays();
+  if (hi_deg - lo_deg >= 360.0) {
+    std::fill(candidate.begin(), candidate.end(), 1);
+    return;
+  }
+  const auto first =
+      static_cast<long>(std::ceil((lo_deg - kMarginDeg - fan.first_deg) / fan.step_deg));
+  const auto last =
+      static_cast<long>(std::floor((hi_deg + kMarginDeg - fan.first_deg) / fan.step_deg));
+  for (long i = first; i <= last; ++i) candidate[static_cast<std::size_t>((i % n + n) % n)] = 1;
+}
+
+// A ray from a point outside a convex shape can only meet it within the angle
+// the shape spans from there; the rays outside every shape's angle miss.
+void mark_candidates(const World2d& world, const RayFan& fan, double x_m, double y_m,
+                     std::vector<char>& candidate) {
+  candidate.assign(static_cast<std::size_t>(fan.rays()), 0);
+  for (const Disc& disc : world.discs) {
+    const double dx = disc.x_m - x_m, dy = disc.y_m - y_m, d = std::hypot(dx, dy);
+    if (d <= disc.radius_m) return mark_span(fan, 0.0, 360.0, candidate);
+    const double centre_deg = std::atan2(dy, dx) / kRadPerDeg;
+    const double half_deg = std::asin(disc.radius_m / d) / kRadPerDeg;
+    mark_span(fan, centre_deg - half_deg, centre_deg + half_deg, candidate);
+  }
+  for (const Rect& r : world.rects) {
+    const double cx = r.x_m - x_m, cy = r.y_m - y_m;
+    const double lx = -cx * r.cos_yaw - cy * r.sin_yaw, ly = cx * r.sin_yaw - cy * r.cos_yaw;
+    if (std::abs(lx) <= r.half_x_m && std::abs(ly) <= r.half_y_m) {
+      return mark_span(fan, 0.0, 360.0, candidate);
+    }
+    // Corners seen from the point, as angles from the direction of the centre:
+    // the point is outside, so they lie within half a turn of it.
+    double lo_deg = 0.0, hi_deg = 0.0;
+    for (const double sx : {-1.0, 1.0}) {
+      for (const double sy : {-1.0, 1.0}) {
+        const double kx = cx + sx * r.half_x_m * r.cos_yaw - sy * r.half_y_m * r.sin_yaw;
+        const double ky = cy + sx * r.half_x_m * r.sin_yaw + sy * r.half_y_m * r.cos_yaw;
+        const double off_deg = std::atan2(cx * ky - cy * kx, cx * kx + cy * ky) / kRadPerDeg;
+        lo_deg = std::min(lo_deg, off_deg);
+        hi_deg = std::max(hi_deg, off_deg);
+      }
+    }
+    const double centre_deg = std::atan2(cy, cx) / kRadPerDeg;
+    mark_span(fan, centre_deg + lo_deg, centre_deg + hi_deg, candidate);
+  }
+}
+
 // The nearest hit of every ray within range (infinite distance: none), stored
 // with half_field_rays of wrap-around padding on both sides so a field is one
-// contiguous slice.
+// contiguous slice. Rays that cannot meet any shape are not cast.
 void cast_fan(const World2d& world, const RayFan& fan,
               const std::vector<std::array<double, 2>>& dirs, double x_m, double y_m,
-              double range_m, std::vector<RayHit>& padded) {
+              double range_m, std::vector<char>& candidate, std::vector<RayHit>& padded) {
   const int n = fan.rays();
   const int pad = fan.half_field_rays;
   padded.assign(static_cast<std::size_t>(n + 2 * pad), RayHit{kNoHit, false});
+  mark_candidates(world, fan, x_m, y_m, candidate);
   for (int i = 0; i < n; ++i) {
+    if (!candidate[static_cast<std::size_t>(i)]) continue;
     const auto& d = dirs[static_cast<std::size_t>(i)];
     if (const auto hit = cast_ray(world, x_m, y_m, d[0], d[1], range_m)) {
       padded[static_cast<std::size_t>(i + pad)] = *hit;
@@ -129,6 +182,7 @@ std::vector<TheoreticalEntry> theory_for_square(const World2d& world, int square
   int positions = 0;
   const auto dirs = fan_directions(fan);
   std::vector<RayHit> ray_hits;
+  std::vector<char> candidate;
   std::vector<const RayHit*> block_nearest;
   std::vector<char> anomalous;
   for (int ix = 0; ix < grid; ++ix) {
@@ -137,7 +191,7 @@ std::vector<TheoreticalEntry> theory_for_square(const World2d& world, int square
       const double y_m = (square_y + (iy + 0.5) / grid) * square_m;
       if (blocked(world, x_m, y_m, options.clearance_m)) continue;
       ++positions;
-      cast_fan(nearby(world, x_m, y_m, range_m), fan, dirs, x_m, y_m, range_m, ray_hits);
+      cast_fan(nearby(world, x_m, y_m, range_m), fan, dirs, x_m, y_m, range_m, candidate, ray_hits);
       anomalous_fields(fan, ray_hits, block_nearest, anomalous);
       for (std::size_t j = 0; j < anomalous.size(); ++j) {
         if (anomalous[j]) ++hits[j / static_cast<std::size_t>(fan.headings_per_segment)];

@@ -228,6 +228,25 @@ TEST(AnalysisTruth, FieldSearchEqualsRayByRay) {
   }
 }
 
+// Rays are cast only within the angle each shape spans: a box turned by 30 deg
+// (anomalous, so a missed ray would show) and one by -100 deg, both near A.
+TEST(AnalysisTruth, FieldSearchEqualsRayByRayAroundTurnedBoxes) {
+  config::ScenarioSpec scenario = testing::oates2007();
+  scenario.boxes.push_back({"crate", 1.3, 1.4, 0.4, 0.25, 0.3, 30.0, {}, true});
+  scenario.boxes.push_back({"board", 0.5, 2.6, 0.5, 0.05, 0.3, -100.0, {}, false});
+  const World2d world = make_world(scenario);
+  const config::AnalysisSpec analysis;
+  for (const auto& [sx, sy] :
+       {std::pair{3, 4}, std::pair{4, 4}, std::pair{2, 7}, std::pair{5, 3}}) {
+    const auto square = theory_for_square(world, sx, sy, kAntigen, analysis);
+    ASSERT_EQ(square.size(), 12u);
+    for (int segment = 0; segment < 12; ++segment) {
+      EXPECT_EQ(mcav_of(square, segment), brute_mcav(world, sx, sy, segment, analysis))
+          << sx << ' ' << sy << ' ' << segment;
+    }
+  }
+}
+
 TEST(AnalysisTruth, ReaderRejectsBadRows) {
   const std::string header = "antigen,square_x,square_y,segment,mcav,class\n";
   const std::string id0 = std::to_string(robot::encode_antigen({0, 0, 0}));
