@@ -113,14 +113,12 @@ void assign_seeds(const config::Config& base, const std::vector<config::Factor>&
       cell.config.experiment.seed = derive_seed(seed, "cell", {fnv1a64(others)});
     }
   } else {
-    const std::string first = physical_text(cells[0].config);
-    const bool one_world = std::all_of(cells.begin(), cells.end(), [&](const Cell& c) {
-      return physical_text(c.config) == first;
-    });
-    if (one_world) return;
-    for (Cell& cell : cells)
-      cell.config.experiment.seed =
-          derive_seed(seed, "world", {fnv1a64(physical_text(cell.config))});
+    std::vector<std::string> worlds;
+    for (const Cell& cell : cells) worlds.push_back(physical_text(cell.config));
+    if (std::all_of(worlds.begin(), worlds.end(), [&](const auto& w) { return w == worlds[0]; }))
+      return;  // one world: the base seed
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      cells[c].config.experiment.seed = derive_seed(seed, "world", {fnv1a64(worlds[c])});
   }
   for (Cell& cell : cells) cell.world = config::replay_text(cell.config, schema::Replay::stream);
 }

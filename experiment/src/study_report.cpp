@@ -24,11 +24,7 @@ namespace {
 using Rate = std::optional<double>;
 
 /// "effect_dca.migration.median": a plain file stem for a factor's key.
-std::string effect_name(const std::string& key) {
-  std::string out = "effect_";
-  for (char c : key) out += std::isalnum(static_cast<unsigned char>(c)) || c == '.' ? c : '_';
-  return out;
-}
+std::string effect_name(const std::string& key) { return "effect_" + file_text(key); }
 
 /// "figure4_classifier.kind_fuzzy": Figure 4 of the cells at one level of factor f.
 std::string level_figure_name(const Design& design, std::size_t f, std::size_t level) {
@@ -63,18 +59,27 @@ std::string line_title(const Design& design, const Cell& cell, std::size_t skip)
 
 constexpr std::size_t kEveryCell = static_cast<std::size_t>(-1);
 
-/// Figure 4 with bands of the cells at `level` of factor `f` (every cell: kEveryCell).
-void plot_bands_of(const fs::path& dir, const Design& design, const StudyResults& results,
-                   int source, std::size_t f = kEveryCell, std::size_t level = 0) {
+/// Per cell its panels' bands (FP, FN), as Design::cells.
+using CellBands = std::vector<std::vector<std::vector<analysis::BandPoint>>>;
+
+/// Each cell's FP and FN bands over its runs against one antigen source
+/// (0 the robot's, 1 the true pose's), computed once for every figure.
+CellBands cell_bands(const StudyResults& results, int source) {
+  CellBands out;
+  for (const CellResults& cell : results.cells)
+    out.push_back({analysis::band_over_runs(cell.runs[source], &analysis::FpfnRow::fp_rate),
+                   analysis::band_over_runs(cell.runs[source], &analysis::FpfnRow::fn_rate)});
+  return out;
+}
+
+/// Figure 4 with the bands of the cells at `level` of factor `f` (every cell: kEveryCell).
+void plot_bands_of(const fs::path& dir, const Design& design, const CellBands& bands, int source,
+                   std::size_t f = kEveryCell, std::size_t level = 0) {
   std::vector<analysis::BandSeries> series;
   for (std::size_t c = 0; c < design.cells.size(); ++c) {
     const Cell& cell = design.cells[c];
     if (f != kEveryCell && cell.index[f] != level) continue;
-    const std::string label = line_title(design, cell, f);
-    const auto& runs = results.cells[c].runs[source];
-    series.push_back({label,
-                      {analysis::band_over_runs(runs, &analysis::FpfnRow::fp_rate),
-                       analysis::band_over_runs(runs, &analysis::FpfnRow::fn_rate)}});
+    series.push_back({line_title(design, cell, f), bands[c]});
   }
   const bool one_level = f != kEveryCell;
   analysis::BandFigure figure;
@@ -273,10 +278,11 @@ std::string figures_section(const Design& design) {
 
 void plot_study(const fs::path& dir, const Design& design, const StudyResults& results) {
   for (int source = 0; source < 2; ++source) {
-    plot_bands_of(dir, design, results, source);
+    const auto bands = cell_bands(results, source);
+    plot_bands_of(dir, design, bands, source);
     for (const std::size_t f : level_figure_factors(design))
       for (std::size_t level = 0; level < design.factors[f].levels.size(); ++level)
-        plot_bands_of(dir, design, results, source, f, level);
+        plot_bands_of(dir, design, bands, source, f, level);
   }
   for (std::size_t f = 0; f < design.factors.size(); ++f)
     if (design.factors[f].levels.size() > 1) plot_effect(dir, design, results, f);
