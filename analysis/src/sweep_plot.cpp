@@ -31,17 +31,6 @@ config::Config sweep_config(const fs::path& dir, const std::vector<RunFolder>& r
 
 }  // namespace
 
-void plot_sweep(const fs::path& sweep_dir, const Gnuplot& gnuplot) {
-  plot_sweep(sweep_dir, find_run_folders(sweep_dir), gnuplot);
-}
-
-void plot_sweep(const fs::path& sweep_dir, const std::vector<RunFolder>& runs,
-                const Gnuplot& gnuplot) {
-  plot_sweep_maps(sweep_dir, runs, gnuplot);
-  plot_figure4(sweep_dir, false, gnuplot);
-  plot_figure4(sweep_dir, true, gnuplot);
-}
-
 void plot_sweep_maps(const fs::path& sweep_dir, const std::vector<RunFolder>& runs,
                      const Gnuplot& gnuplot) {
   if (runs.empty()) throw InputError(sweep_dir.string() + ": no run folders (M###/runN/)");

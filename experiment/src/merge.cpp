@@ -143,7 +143,7 @@ MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const De
       std::vector<analysis::RunFolder> runs;
       for (const Job& job : complete)
         runs.push_back({d.cells[job.cell].median, job.run, dir / job_folder(d, job)});
-      // Figure 4 is plot_study's, with its bands: plot_sweep's plain one would be overwritten.
+      // The maps; Figure 4, with its bands, is plot_study's.
       if (!runs.empty()) analysis::plot_sweep_maps(dir, runs);
     }
     plot_study(dir, d, results);

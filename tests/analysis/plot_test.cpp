@@ -55,7 +55,7 @@ void write_run(const fs::path& dir, const TheoreticalModel& theory, std::uint64_
   score_run(dir, theory, config::AnalysisSpec{}, 60.0, true);  // threshold 0.6, a report a second
 }
 
-TEST(AnalysisPlot, SweepFiguresAndScripts) {
+TEST(AnalysisPlot, MapAndTruthFiguresAndScripts) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
   const auto dir = testing::fresh_dir("plot_sweep");
   config::Config cfg;
@@ -68,17 +68,6 @@ TEST(AnalysisPlot, SweepFiguresAndScripts) {
                 static_cast<std::uint64_t>(median * 10 + run));
     }
   }
-  write_aggregates(dir);
-  plot_figure4(dir, false);
-  plot_figure4(dir, true);
-  const std::string gp = read_file(dir / "figure4.gp");
-  EXPECT_NE(gp.find("\"fpfn_by_median.csv\""), std::string::npos);  // relative data
-  EXPECT_NE(gp.find("title \"M15\""), std::string::npos);
-  EXPECT_NE(gp.find("title \"M30\""), std::string::npos);
-  EXPECT_TRUE(is_png(dir / "figure4.png"));
-  EXPECT_TRUE(is_png(dir / "figure4_truepose.png"));
-  EXPECT_NE(read_file(dir / "figure4_truepose.gp").find("fpfn_by_median_truepose.csv"),
-            std::string::npos);
 
   MapInput input;
   input.median = 30;
@@ -99,7 +88,7 @@ TEST(AnalysisPlot, SweepFiguresAndScripts) {
   EXPECT_TRUE(fs::is_regular_file(dir / "truth.gp"));
 }
 
-TEST(AnalysisPlot, PlotSweepRedrawsFromRunFolders) {
+TEST(AnalysisPlot, SweepMapsRedrawFromRunFolders) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
   const auto dir = testing::fresh_dir("plot_redraw");
   config::Config cfg;
@@ -109,16 +98,16 @@ TEST(AnalysisPlot, PlotSweepRedrawsFromRunFolders) {
   write_run(dir / "M060" / "run0", truth, 1);
   write_file_atomic(dir / "truth.csv", theory_csv(truth));
   write_file_atomic(dir / "M060" / "run0" / "config.yaml", config::to_yaml(cfg));
-  plot_sweep(dir);
+  plot_sweep_maps(dir, find_run_folders(dir));
   for (const char* file : {"fpfn_by_median.csv", "summary.csv", "fpfn_by_median_truepose.csv",
                            "summary_truepose.csv"}) {
     EXPECT_TRUE(fs::is_regular_file(dir / file)) << file;
   }
-  EXPECT_TRUE(is_png(dir / "figure4.png"));
-  EXPECT_TRUE(is_png(dir / "figure4_truepose.png"));
   EXPECT_TRUE(is_png(dir / "map_M060.png"));
   EXPECT_TRUE(is_png(dir / "truth.png"));
-  EXPECT_THROW(plot_sweep(testing::fresh_dir("plot_empty")), InputError);
+  EXPECT_FALSE(fs::exists(dir / "figure4.png"));  // the study's, with its bands
+  const fs::path empty = testing::fresh_dir("plot_empty");
+  EXPECT_THROW(plot_sweep_maps(empty, find_run_folders(empty)), InputError);
 }
 
 TEST(AnalysisPlot, LabelsAreEscapedForEnhancedText) {
@@ -153,16 +142,18 @@ TEST(AnalysisPlot, ObjectNamesInFiguresAreEscaped) {
 
 TEST(AnalysisPlot, MissingGnuplotIsAClearError) {
   const auto dir = testing::fresh_dir("plot_missing");
-  write_file_atomic(dir / "fpfn_by_median.csv", "t_s,median,mean_fp_rate,mean_fn_rate\n");
+  const config::ScenarioSpec scenario = testing::oates2007();
+  const config::AntigenSpec antigen;
+  const TheoreticalModel truth = compute_theory(scenario, antigen, coarse());
   const Gnuplot missing{"dcabot-no-such-gnuplot"};
   EXPECT_FALSE(gnuplot_available(missing));
   try {
-    plot_figure4(dir, false, missing);
+    plot_truth(dir, scenario, antigen, truth, missing);
     FAIL() << "no error without gnuplot";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("gnuplot not found"), std::string::npos) << e.what();
   }
-  EXPECT_TRUE(fs::is_regular_file(dir / "figure4.gp"));  // the script is still there to run later
+  EXPECT_TRUE(fs::is_regular_file(dir / "truth.gp"));  // the script is still there to run later
 }
 
 }  // namespace

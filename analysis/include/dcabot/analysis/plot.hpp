@@ -39,12 +39,6 @@ void plot_truth(const std::filesystem::path& dir, const config::ScenarioSpec& sc
                 const config::AntigenSpec& antigen, const TheoreticalModel& theory,
                 const Gnuplot& gnuplot = {});
 
-/// sweep_dir/figure4.png (or figure4_truepose.png) from fpfn_by_median.csv
-/// (or fpfn_by_median_truepose.csv): FP rate left, FN rate right, against
-/// time, one line per median.
-void plot_figure4(const std::filesystem::path& sweep_dir, bool truepose,
-                  const Gnuplot& gnuplot = {});
-
 /// One median's map: the arena, a run's true and dead-reckoned paths, and each
 /// segment coloured by the run's final class (MCAV over all its presentations
 /// of the robot's antigen > threshold) against the theoretical class: TP, FP,
@@ -63,17 +57,12 @@ struct MapInput {
 void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
               const Gnuplot& gnuplot = {});
 
-/// `dcabot plot DIR`: recomputes the aggregate CSVs if missing, writes the
-/// sweep's truth.csv if missing (from the first run's config.yaml), then draws
-/// figure4, figure4_truepose and one map per median. Throws InputError when
-/// DIR holds no run folders.
-void plot_sweep(const std::filesystem::path& sweep_dir, const Gnuplot& gnuplot = {});
-/// The same over the given run folders only (merge passes the sweep's own
-/// complete runs, so a folder the design does not name is never drawn).
-void plot_sweep(const std::filesystem::path& sweep_dir, const std::vector<RunFolder>& runs,
-                const Gnuplot& gnuplot = {});
-/// plot_sweep without figure4 and figure4_truepose: the truth map and one map
-/// per median (merge, which draws Figure 4 with its bands itself).
+/// The maps of a sweep over the given run folders (merge passes the sweep's
+/// own complete runs, so a folder the design does not name is never drawn):
+/// recomputes the aggregate CSVs if missing, writes the sweep's truth.csv if
+/// missing (from the first run's config.yaml), then draws truth.png and one
+/// map per median. Figure 4, with its bands, is the study's (experiment).
+/// Throws InputError when `runs` is empty.
 void plot_sweep_maps(const std::filesystem::path& sweep_dir, const std::vector<RunFolder>& runs,
                      const Gnuplot& gnuplot = {});
 
