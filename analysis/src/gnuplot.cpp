@@ -1,7 +1,9 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -37,34 +39,48 @@ int spawn_and_wait(const std::string& program, const std::vector<std::string>& a
 
 }  // namespace
 
-std::string gnuplot_label(std::string_view text) {
+std::string gnuplot_string(std::string_view text, GnuplotText kind) {
+  const bool enhanced = kind != GnuplotText::file_name;
   std::string out = "\"";
   for (char ch : text) {
-    switch (ch) {
-      case '_':
-      case '^':
-      case '@':
-      case '&':
-      case '~':
-      case '{':
-      case '}':
-        out += "\\\\";  // the string holds \c, which enhanced text reads as a plain c
-        out += ch;
-        break;
-      case '\\':
-        out += "\\\\\\\\";  // \\ in the string, a plain \ in enhanced text
-        break;
-      case '"':
-        out += "\\\"";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      default:
-        out += ch;
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '`') {
+      out += "\\140";  // the octal code: gnuplot's scanner runs `...` in "..." as a command
+    } else if (ch == '"') {
+      out += "\\\"";
+    } else if (ch == '\\') {
+      out += enhanced ? "\\\\\\\\" : "\\\\";  // \\ in a label's string: a plain \ in enhanced text
+    } else if (ch == '\n') {
+      out += "\\n";
+    } else if (byte == 0) {
+      if (!enhanced) throw std::invalid_argument("a file name for gnuplot holds a NUL byte");
+    } else if (byte < 0x20 || byte == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\%03o", byte);  // a control byte by its octal code
+      out += code;
+    } else if (enhanced && std::string_view("_^@&~{}").find(ch) != std::string_view::npos) {
+      out += "\\\\";  // the string holds \c, which enhanced text reads as a plain c
+      out += ch;
+    } else if (kind == GnuplotText::tic_label && ch == '%') {
+      out += "%%";  // a tic label is a format
+    } else {
+      out += ch;
     }
   }
   return out + '"';
+}
+
+std::string gnuplot_label(std::string_view text) {
+  return gnuplot_string(text, GnuplotText::label);
+}
+
+std::string gnuplot_file_name(std::string_view path) {
+  // "<cmd" is a pipe, "-" the terminal, "+" a pseudo-file and "$name" a data block for
+  // gnuplot: a relative name starting so is read as ./name
+  const bool plain = !path.empty() && (std::isalnum(static_cast<unsigned char>(path[0])) ||
+                                       path[0] == '.' || path[0] == '/' || path[0] == '_');
+  return gnuplot_string(plain ? std::string(path) : "./" + std::string(path),
+                        GnuplotText::file_name);
 }
 
 bool gnuplot_available(const Gnuplot& gnuplot) {

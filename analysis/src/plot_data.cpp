@@ -74,15 +74,6 @@ std::string obstacles_dat(const config::ScenarioSpec& scenario) {
   return out;
 }
 
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char ch : text) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + '"';
-}
-
 std::string arena_commands(const config::ScenarioSpec& scenario,
                            const config::AntigenSpec& antigen) {
   const double margin_m = 0.15;

@@ -24,7 +24,4 @@ std::string obstacles_dat(const config::ScenarioSpec& scenario);
 std::string arena_commands(const config::ScenarioSpec& scenario,
                            const config::AntigenSpec& antigen);
 
-/// A gnuplot string literal of a file name (labels: gnuplot_label).
-std::string quoted(const std::string& text);
-
 }  // namespace dcabot::analysis::plotdata

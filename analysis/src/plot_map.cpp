@@ -50,7 +50,7 @@ void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
   write_file_atomic(sweep_dir / (name + "_sectors.dat"), sectors);
   write_file_atomic(sweep_dir / (name + "_obstacles.dat"),
                     plotdata::obstacles_dat(*input.scenario));
-  const std::string trajectory = plotdata::quoted(input.trajectory_csv.generic_string());
+  const std::string trajectory = gnuplot_file_name(input.trajectory_csv.generic_string());
   std::string gp = "# gnuplot " + name + ".gp (data: " + name + "_sectors.dat, " + name +
                    "_obstacles.dat, " + input.trajectory_csv.generic_string() + ")\n";
   gp +=

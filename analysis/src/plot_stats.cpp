@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "dcabot/common/files.hpp"
-#include "plot_data.hpp"
 
 namespace dcabot::analysis {
 namespace {
@@ -77,7 +76,7 @@ std::string preamble(const std::string& name, const std::string& what, const std
 }
 
 std::string data_ref(const std::string& name, std::size_t index) {
-  return plotdata::quoted(name + ".dat") + " index " + std::to_string(index);
+  return gnuplot_file_name(name + ".dat") + " index " + std::to_string(index);
 }
 
 }  // namespace
@@ -189,7 +188,8 @@ void plot_main_effect(const std::filesystem::path& dir, const EffectFigure& figu
   gp += "set xlabel " + gnuplot_label(figure.factor) +
         "\nset xrange [-0.5:" + format_double(static_cast<double>(levels) - 0.5) + "]\nset xtics (";
   for (std::size_t l = 0; l < levels; ++l) {
-    gp += (l ? ", " : "") + gnuplot_label(figure.levels[l]) + " " + std::to_string(l);
+    gp += (l ? ", " : "") + gnuplot_string(figure.levels[l], GnuplotText::tic_label) + " " +
+          std::to_string(l);
   }
   gp += ")\nset bars small\n";
   for (std::size_t p = 0; p < panels; ++p) {

@@ -19,10 +19,28 @@ struct Gnuplot {
   std::string program{"gnuplot"};
 };
 
-/// `text` as a gnuplot double-quoted string that enhanced text mode draws as
-/// written: _ ^ @ & ~ { } and \ are escaped, so "P_tall" is not drawn as P with
-/// a subscript t. Every title, axis label, key entry and label uses it.
+/// What a gnuplot string literal holds: a text drawn in enhanced text mode (a
+/// title, axis label, key entry or label), a tic label of an explicit list
+/// (also a printf format), or a file name (read as written).
+enum class GnuplotText { label, tic_label, file_name };
+
+/// The one way a text reaches a gnuplot script: `text` as a double-quoted
+/// string literal that gnuplot reads as data, never as script. The backquote
+/// (which gnuplot runs as a shell command inside "...") is written as its octal
+/// code \140, " and \ are escaped, a newline is \n, other control bytes their
+/// octal codes. Labels also escape enhanced text's _ ^ @ & ~ { } (so "P_tall"
+/// is not drawn as P with a subscript t) and tic labels double %. A file name
+/// must not hold a NUL byte (std::invalid_argument).
+std::string gnuplot_string(std::string_view text, GnuplotText kind);
+
+/// gnuplot_string(text, GnuplotText::label): every title, axis label, key entry
+/// and label uses it.
 std::string gnuplot_label(std::string_view text);
+
+/// gnuplot_string(path, GnuplotText::file_name), with ./ before a relative path
+/// that does not start with a letter, digit, '.', '/' or '_' (gnuplot reads
+/// "<cmd" as a pipe, "-" as the terminal, "+" as a pseudo-file).
+std::string gnuplot_file_name(std::string_view path);
 
 /// Whether `program` can be started (found on PATH and executable).
 bool gnuplot_available(const Gnuplot& gnuplot = {});
