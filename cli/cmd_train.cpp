@@ -27,7 +27,8 @@ void train_command(const TrainCliOptions& o) {
     throw InputError("--history: expected an integer in 0..100");
   if (o.jobs < 0 || o.jobs > 1024) throw InputError("-j: expected an integer in 0..1024");
   for (int h : o.hidden)
-    if (h < 1 || h > 1000) throw InputError("--hidden: expected integers in 1..1000");
+    if (h < 2 || h > 1000) throw InputError("--hidden: expected integers in 2..1000");
+  if (o.hidden.size() > 16) throw InputError("--hidden: at most 16 hidden layers");
   experiment::TrainOptions options;
   options.runs = o.runs;
   options.out = o.out;

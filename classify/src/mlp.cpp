@@ -6,11 +6,10 @@
 #include <stdexcept>
 
 #include "dcabot/common/error.hpp"
+#include "mlp_file.hpp"
 
 namespace dcabot::classify {
 namespace {
-
-constexpr const char* kFormat = "dcabot-mlp-1";
 
 /// Restores OpenCV's thread count when training ends, however it ends.
 struct SingleThread {
@@ -80,7 +79,7 @@ MlpModel MlpModel::train(const TrainingSet& set, const MlpTrainParams& params) {
 void MlpModel::save(const std::filesystem::path& file) const {
   cv::FileStorage fs(file.string(), cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw std::runtime_error("cannot write " + file.string());
-  fs << "format" << kFormat << "history" << history_ << "description" << description_;
+  fs << "format" << kMlpFormat << "history" << history_ << "description" << description_;
   fs << "training_seeds"
      << "[:";
   for (std::uint64_t seed : training_seeds_) fs << std::to_string(seed);  // FileStorage has no u64
@@ -91,27 +90,55 @@ void MlpModel::save(const std::filesystem::path& file) const {
   fs << "}";
 }
 
+namespace {
+
+/// Every value of every layer's matrix is finite (what OpenCV read is what was checked).
+bool finite_weights(const cv::ml::ANN_MLP& net, int layers) {
+  for (int k = 0; k < layers + 2; ++k) {
+    const cv::Mat w = net.getWeights(k);
+    if (w.empty() || !cv::checkRange(w)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+MlpModel MlpModel::from_storage(const cv::FileStorage& fs, const std::string& name) {
+  detail::ModelFields fields = detail::check_model_file(fs.root(), name);
+  MlpModel model;
+  model.history_ = fields.history;
+  model.description_ = std::move(fields.description);
+  model.training_seeds_ = std::move(fields.training_seeds);
+  cv::Ptr<cv::ml::ANN_MLP> net = cv::ml::ANN_MLP::create();
+  net->read(fs["network"]);
+  const cv::Mat sizes = net->getLayerSizes();
+  if (!net->isTrained() || sizes.total() < 3 || sizes.at<int>(0) != 3 * (model.history_ + 1) ||
+      !finite_weights(*net, static_cast<int>(sizes.total())))
+    throw InputError(name + ": network: OpenCV did not read the network the file describes");
+  model.net_ = net;
+  return model;
+}
+
 MlpModel MlpModel::load(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file))
     throw InputError(file.string() + ": MLP model not found (make one with dcabot train)");
-  MlpModel model;
   try {
-    cv::FileStorage fs(file.string(), cv::FileStorage::READ);
-    if (!fs.isOpened() || static_cast<std::string>(fs["format"]) != kFormat)
-      throw InputError(file.string() + ": not a dcabot MLP model (format " + kFormat + ")");
-    model.history_ = static_cast<int>(fs["history"]);
-    model.description_ = static_cast<std::string>(fs["description"]);
-    for (const auto& seed : fs["training_seeds"])
-      model.training_seeds_.push_back(std::stoull(static_cast<std::string>(seed)));
-    cv::Ptr<cv::ml::ANN_MLP> net = cv::ml::ANN_MLP::create();
-    net->read(fs["network"]);
-    if (!net->isTrained() || net->getLayerSizes().at<int>(0) != 3 * (model.history_ + 1))
-      throw InputError(file.string() + ": the network does not match its history window");
-    model.net_ = net;
+    const cv::FileStorage fs(file.string(), cv::FileStorage::READ);
+    if (!fs.isOpened()) throw InputError(file.string() + ": cannot read the MLP model");
+    return from_storage(fs, file.string());
   } catch (const cv::Exception& e) {
     throw InputError(file.string() + ": cannot read the MLP model: " + e.msg);
   }
-  return model;
+}
+
+MlpModel MlpModel::from_text(const std::string& yaml, const std::string& name) {
+  try {
+    const cv::FileStorage fs(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (!fs.isOpened()) throw InputError(name + ": cannot read the MLP model");
+    return from_storage(fs, name);
+  } catch (const cv::Exception& e) {
+    throw InputError(name + ": cannot read the MLP model: " + e.msg);
+  }
 }
 
 double MlpModel::output(const std::vector<float>& row) const {

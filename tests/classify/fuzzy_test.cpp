@@ -90,8 +90,7 @@ TEST(FuzzyModel, BadRuleBasesAreInputErrorsNamingTheFile) {
     FuzzyModel::from_text(no_safe, "b.fll");
     FAIL() << "accepted a rule base without 'safe'";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("b.fll: the rule base has no input variable 'safe'"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("b.fll: InputVariable safe: missing"), std::string::npos)
         << e.what();
   }
   EXPECT_THROW(FuzzyModel::from_file("/nonexistent.fll"), InputError);

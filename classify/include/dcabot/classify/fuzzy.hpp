@@ -18,12 +18,21 @@ class Engine;
 
 namespace dcabot::classify {
 
+/// The resolution an integral defuzzifier (Centroid, Bisector, ...) may have:
+/// below, the centroid says nothing; above, one cycle costs seconds.
+inline constexpr int kMinResolution = 10;
+inline constexpr int kMaxResolution = 10000;
+
 /// A loaded and checked rule base; immutable, shared by runs (each run's
 /// decider works on its own copy of the engine, since fuzzylite evaluates in place).
 class FuzzyModel {
  public:
-  /// InputError (naming `name`) when the text is not valid FLL, or lacks the
-  /// variables above, or an input's range is not 0..100.
+  /// InputError (naming `name` and the variable, term or rule) when the text
+  /// is not valid FLL, lacks the variables above or has one disabled, an
+  /// input's range is not 0..100, the output's range is empty, a term's
+  /// membership is not a number in 0..1, an integral defuzzifier's resolution
+  /// is outside kMinResolution..kMaxResolution, a rule does not parse (fuzzylite
+  /// would drop it) or has a weight outside 0..1, or no rule block is enabled.
   static FuzzyModel from_text(std::string_view fll, const std::string& name);
   static FuzzyModel from_file(const std::filesystem::path& file);
   ~FuzzyModel();

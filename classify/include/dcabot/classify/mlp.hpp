@@ -14,11 +14,23 @@
 
 #include "dcabot/classify/classifier.hpp"
 
-namespace cv::ml {
+namespace cv {
+class FileStorage;
+namespace ml {
 class ANN_MLP;
 }
+}  // namespace cv
 
 namespace dcabot::classify {
+
+/// The `format:` of a model file.
+inline constexpr const char* kMlpFormat = "dcabot-mlp-1";
+/// What a model file may hold (and dcabot train may make): cycles of history,
+/// neurons per hidden layer (OpenCV's ANN_MLP needs two or more), hidden layers.
+inline constexpr int kMaxHistory = 100;
+inline constexpr int kMinNeurons = 2;
+inline constexpr int kMaxNeurons = 1000;
+inline constexpr int kMaxHiddenLayers = 16;
 
 /// The input row of one cycle: (pamp, danger, safe) / 100 for the current
 /// cycle first, then each earlier one; cycles before the first count as all zero.
@@ -57,8 +69,14 @@ class MlpModel {
   /// generator of its own with a fixed seed, so the same set gives the same network.
   /// std::invalid_argument for an empty set or a set with one class only.
   static MlpModel train(const TrainingSet& set, const MlpTrainParams& params);
-  /// InputError naming the file when it is missing or not a dcabot MLP model.
+  /// InputError naming the file and the field when it is missing or not a
+  /// whole dcabot MLP model: format, history (0..kMaxHistory), training_seeds
+  /// (at least one, each an unsigned integer), and a network whose layer sizes
+  /// are 3 x (history + 1), 1..kMaxHiddenLayers hidden layers of
+  /// kMinNeurons..kMaxNeurons, one output, with every scale and weight there and finite.
   static MlpModel load(const std::filesystem::path& file);
+  /// The same from the file's text (`name` stands for the file in errors).
+  static MlpModel from_text(const std::string& yaml, const std::string& name);
   void save(const std::filesystem::path& file) const;
 
   /// The network's output for one row (> 0: anomalous).
@@ -69,6 +87,7 @@ class MlpModel {
 
  private:
   MlpModel() = default;
+  static MlpModel from_storage(const cv::FileStorage& fs, const std::string& name);
   std::shared_ptr<cv::ml::ANN_MLP> net_;  // cv::Ptr is a std::shared_ptr in OpenCV 4
   int history_{0};
   std::vector<std::uint64_t> training_seeds_;

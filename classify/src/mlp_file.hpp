@@ -1,0 +1,26 @@
+#pragma once
+// The checks a model file passes before OpenCV reads its network: every field
+// present, of the right type and size, every number finite, so that
+// ANN_MLP::read never meets an empty, short or inconsistent network.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cv {
+class FileNode;
+}
+
+namespace dcabot::classify::detail {
+
+/// The fields of a dcabot model file other than the network's weights.
+struct ModelFields {
+  int history{0};
+  std::string description;
+  std::vector<std::uint64_t> training_seeds;
+};
+
+/// Checks `root` (the whole file) field by field; InputError naming `name`
+/// and the field otherwise.
+ModelFields check_model_file(const cv::FileNode& root, const std::string& name);
+
+}  // namespace dcabot::classify::detail
