@@ -103,10 +103,11 @@ void run_serve(const ServeArgs& a) {
   const p3dx::ServerStats stats = serve::serve(config, options, g_serve_stop, callbacks);
   const p3dx::DecodeStats& d = stats.decode;
   std::cout << fmt::format(
-      "served: sessions {} refused {} sync_timeouts {} watchdog_stops {} sips {} packets {} "
-      "bad_checksum {} bad_length {} unknown_id {} commands {}\n",
-      stats.sessions, stats.refused, stats.sync_timeouts, stats.watchdog_stops, stats.sips_sent,
-      d.packets, d.bad_checksum, d.bad_length, d.unknown_id, counts_text(stats.commands));
+      "served: sessions {} refused {} sync_timeouts {} idle_timeouts {} watchdog_stops {} sips {} "
+      "packets {} bad_checksum {} bad_length {} unknown_id {} commands {}\n",
+      stats.sessions, stats.refused, stats.sync_timeouts, stats.idle_timeouts, stats.watchdog_stops,
+      stats.sips_sent, d.packets, d.bad_checksum, d.bad_length, d.unknown_id,
+      counts_text(stats.commands));
 }
 
 Registrar reg{70, [](CLI::App& app) {

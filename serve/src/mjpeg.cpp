@@ -57,12 +57,35 @@ p3dx::Bytes encode_part(const robot::CameraImage& image) {
   return part;
 }
 
+/// Answers a viewer over the limit and lets it go (best effort: never blocks).
+void turn_away(int fd, std::size_t max_viewers) {
+  drain(fd);  // unread request bytes would turn the close into a reset
+  const std::string body = std::to_string(max_viewers) + " camera viewers are connected already\n";
+  const std::string reply =
+      "HTTP/1.0 503 Service Unavailable\r\nContent-Type: text/plain\r\n"
+      "Content-Length: " +
+      std::to_string(body.size()) + "\r\n\r\n" + body;
+  p3dx::Bytes bytes;
+  append(bytes, reply);
+  std::size_t sent = 0;
+  flush(fd, bytes, sent);
+  ::shutdown(fd, SHUT_WR);
+}
+
 }  // namespace
 
-MjpegServer::MjpegServer(int port) : listener_("127.0.0.1", port) {}
+MjpegServer::MjpegServer(int port, std::size_t max_viewers)
+    : listener_("127.0.0.1", port), max_viewers_(max_viewers) {}
 
 void MjpegServer::accept() {
-  while (auto stream = listener_.accept(0.0)) viewers_.push_back({std::move(stream), {}, 0, false});
+  while (auto stream = listener_.accept(0.0)) {
+    if (viewers_.size() >= max_viewers_) {
+      turn_away(stream->fd(), max_viewers_);
+      ++refused_;
+      continue;
+    }
+    viewers_.push_back({std::move(stream), {}, 0, false});
+  }
   std::erase_if(viewers_, [](Viewer& v) {
     const int fd = v.stream->fd();
     return !drain(fd) || !flush(fd, v.queued, v.sent);

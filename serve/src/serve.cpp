@@ -77,7 +77,7 @@ p3dx::ServerStats serve(const config::Config& config, const ServeOptions& option
   server_options.ignore_laser_requests = options.ignore_laser_requests;
   p3dx::ArcosServer server(server_options, server_callbacks);
   std::optional<MjpegServer> camera;
-  if (options.camera_port >= 0) camera.emplace(options.camera_port);
+  if (options.camera_port >= 0) camera.emplace(options.camera_port, options.camera_viewers);
   if (callbacks.on_ready) callbacks.on_ready(server.port(), camera ? camera->port() : -1);
 
   const double period_s = 1.0 / config.robot.controller.rate_hz;

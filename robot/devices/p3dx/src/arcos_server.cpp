@@ -110,6 +110,13 @@ void ArcosServer::poll(double max_wait_s) {
       drop_client(why);
       return;
     }
+    if (seconds(Clock::now() - last_packet_) > options_.idle_timeout_s) {
+      ++stats_.idle_timeouts;  // in every phase: the watchdog stopped it, now free the slot
+      char why[64];
+      std::snprintf(why, sizeof why, "no packet for %.1f s", options_.idle_timeout_s);
+      drop_client(why);
+      return;
+    }
     check_watchdog(Clock::now());
     if (phase_ == Phase::open && Clock::now() >= next_sip_) send_sip();
   } catch (const LinkClosed&) {

@@ -10,6 +10,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -222,12 +223,27 @@ TcpListener::~TcpListener() {
 }
 
 std::unique_ptr<FdStream> TcpListener::accept(double timeout_s) {
+  using Clock = std::chrono::steady_clock;
+  if (const auto now = Clock::now(); now < retry_at_) {  // backing off: wait, never spin
+    const double left_s = std::chrono::duration<double>(retry_at_ - now).count();
+    ::poll(nullptr, 0, timeout_ms(std::min(timeout_s, left_s)));
+    return nullptr;
+  }
   pollfd p{fd_, POLLIN, 0};
   if (::poll(&p, 1, timeout_ms(timeout_s)) <= 0) return nullptr;
   // Non-blocking: a peer that stops reading makes write() fail after 1 s
   // instead of freezing the serve loop (and with it the simulated robot).
   const int fd = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
-  if (fd < 0) return nullptr;
+  if (fd < 0) {
+    if (errno == EMFILE || errno == ENFILE || errno == ENOBUFS || errno == ENOMEM) {
+      ++accept_failures_;
+      backoff_s_ = std::min(backoff_s_ > 0 ? 2 * backoff_s_ : 0.05, 1.0);
+      retry_at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(backoff_s_));
+    }
+    return nullptr;
+  }
+  backoff_s_ = 0;
   const int one = 1;
   ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
   return std::make_unique<FdStream>(fd, false);

@@ -2,6 +2,7 @@
 // The simulated P3-DX served in real time: an ArcosServer fed by a SimDevice,
 // and the simulated camera as an MJPEG stream over HTTP. 127.0.0.1 only.
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -13,10 +14,11 @@
 namespace dcabot::serve {
 
 struct ServeOptions {
-  int arcos_port{8101};         ///< 0 picks a free port
-  int camera_port{8102};        ///< 0 picks a free port; -1 = no camera stream
-  std::uint64_t seed{2007};     ///< world seed (sensor noise)
-  double status_period_s{1.0};  ///< simulated seconds between on_status calls
+  int arcos_port{8101};           ///< 0 picks a free port
+  int camera_port{8102};          ///< 0 picks a free port; -1 = no camera stream
+  std::size_t camera_viewers{8};  ///< MJPEG viewers at once; the next gets 503 and is closed
+  std::uint64_t seed{2007};       ///< world seed (sensor noise)
+  double status_period_s{1.0};    ///< simulated seconds between on_status calls
   /// The Pioneer model emulated (SYNC2 subclass, units of every SIP field).
   p3dx::RobotModel model{*p3dx::find_robot_model(p3dx::kDefaultServedModel)};
   bool ignore_laser_requests{false};  ///< --no-laser: a simulator whose laser never answers

@@ -50,6 +50,9 @@ struct ServerOptions {
   double sip_period_s{0.1};
   double watchdog_s{2.0};      ///< no packet for this long: stop
   double sync_timeout_s{5.0};  ///< a connection not synced by then is closed
+  /// No whole packet for this long, in any phase (synced, open, half a packet
+  /// sent): the connection is closed, so a silent client cannot hold the slot.
+  double idle_timeout_s{5.0};
   double wheel_base_m{0.357};  ///< for VEL2
   /// The model emulated: SYNC2 subclass, CONFIG subtype and the units of every SIP field.
   RobotModel model{*find_robot_model(kDefaultServedModel)};
@@ -83,6 +86,7 @@ struct ServerStats {
   std::uint64_t sessions{0};
   std::uint64_t refused{0};        ///< connections turned away while busy
   std::uint64_t sync_timeouts{0};  ///< connections closed for not syncing in time
+  std::uint64_t idle_timeouts{0};  ///< connections closed after idle_timeout_s of silence
   std::uint64_t watchdog_stops{0};
   std::uint64_t sips_sent{0};
   CommandCounts commands;  ///< summed over all sessions

@@ -1,6 +1,7 @@
 #pragma once
 // A tiny byte-stream interface with read timeouts, and its POSIX backends:
 // serial (termios, 8N1), TCP client, TCP listener, and socketpairs for tests.
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -83,12 +84,20 @@ class TcpListener {
   TcpListener(const TcpListener&) = delete;
   TcpListener& operator=(const TcpListener&) = delete;
   int port() const { return port_; }
-  /// Waits up to timeout_s for a connection.
+  /// Waits up to timeout_s for a connection. When accept fails for want of
+  /// descriptors or memory (EMFILE, ENFILE, ENOBUFS, ENOMEM) the listener backs
+  /// off (50 ms, doubling to 1 s): until then accept only waits out timeout_s,
+  /// so a caller's loop sleeps instead of spinning on a ready listener.
   std::unique_ptr<FdStream> accept(double timeout_s);
+  /// accept() calls that failed for want of resources.
+  std::uint64_t accept_failures() const { return accept_failures_; }
 
  private:
   int fd_{-1};
   int port_{0};
+  std::chrono::steady_clock::time_point retry_at_{};
+  double backoff_s_{0};
+  std::uint64_t accept_failures_{0};
 };
 
 }  // namespace dcabot::p3dx

@@ -1,0 +1,3 @@
+dcabot_add_test(dcabot_serve_tests SOURCES mjpeg_test.cpp LIBS dcabot::serve)
+# mjpeg_test reaches the server's private MjpegServer.
+target_include_directories(dcabot_serve_tests PRIVATE ${PROJECT_SOURCE_DIR}/serve/src)
