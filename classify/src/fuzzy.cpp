@@ -150,6 +150,11 @@ FuzzyModel FuzzyModel::from_file(const std::filesystem::path& file) {
   return from_text(read_file(file), file.string());
 }
 
+std::pair<double, double> FuzzyModel::output_range() const {
+  const fl::OutputVariable* v = engine_->getOutputVariable("anomaly");
+  return {v->getMinimum(), v->getMaximum()};
+}
+
 double FuzzyModel::anomaly(const dca::Signals& signals) const {
   std::unique_ptr<fl::Engine> engine(engine_->clone());
   return infer(*engine, signals);

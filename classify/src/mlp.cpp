@@ -128,6 +128,10 @@ MlpModel MlpModel::load(const std::filesystem::path& file) {
     return from_storage(fs, file.string());
   } catch (const cv::Exception& e) {
     throw InputError(file.string() + ": cannot read the MLP model: " + e.msg);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // FileStorage's parser throws std:: ones too
+    throw InputError(file.string() + ": cannot read the MLP model: " + e.what());
   }
 }
 
@@ -138,6 +142,10 @@ MlpModel MlpModel::from_text(const std::string& yaml, const std::string& name) {
     return from_storage(fs, name);
   } catch (const cv::Exception& e) {
     throw InputError(name + ": cannot read the MLP model: " + e.msg);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(name + ": cannot read the MLP model: " + e.what());
   }
 }
 

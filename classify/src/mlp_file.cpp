@@ -69,8 +69,9 @@ std::vector<int> layer_sizes(const cv::FileNode& node, const std::string& name) 
     fail(name, field,
          "expected a list of 3 to " + std::to_string(most) +
              " layer sizes (inputs, at least one hidden layer, one output)");
-  if (node.isMap() && static_cast<int>(node["rows"]) * static_cast<int>(node["cols"]) !=
-                          static_cast<int>(list.size()))
+  if (node.isMap() &&
+      static_cast<long long>(static_cast<int>(node["rows"])) * static_cast<int>(node["cols"]) !=
+          static_cast<long long>(list.size()))
     fail(name, field, "rows x cols is not the number of values in data");
   std::vector<int> sizes;
   const int last = static_cast<int>(list.size()) - 1;

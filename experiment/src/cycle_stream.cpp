@@ -58,13 +58,13 @@ StreamHeader parse_header(const HeaderFields& f) {
   h.config_hash = f.text("config_hash");
   h.sensors_hash = f.text("sensors_hash");
   h.experiment_seed = f.u64("experiment_seed");
-  h.key.median = static_cast<int>(f.u64("median"));
-  h.key.run = static_cast<int>(f.u64("run"));
+  h.key.median = f.index("median");
+  h.key.run = f.index("run");
   h.seeds = {f.u64("seed_world"), f.u64("seed_behaviour"), f.u64("seed_dca")};
   h.period_s = f.f64("period_s");
   if (!(h.period_s > 0) || !std::isfinite(h.period_s)) f.fail("period_s: not a positive number");
-  h.ground_truth = f.text("ground_truth") == "true";
-  h.estimate = f.has("estimate") && f.text("estimate") == "true";
+  h.ground_truth = f.boolean("ground_truth");
+  h.estimate = f.has("estimate") && f.boolean("estimate");
   if (h.estimate) h.seeds.localisation = f.u64("seed_localisation");
   if (f.u64("record_bytes") != record_bytes(h))
     f.fail(fmt::format("record_bytes: not {}", record_bytes(h)));
@@ -210,7 +210,7 @@ struct CycleStreamReader::Impl {
 
   void read_trailer() {
     const HeaderFields trailer(blocks.trailer(), blocks.name());
-    header.collisions = static_cast<int>(trailer.u64("collisions"));
+    header.collisions = trailer.index("collisions");
   }
 
   BlockReader blocks;

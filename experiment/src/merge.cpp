@@ -12,6 +12,7 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/design.hpp"
 #include "dcabot/experiment/sweep.hpp"
+#include "run_identity.hpp"
 #include "study_results.hpp"
 
 namespace dcabot::experiment {
@@ -35,12 +36,13 @@ config::Config sweep_config(const fs::path& dir) {
 }
 
 /// Why a run folder cannot be merged, or "" when it can.
-std::string merge_problem(const fs::path& run_dir, const std::string& config_yaml) {
+std::string merge_problem(const fs::path& run_dir, const std::string& config_yaml,
+                          const config::Config& config, const RunKey& key) {
   if (!fs::exists(run_dir)) return "missing";
   if (const RunCheck check = verify_run(run_dir); !check) return check.problem;
   if (read_file(run_dir / "config.yaml") != config_yaml)
     return "config.yaml: made with a different configuration";
-  return {};
+  return run_identity_problem(run_dir, config, key);  // not a copy of another run
 }
 
 /// The jobs of the design whose folders verify; the others go to `missing`, named in `log`.
@@ -51,7 +53,8 @@ std::vector<Job> complete_jobs(const fs::path& dir, const Design& design,
   std::vector<Job> complete;
   for (const Job& job : job_list(design)) {
     const fs::path folder = job_folder(design, job);
-    const std::string problem = merge_problem(dir / folder, config_yaml[job.cell]);
+    const std::string problem = merge_problem(dir / folder, config_yaml[job.cell],
+                                              design.cells[job.cell].config, job_key(design, job));
     if (problem.empty()) {
       complete.push_back(job);
       continue;

@@ -18,6 +18,7 @@
 #include "dcabot/experiment/replay.hpp"
 #include "process_pool.hpp"
 #include "progress.hpp"
+#include "run_identity.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -53,7 +54,8 @@ std::vector<Task> plan_tasks(const Design& design, const std::vector<Job>& todo,
           std::find(todo.begin(), todo.end(), other) != todo.end())
         continue;
       const fs::path folder = dir / job_folder(design, other);
-      if (run_complete(folder, config::to_yaml(design.cells[c].config))) {
+      if (run_complete(folder, config::to_yaml(design.cells[c].config)) &&
+          run_identity_problem(folder, design.cells[c].config, job_key(design, other)).empty()) {
         stream_of[key] = folder;
         break;
       }

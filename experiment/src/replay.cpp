@@ -19,6 +19,7 @@
 #include "part_file.hpp"
 #include "recorder.hpp"
 #include "run_done.hpp"
+#include "run_identity.hpp"
 #include "run_loop.hpp"
 #include "stream_sensors.hpp"
 
@@ -250,6 +251,10 @@ RunSummary replay_run(const fs::path& run_dir, const fs::path& out, const Replay
   const config::Config config = config::load_config(run_dir / "config.yaml", options.overrides);
   const fs::path stream_file = recorded_stream(run_dir);
   const StreamHeader header = CycleStreamReader(stream_file, options.partial).header();
+  // The header against the folder's own config.yaml (without the replay's --set).
+  check_stream_header(
+      header, options.overrides.empty() ? config : config::load_config(run_dir / "config.yaml"),
+      stream_file.string());
   const RunSeeds seeds = replay_seeds(config, header, options.dca_seed);
   const bool sensors =
       !options.partial &&

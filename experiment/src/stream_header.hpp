@@ -41,6 +41,17 @@ class HeaderFields {
     if (ec != std::errc() || ptr != v.data() + v.size()) fail(key + ": not an integer: " + v);
     return out;
   }
+  /// An index (median, run): 0..2^31-1, so it never wraps when made an int.
+  int index(const std::string& key) const {
+    const std::uint64_t v = u64(key);
+    if (v > 2147483647U) fail(key + ": " + std::to_string(v) + " is out of range 0..2147483647");
+    return static_cast<int>(v);
+  }
+  bool boolean(const std::string& key) const {
+    const std::string& v = text(key);
+    if (v != "true" && v != "false") fail(key + ": expected true or false, got " + v);
+    return v == "true";
+  }
   double f64(const std::string& key) const {
     const std::string& v = text(key);
     double out = 0;

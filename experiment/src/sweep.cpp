@@ -19,6 +19,7 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/model.hpp"
 #include "plan.hpp"
+#include "run_identity.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -91,8 +92,15 @@ std::vector<Job> jobs_to_do(const Design& design, const std::vector<Job>& jobs, 
                            check.problem);
       } else if (read_file(run_dir / "config.yaml") ==
                  config::to_yaml(design.cells[job.cell].config)) {
-        ++skipped;
-        continue;
+        const std::string copied =
+            run_identity_problem(run_dir, design.cells[job.cell].config, job_key(design, job));
+        if (copied.empty()) {
+          ++skipped;
+          continue;
+        }
+        if (!force) throw InputError(copied + "; move the folder away, or --force to redo the run");
+        log << fmt::format("sweep: {}: {}: redoing the run (--force)\n", folder.generic_string(),
+                           copied);
       } else if (!force) {
         throw InputError(fmt::format(
             "{}: holds a complete run made with a different configuration; use another --out, "

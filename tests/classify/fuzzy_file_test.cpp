@@ -8,6 +8,15 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 
+// fuzzylite 6.0 leaks on its error paths (the proposition it was building
+// when a rule does not parse, a defuzzifier it replaces, ...): library bugs
+// of paths dcabot only takes to refuse the file. LeakSanitizer ignores leaks
+// allocated inside libfuzzylite; dcabot owns the engine it returns at once.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfuzzylite.so\n";
+}
+
 namespace dcabot::classify {
 namespace {
 
@@ -95,6 +104,7 @@ TEST(FuzzyFile, DegenerateRangesAndTermsAreRefused) {
 TEST(FuzzyFile, TheEngineMustBeReady) {
   expect_refused(edited("  defuzzifier: Centroid 200\n", ""), "the rule base is not complete");
   expect_refused(edited("  implication: Minimum\n", ""), "the rule base is not complete");
+  expect_refused(edited("  conjunction: Minimum\n", ""), "the rule base is not complete");
 }
 
 }  // namespace

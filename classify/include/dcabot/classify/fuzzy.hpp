@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "dcabot/classify/classifier.hpp"
 
@@ -42,6 +43,8 @@ class FuzzyModel {
   /// The defuzzified anomaly for one cycle's signals (0 when no rule fires).
   double anomaly(const dca::Signals& signals) const;
   const std::string& name() const { return name_; }
+  /// The range of the output variable `anomaly` (its defuzzified value stays inside).
+  std::pair<double, double> output_range() const;
   const fl::Engine& engine() const { return *engine_; }
 
  private:
