@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "dcabot/classify/threshold.hpp"
+#include "dcabot/common/files.hpp"
 #include "dcabot/config/locations.hpp"
 
 namespace dcabot::robot {
@@ -43,6 +44,16 @@ ClassifierModels ClassifierModels::load(const config::Config& c) {
       m.fuzzy.emplace(classify::FuzzyModel::from_file(c.classifier.fuzzy.rules));
   } catch (const InputError& e) {
     throw config::located_error(c, "classifier.fuzzy.rules", e.what());
+  }
+  if (m.fuzzy) {  // a decision outside what the centroid can be decides nothing
+    const auto [lo, hi] = m.fuzzy->output_range();
+    const double decision = c.classifier.fuzzy.decision;
+    if (!(decision >= lo && decision < hi))
+      throw config::located_error(c, "classifier.fuzzy.decision",
+                                  format_double(decision) + " is outside the range " +
+                                      format_double(lo) + " " + format_double(hi) +
+                                      " of the rule base's anomaly (" + c.classifier.fuzzy.rules +
+                                      "): the classifier would always or never say anomalous");
   }
   try {
     if (c.classifier.kind == ClassifierKind::mlp) {

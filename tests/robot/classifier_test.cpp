@@ -135,5 +135,24 @@ TEST(RobotClassifier, MissingFilesAreNamedAtTheirKey) {
   EXPECT_EQ(message("classifier:\n  kind: threshold\n  fuzzy: {rules: none.fll}\n"), "loaded");
 }
 
+TEST(RobotClassifier, AFuzzyDecisionOutsideTheRuleBasesRangeIsRefused) {
+  const auto message = [](const std::string& yaml) {
+    try {
+      ClassifierModels::load(config_with(yaml));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("loaded");
+  };
+  // decision 1 with the shipped anomaly range 0..1: the centroid is never above it.
+  EXPECT_EQ(message("classifier:\n  kind: fuzzy\n  fuzzy: {decision: 1}\n"),
+            "exp.yaml:3:21: classifier.fuzzy.decision: 1 is outside the range 0 1 of the rule "
+            "base's anomaly (" +
+                (kRoot / "classify/rules/default.fll").string() +
+                "): the classifier would always or never say anomalous");
+  EXPECT_EQ(message("classifier:\n  kind: fuzzy\n  fuzzy: {decision: 0}\n"), "loaded");
+  EXPECT_EQ(message("classifier:\n  kind: fuzzy\n  fuzzy: {decision: 0.99}\n"), "loaded");
+}
+
 }  // namespace
 }  // namespace dcabot::robot
