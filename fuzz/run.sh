@@ -1,6 +1,8 @@
 #!/bin/sh
-# Build the ARCOS/LMS200 decoder and YAML loader fuzz targets with clang's
-# libFuzzer and run each for a bounded time. Usage: fuzz/run.sh [seconds per target, default 20]
+# Build the fuzz targets with clang's libFuzzer and run each for a bounded
+# time: the ARCOS/LMS200 decoders, the YAML loader, and the files dcabot reads
+# back (an MLP model, a fuzzy rule base, a recorded stream and its header).
+# Usage: fuzz/run.sh [seconds per target, default 20]
 # The sources compile one per core, and the fuzzers run side by side (a
 # crash, leak or timeout in any of them fails the script).
 set -eu
@@ -14,7 +16,10 @@ src="$root/robot/devices/p3dx/src"
 config="$root/config/src"
 flags="-std=c++20 -O1 -g1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined"
 includes="-I$root/robot/devices/p3dx/include -I$root/config/include -I$config \
--I$root/common/include -I$root/dca/include"
+-I$root/common/include -I$root/dca/include -I$root/classify/include -I/usr/include/opencv4 \
+-I$root/experiment/include -I$root/experiment/src -I$root/robot/include -I$root/robot/io/include"
+classify="$root/classify/src"
+stream="$root/experiment/src"
 
 # Every translation unit once, in parallel: the decoders share three, the
 # loader is config/ and the DCA's schema. -c objects carry the fuzzer's
@@ -22,7 +27,11 @@ includes="-I$root/robot/devices/p3dx/include -I$root/config/include -I$config \
 {
   for f in "$src/arcos_codec.cpp" "$src/arcos_messages.cpp" "$src/lms200.cpp" \
     "$here/client_decoder_fuzz.cpp" "$here/server_decoder_fuzz.cpp" \
-    "$here/config_loader_fuzz.cpp" "$config"/*.cpp "$root/dca/src/params.cpp"; do
+    "$here/config_loader_fuzz.cpp" "$config"/*.cpp "$root/dca/src/params.cpp" \
+    "$here/mlp_model_fuzz.cpp" "$classify/mlp.cpp" "$classify/mlp_file.cpp" \
+    "$here/fuzzy_rules_fuzz.cpp" "$classify/fuzzy.cpp" \
+    "$here/stream_header_fuzz.cpp" "$stream/cycle_stream.cpp" "$stream/blocks.cpp" \
+    "$stream/part_file.cpp"; do
     echo "$f"
   done
 } | xargs -P "$jobs" -I{} sh -c 'f="$1"; o="$2/obj/$(echo "$f" | tr / _).o"
@@ -37,6 +46,13 @@ loader=""
 for f in "$config"/*.cpp "$root/dca/src/params.cpp"; do loader="$loader $(obj "$f")"; done
 clang++ $flags "$(obj "$here/config_loader_fuzz.cpp")" $loader -lyaml-cpp -lfmt \
   -o "$out/config_loader_fuzz"
+clang++ $flags "$(obj "$here/mlp_model_fuzz.cpp")" "$(obj "$classify/mlp.cpp")" \
+  "$(obj "$classify/mlp_file.cpp")" -lopencv_ml -lopencv_core -o "$out/mlp_model_fuzz"
+clang++ $flags "$(obj "$here/fuzzy_rules_fuzz.cpp")" "$(obj "$classify/fuzzy.cpp")" -lfuzzylite \
+  -o "$out/fuzzy_rules_fuzz"
+clang++ $flags "$(obj "$here/stream_header_fuzz.cpp")" "$(obj "$stream/cycle_stream.cpp")" \
+  "$(obj "$stream/blocks.cpp")" "$(obj "$stream/part_file.cpp")" $loader -lyaml-cpp -lfmt \
+  -o "$out/stream_header_fuzz"
 
 # Seeds: the worked examples of ARCOS.md (SYNC0/PULSE, ENABLE 1, VEL -100),
 # so both decoders start from well-framed packets. Octal escapes: POSIX printf.
@@ -51,6 +67,23 @@ mkdir -p "$out/corpus_config_loader"
 find "$root/experiments.yaml" "$root/scenarios" "$root/tests/hostile/cases" -name '*.yaml' \
   -size -8k -exec cp {} "$out/corpus_config_loader/" \;
 
+# The files read back: a hand-made model and the shipped rule base; a stream
+# header (first byte 1: the harness frames it) with no records, and with one.
+mkdir -p "$out/corpus_mlp_model" "$out/corpus_fuzzy_rules" "$out/corpus_stream_header"
+cp "$here/seeds/model.yml" "$out/corpus_mlp_model/"
+cp "$root/classify/rules/"*.fll "$out/corpus_fuzzy_rules/"
+fields="t_s:f64:s pamp:f64:1 danger:f64:1 safe:f64:1 area_px:f64:px v_mps:f64:m/s \
+omega_radps:f64:rad/s dr_x_m:f64:m dr_y_m:f64:m dr_heading_deg:f64:deg true_x_m:f64:m \
+true_y_m:f64:m true_heading_deg:f64:deg antigen:u64:id copies:i32:1 behaviour:i32:id reserved:u64:-"
+header="source: sim\nscenario: oates2007\nconfig_hash: fnv1a64:0123456789abcdef\nsensors_hash: \n\
+experiment_seed: 2007\nmedian: 30\nrun: 0\nseed_world: 1\nseed_behaviour: 2\nseed_dca: 3\n\
+period_s: 0.1\nground_truth: true\nrecord_bytes: 128\nfields: $fields\n"
+printf "\001$header\000" >"$out/corpus_stream_header/seed_empty"
+# one record: t_s 0.1 (0x3fb999999999999a little-endian), the rest 0, copies 2
+{ printf "\001$header\000"; printf '\232\231\231\231\231\231\271\077'
+  head -c 104 /dev/zero; printf '\002\000\000\000'; head -c 12 /dev/zero; } \
+  >"$out/corpus_stream_header/seed_record"
+
 # target max_len: each fuzzer in the background, then every status checked.
 fuzz() {
   echo "fuzz: $1 for ${seconds}s"
@@ -63,8 +96,15 @@ fuzz server_decoder 1024 &
 server=$!
 fuzz config_loader 8192 &
 loader_pid=$!
+fuzz mlp_model 8192 &
+mlp=$!
+fuzz fuzzy_rules 8192 &
+fuzzy=$!
+fuzz stream_header 8192 &
+stream_pid=$!
 failed=0
-for t in client_decoder:$client server_decoder:$server config_loader:$loader_pid; do
+for t in client_decoder:$client server_decoder:$server config_loader:$loader_pid \
+  mlp_model:$mlp fuzzy_rules:$fuzzy stream_header:$stream_pid; do
   name=${t%%:*}
   if wait "${t##*:}"; then
     grep -E "stat::number_of_executed_units|Done" "$out/$name.log" | head -2 | sed "s/^/$name: /"

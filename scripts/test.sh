@@ -35,7 +35,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir "$root/build-asan" -L unit --output-on-failure -j 2 --timeout 900
 
 if [ -x "$root/fuzz/run.sh" ]; then
-  stage "fuzzing the ARCOS decoders (bounded)"
+  stage "fuzzing the ARCOS decoders and the file readers (bounded)"
   "$root/fuzz/run.sh" 15
 fi
 
