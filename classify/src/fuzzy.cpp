@@ -13,6 +13,15 @@
 namespace dcabot::classify {
 namespace {
 
+/// fuzzylite's message, one line of at most 160 printable characters (it
+/// quotes the offending text, which may be any bytes, and appends "{at ...}").
+std::string reason(const std::string& what) {
+  std::string out;
+  for (char c : what.substr(0, what.find('\n')).substr(0, 160))
+    out += (c >= 0x20 && c < 0x7f) ? c : '?';
+  return out;
+}
+
 [[noreturn]] void refuse(const std::string& name, const std::string& what, const std::string& why) {
   throw InputError(located(name, 0, 0, what, why));
 }
@@ -81,7 +90,7 @@ void check_rules(const fl::Engine& engine, const std::string& name) {
         try {
           std::unique_ptr<fl::Rule>(rule->clone())->load(&engine);  // again, for the reason
         } catch (const std::exception& e) {
-          why += ": " + std::string(e.what()).substr(0, 200);
+          why += ": " + reason(e.what());
         }
         refuse(name, where + ", rule '" + rule->getText() + "'", why);
       }
@@ -136,9 +145,9 @@ FuzzyModel FuzzyModel::from_text(std::string_view fll, const std::string& name) 
   try {
     engine.reset(fl::FllImporter().fromString(std::string(fll)));
   } catch (const fl::Exception& e) {
-    throw InputError(name + ": not a valid FuzzyLite Language rule base: " + e.getWhat());
+    throw InputError(name + ": not a valid FuzzyLite Language rule base: " + reason(e.getWhat()));
   } catch (const std::exception& e) {
-    throw InputError(name + ": not a valid FuzzyLite Language rule base: " + e.what());
+    throw InputError(name + ": not a valid FuzzyLite Language rule base: " + reason(e.what()));
   }
   check_engine(*engine, name);
   return FuzzyModel(std::move(engine), name);

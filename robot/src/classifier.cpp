@@ -35,6 +35,39 @@ std::unique_ptr<classify::Classifier> make(const config::Config& c, std::uint64_
   throw std::logic_error("unknown classifier kind");
 }
 
+/// Whether the rule base says anomalous somewhere and normal somewhere on a
+/// grid of the signals (0, 20, ..., 100 each): one that says the same
+/// everywhere (every conclusion low, a defuzzifier that gives nothing) cannot classify.
+bool decides_both_ways(const classify::FuzzyModel& model, double decision) {
+  const auto decider = classify::make_fuzzy(model, decision);
+  bool anomalous = false, normal = false;
+  for (int pamp = 0; pamp <= 100; pamp += 20)
+    for (int danger = 0; danger <= 100; danger += 20)
+      for (int safe = 0; safe <= 100; safe += 20) {
+        (decider->anomalous({double(pamp), double(danger), double(safe)}) ? anomalous : normal) =
+            true;
+        if (anomalous && normal) return true;
+      }
+  return false;
+}
+
+void check_decision(const config::Config& c, const classify::FuzzyModel& model) {
+  const auto [lo, hi] = model.output_range();
+  const double decision = c.classifier.fuzzy.decision;
+  if (!(decision >= lo && decision < hi))
+    throw config::located_error(c, "classifier.fuzzy.decision",
+                                format_double(decision) + " is outside the range " +
+                                    format_double(lo) + " " + format_double(hi) +
+                                    " of the rule base's anomaly (" + c.classifier.fuzzy.rules +
+                                    "): the classifier would always or never say anomalous");
+  if (!decides_both_ways(model, decision))
+    throw config::located_error(
+        c, "classifier.fuzzy.rules",
+        c.classifier.fuzzy.rules + ": with decision " + format_double(decision) +
+            " it says the same (always or never anomalous) for every signal on a grid of 0, 20, "
+            "..., 100 each: it cannot classify");
+}
+
 }  // namespace
 
 ClassifierModels ClassifierModels::load(const config::Config& c) {
@@ -45,16 +78,7 @@ ClassifierModels ClassifierModels::load(const config::Config& c) {
   } catch (const InputError& e) {
     throw config::located_error(c, "classifier.fuzzy.rules", e.what());
   }
-  if (m.fuzzy) {  // a decision outside what the centroid can be decides nothing
-    const auto [lo, hi] = m.fuzzy->output_range();
-    const double decision = c.classifier.fuzzy.decision;
-    if (!(decision >= lo && decision < hi))
-      throw config::located_error(c, "classifier.fuzzy.decision",
-                                  format_double(decision) + " is outside the range " +
-                                      format_double(lo) + " " + format_double(hi) +
-                                      " of the rule base's anomaly (" + c.classifier.fuzzy.rules +
-                                      "): the classifier would always or never say anomalous");
-  }
+  if (m.fuzzy) check_decision(c, *m.fuzzy);
   try {
     if (c.classifier.kind == ClassifierKind::mlp) {
       if (c.classifier.mlp.model.empty())

@@ -5,8 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
+#include <unistd.h>
 
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/dca/mcav.hpp"
 
@@ -150,8 +155,36 @@ TEST(RobotClassifier, AFuzzyDecisionOutsideTheRuleBasesRangeIsRefused) {
             "base's anomaly (" +
                 (kRoot / "classify/rules/default.fll").string() +
                 "): the classifier would always or never say anomalous");
-  EXPECT_EQ(message("classifier:\n  kind: fuzzy\n  fuzzy: {decision: 0}\n"), "loaded");
-  EXPECT_EQ(message("classifier:\n  kind: fuzzy\n  fuzzy: {decision: 0.99}\n"), "loaded");
+  EXPECT_EQ(message("classifier:\n  kind: fuzzy\n  fuzzy: {decision: 0.3}\n"), "loaded");
+  EXPECT_EQ(message("classifier:\n  kind: fuzzy\n  fuzzy: {decision: 0.7}\n"), "loaded");
+  // Inside the range but below every centroid the rules give: always anomalous.
+  EXPECT_NE(message("classifier:\n  kind: fuzzy\n  fuzzy: {decision: 0}\n")
+                .find("with decision 0 it says the same (always or never anomalous)"),
+            std::string::npos);
+}
+
+TEST(RobotClassifier, AFuzzyRuleBaseThatNeverSaysAnomalousIsRefused) {
+  // The shipped rules with every conclusion "low": the centroid stays below 0.5.
+  std::string rules = read_file(kRoot / "classify/rules/default.fll");
+  for (const char* to : {"then anomaly is high", "then anomaly is medium"})
+    for (auto at = rules.find(to); at != std::string::npos; at = rules.find(to))
+      rules.replace(at, std::string(to).size(), "then anomaly is low");
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("dcabot_never_" + std::to_string(::getpid()) + ".fll");
+  write_file_atomic(file, rules);
+  try {
+    ClassifierModels::load(
+        config_with("classifier: {kind: fuzzy, fuzzy: {rules: " + file.string() + "}}\n"));
+    ADD_FAILURE() << "a rule base that never says anomalous loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "classifier.fuzzy.rules: " + file.string() +
+                  ": with decision 0.5 it says the same (always or never anomalous) for every "
+                  "signal on a grid of 0, 20, ..., 100 each: it cannot classify"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(file);
 }
 
 }  // namespace
