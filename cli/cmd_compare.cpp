@@ -18,6 +18,7 @@ struct CompareCliOptions {
   int runs{0};
   int jobs{0};
   bool no_figures{false};
+  bool force{false};
 };
 
 void compare_command(const CompareCliOptions& o) {
@@ -29,6 +30,7 @@ void compare_command(const CompareCliOptions& o) {
   options.runs = o.runs;
   options.jobs = o.jobs;
   options.figures = !o.no_figures;
+  options.force = o.force;
   const auto r = experiment::compare_classifiers(load(o.experiment), options);
   for (const auto& f : r.failures)
     std::cerr << fmt::format("dcabot: run {} failed: {}\n", f.folder.generic_string(), f.error);
@@ -57,6 +59,9 @@ const Registrar reg{
       sub->add_option("--runs", opts->runs, "runs per kind (default: experiment.runs_per_median)");
       sub->add_option("-j,--jobs", opts->jobs, "at a time (default: the number of cores)");
       sub->add_flag("--no-figures", opts->no_figures, "CSVs only (no gnuplot)");
+      sub->add_flag("--force", opts->force,
+                    "replace a complete run of another configuration and remove what is not "
+                    "dcabot's in a run folder (each removal is named)");
       sub->callback([opts] { compare_command(*opts); });
     }};
 

@@ -11,6 +11,7 @@ namespace {
 const Registrar plot_reg{
     32, [](CLI::App& app) {
       auto dir = std::make_shared<std::string>();
+      auto force = std::make_shared<bool>(false);
       auto* sub = app.add_subcommand(
           "plot",
           "Redraw a sweep folder's figures with gnuplot: figure4.png, figure4_truepose.png "
@@ -18,8 +19,10 @@ const Registrar plot_reg{
           "beside its .gp script, from the complete run folders; rewrites the CSVs and "
           "report.md.");
       sub->add_option("dir", *dir, "sweep folder (holding M###/runN/)")->required();
-      sub->callback([dir] {
-        experiment::merge(*dir, true, std::cerr);
+      sub->add_flag("--force", *force,
+                    "replace top-level files dcabot did not write (not in sweep.files)");
+      sub->callback([dir, force] {
+        experiment::merge(*dir, true, std::cerr, nullptr, *force);
         std::cout << "plot: figures written in " << *dir << "\n";
       });
     }};

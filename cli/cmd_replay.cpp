@@ -21,6 +21,7 @@ struct ReplayCliOptions {
   std::optional<std::uint64_t> dca_seed;
   std::string source{"auto"};
   bool partial{false};
+  bool force{false};
 };
 
 experiment::ReplaySource parse_source(const std::string& s) {
@@ -45,6 +46,7 @@ void replay_command(const ReplayCliOptions& o) {
   options.dca_seed = o.dca_seed;
   options.source = parse_source(o.source);
   options.partial = o.partial;
+  options.force = o.force;
   const auto s = experiment::replay_run(run_dir, out, options);
   fmt::print(
       "{}: replayed {} cycles{}: {} presentations of {} antigen types; final FP rate {}, "
@@ -84,6 +86,9 @@ const Registrar reg{
                     "RUN_DIR is an interrupted run (error.txt, no run.done): replay the cycles "
                     "its stream holds, up to its last whole block, and mark OUT run.partial "
                     "(partial: true) instead of run.done");
+      sub->add_flag("--force", opts->force,
+                    "replace a complete run of another configuration in OUT and remove what is "
+                    "not a run's file there (each removal is named)");
       sub->callback([opts] { replay_command(*opts); });
     }};
 

@@ -10,7 +10,9 @@
 
 #include "command.hpp"
 #include "dcabot/analysis/fpfn.hpp"
+#include "dcabot/config/load.hpp"
 #include "dcabot/experiment/model.hpp"
+#include "dcabot/experiment/own_files.hpp"
 #include "dcabot/experiment/run.hpp"
 #include "options.hpp"
 
@@ -56,6 +58,7 @@ struct RunCli {
   int run{0};
   std::string out;
   bool record_sensors{false};
+  bool force{false};
 };
 
 void run_command(const RunCli& o) {
@@ -68,6 +71,10 @@ void run_command(const RunCli& o) {
   const std::filesystem::path dir =
       o.out.empty() ? std::filesystem::path(config.experiment.output) / experiment::run_folder(key)
                     : std::filesystem::path(o.out);
+  experiment::check_out_folder(dir, config::to_yaml(experiment::run_config(config, key.median)),
+                               o.force, std::cerr, "run");
+  std::filesystem::create_directories(dir);
+  const experiment::FolderLock lock(dir, "run");
   const bool tty = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   experiment::RunOptions options;
@@ -125,6 +132,9 @@ const Registrar reg{
           "--record-sensors", opts->record_sensors,
           "also keep the raw sensors (sensors.bin, camera.avi) so `dcabot replay` can re-run "
           "vision and signals");
+      sub->add_flag("--force", opts->force,
+                    "replace a complete run of another configuration in OUT and remove what is "
+                    "not a run's file there (each removal is named)");
       sub->callback([opts] { run_command(*opts); });
     }};
 

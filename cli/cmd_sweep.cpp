@@ -64,7 +64,8 @@ const Registrar sweep_reg{
                     "(slower: llvmpipe renders one process's cameras one at a time)");
       sub->add_flag(
           "--force", o->force,
-          "use a folder that holds results of a different configuration (replacing them)");
+          "use a folder that holds results of a different configuration (replacing them), and "
+          "remove what is not dcabot's in its run folders (each removal is named)");
       sub->add_option(
           "--shard", o->shard,
           "I/N: run only shard I (0-based) of N: run k of the sorted list when k mod N = I; "
@@ -79,6 +80,7 @@ const Registrar sweep_reg{
 struct MergeCli {
   std::string dir;
   bool no_figures{false};
+  bool force{false};
 };
 
 const Registrar merge_reg{
@@ -90,8 +92,10 @@ const Registrar merge_reg{
           "`sweep --shard`); lists missing or incomplete runs and exits 1 if there are any.");
       sub->add_option("dir", o->dir, "sweep folder")->required()->check(CLI::ExistingDirectory);
       sub->add_flag("--no-figures", o->no_figures, "skip the gnuplot figures");
+      sub->add_flag("--force", o->force,
+                    "replace top-level files dcabot did not write (not in sweep.files)");
       sub->callback([o] {
-        const auto result = experiment::merge(o->dir, !o->no_figures, std::cerr);
+        const auto result = experiment::merge(o->dir, !o->no_figures, std::cerr, nullptr, o->force);
         if (!result.missing.empty()) set_exit_status(1);
       });
     }};

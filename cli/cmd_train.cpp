@@ -19,6 +19,7 @@ struct TrainCliOptions {
   int jobs{0};
   int history{0};
   std::vector<int> hidden{8};
+  bool force{false};
 };
 
 void train_command(const TrainCliOptions& o) {
@@ -35,6 +36,7 @@ void train_command(const TrainCliOptions& o) {
   options.jobs = o.jobs;
   options.history = o.history;
   options.params.hidden = o.hidden;
+  options.force = o.force;
   const auto r = experiment::train_mlp(load(o.experiment), options);
   fmt::print(
       "{}: trained on {} cycles ({} anomalous) of {} training runs ({} recorded, {} reused); "
@@ -62,6 +64,8 @@ const Registrar reg{
                       "ones are reused")
           ->check(kNonEmpty);
       sub->add_option("-j,--jobs", opts->jobs, "runs at a time (default: the number of cores)");
+      sub->add_flag("--force", opts->force,
+                    "remove what is not dcabot's in a training run folder (each removal is named)");
       sub->add_option("--history", opts->history, "earlier cycles in each input row (default 0)");
       sub->add_option("--hidden", opts->hidden, "neurons per hidden layer (default 8)")
           ->delimiter(',');

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dcabot/analysis/plot.hpp"
+#include "dcabot/common/files.hpp"
 
 extern char** environ;
 
@@ -87,9 +88,14 @@ bool gnuplot_available(const Gnuplot& gnuplot) {
   return spawn_and_wait(gnuplot.program, {"-e", "exit"}, {}) == 0;
 }
 
-void run_gnuplot(const std::filesystem::path& script, const Gnuplot& gnuplot) {
-  const auto dir = script.has_parent_path() ? script.parent_path() : std::filesystem::path(".");
-  const int rc = spawn_and_wait(gnuplot.program, {script.filename().string()}, dir);
+namespace {
+
+// Runs gnuplot on `run_script`; its errors name `script`, the file a user reruns.
+void run_gnuplot(const std::filesystem::path& run_script, const std::filesystem::path& script,
+                 const Gnuplot& gnuplot) {
+  const auto dir =
+      run_script.has_parent_path() ? run_script.parent_path() : std::filesystem::path(".");
+  const int rc = spawn_and_wait(gnuplot.program, {run_script.filename().string()}, dir);
   if (rc == -ENOENT) {
     throw std::runtime_error("gnuplot not found ('" + gnuplot.program +
                              "'): install gnuplot-nox (scripts/install-deps.sh) to draw " +
@@ -102,6 +108,38 @@ void run_gnuplot(const std::filesystem::path& script, const Gnuplot& gnuplot) {
     throw std::runtime_error(gnuplot.program + " failed (status " + std::to_string(rc) + ") on " +
                              script.string());
   }
+}
+
+}  // namespace
+
+void draw_figure(const std::filesystem::path& dir, const std::string& name,
+                 const std::string& script, const Gnuplot& gnuplot) {
+  namespace fs = std::filesystem;
+  const std::string output = "set output '" + name + ".png'\n";
+  const auto at = script.find(output);
+  if (at == std::string::npos || script.find(output, at + 1) != std::string::npos)
+    throw std::logic_error(name + ".gp: expected one line " + output);
+  write_file_atomic(dir / (name + ".gp"), script);
+  // gnuplot opens its output at `set output`: the copy it runs draws NAME.png.tmp,
+  // renamed once gnuplot succeeded, so an interrupted figure leaves no empty NAME.png.
+  std::string run = script;
+  run.replace(at, output.size(), "set output '" + name + ".png.tmp'\n");
+  const fs::path run_script = dir / (name + ".gp.run.tmp");
+  const fs::path png = dir / (name + ".png");
+  const fs::path png_tmp = dir / (name + ".png.tmp");
+  write_file_atomic(run_script, run);
+  std::error_code ec;
+  try {
+    run_gnuplot(run_script, dir / (name + ".gp"), gnuplot);
+  } catch (...) {
+    fs::remove(run_script, ec);
+    fs::remove(png_tmp, ec);
+    throw;
+  }
+  fs::remove(run_script, ec);
+  if (!fs::exists(png_tmp)) return;  // a stand-in for gnuplot (tests) drew nothing
+  fs::rename(png_tmp, png, ec);
+  if (ec) throw std::runtime_error("cannot rename " + png_tmp.string() + ": " + ec.message());
 }
 
 }  // namespace dcabot::analysis

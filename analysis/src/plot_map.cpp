@@ -76,8 +76,7 @@ void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
   gp += "     " + key_entry(kTp, "TP") + ", " + key_entry(kFp, "FP") + ", \\\n     " +
         key_entry(kTn, "TN") + ", " + key_entry(kFn, "FN") + ", " +
         key_entry(kUnseen, "not presented") + "\n";
-  write_file_atomic(sweep_dir / (name + ".gp"), gp);
-  run_gnuplot(sweep_dir / (name + ".gp"), gnuplot);
+  draw_figure(sweep_dir, name, gp, gnuplot);
 }
 
 }  // namespace dcabot::analysis

@@ -15,11 +15,11 @@ namespace {
 constexpr int kPanelWidthPx = 600;
 
 void check_name(const std::string& name) {
-  const bool plain =
-      !name.empty() && name != "." && name != ".." &&
-      std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
-      });
+  const bool plain = !name.empty() && name != "." && name != ".." &&
+                     std::all_of(name.begin(), name.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' ||
+                              c == '-' || c == '+';  // as a study's file_text keeps it
+                     });
   if (!plain) throw std::invalid_argument("figure name '" + name + "' is not a plain file stem");
 }
 
@@ -122,8 +122,7 @@ void plot_bands(const std::filesystem::path& dir, const BandFigure& figure,
   }
   gp += "unset multiplot\n";
   write_file_atomic(dir / (figure.name + ".dat"), dat);
-  write_file_atomic(dir / (figure.name + ".gp"), gp);
-  run_gnuplot(dir / (figure.name + ".gp"), gnuplot);
+  draw_figure(dir, figure.name, gp, gnuplot);
 }
 
 std::vector<BandPoint> band_over_runs(std::span<const RunSeries> runs,
@@ -205,8 +204,7 @@ void plot_main_effect(const std::filesystem::path& dir, const EffectFigure& figu
   }
   gp += "unset multiplot\n";
   write_file_atomic(dir / (figure.name + ".dat"), dat);
-  write_file_atomic(dir / (figure.name + ".gp"), gp);
-  run_gnuplot(dir / (figure.name + ".gp"), gnuplot);
+  draw_figure(dir, figure.name, gp, gnuplot);
 }
 
 }  // namespace dcabot::analysis

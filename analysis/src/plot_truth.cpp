@@ -47,8 +47,7 @@ void plot_truth(const std::filesystem::path& dir, const config::ScenarioSpec& sc
       "\\\n"
       "     'truth_obstacles.dat' using 1:2 with lines lc rgb '#333333' lw 1 notitle, \\\n"
       "     'truth_sectors.dat' index 1 using 1:2 with lines lc rgb '#000000' lw 1.5 notitle\n";
-  write_file_atomic(dir / "truth.gp", gp);
-  run_gnuplot(dir / "truth.gp", gnuplot);
+  draw_figure(dir, "truth", gp, gnuplot);
 }
 
 }  // namespace dcabot::analysis

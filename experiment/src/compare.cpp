@@ -77,6 +77,7 @@ SweepResult compare_classifiers(const config::Config& base, const CompareOptions
   o.out = options.out;
   o.jobs = options.jobs;
   o.figures = options.figures;
+  o.force = options.force;
   o.log = options.log;
   o.progress = ProgressStyle::lines;
   return sweep(compare_study(base, options), o);

@@ -11,6 +11,7 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/design.hpp"
+#include "dcabot/experiment/own_files.hpp"
 #include "dcabot/experiment/sweep.hpp"
 #include "study_results.hpp"
 
@@ -35,7 +36,14 @@ config::Config sweep_config(const fs::path& dir) {
 }
 
 /// Why a run folder cannot be merged, or "" when it can.
-std::string merge_problem(const fs::path& run_dir, const std::string& config_yaml) {
+std::string merge_problem(const fs::path& dir, const fs::path& folder,
+                          const std::string& config_yaml) {
+  try {
+    refuse_links(dir, folder);  // a run read through a link is not this folder's
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  const fs::path run_dir = dir / folder;
   if (!fs::exists(run_dir)) return "missing";
   if (const RunCheck check = verify_run(run_dir); !check) return check.problem;
   if (read_file(run_dir / "config.yaml") != config_yaml)
@@ -51,7 +59,7 @@ std::vector<Job> complete_jobs(const fs::path& dir, const Design& design,
   std::vector<Job> complete;
   for (const Job& job : job_list(design)) {
     const fs::path folder = job_folder(design, job);
-    const std::string problem = merge_problem(dir / folder, config_yaml[job.cell]);
+    const std::string problem = merge_problem(dir, folder, config_yaml[job.cell]);
     if (problem.empty()) {
       complete.push_back(job);
       continue;
@@ -110,10 +118,15 @@ std::vector<analysis::MedianSeries> series_of(const Design& design, const StudyR
 
 }  // namespace
 
-MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const Design* design) {
+MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const Design* design,
+                  bool force) {
+  std::optional<FolderLock> lock;  // sweep() holds it already
+  if (!design) lock.emplace(dir, "merge");
   std::optional<Design> own;  // no vision: merge sees no image
   if (!design) own.emplace(make_design(sweep_base(sweep_config(dir)), false));
   const Design& d = design ? *design : *own;
+  const ForeignFiles foreign = foreign_top_files(dir, d);
+  check_top_files(dir, foreign, force, log);
   MergeResult result;
   if (!design) {  // sweep() wrote it; a merge of an old folder writes it as sweep() would
     if (!fs::is_regular_file(dir / "config.yaml"))
@@ -149,6 +162,7 @@ MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const De
     plot_study(dir, d, results);
   }
   write_report(dir, d, results, figures);
+  record_top_files(dir, foreign, d);
   const std::size_t total = job_list(d).size();
   log << fmt::format("merge: {} of {} runs complete; results in {}\n",
                      total - result.missing.size(), total, dir.string());

@@ -102,8 +102,7 @@ void perform(const Design& design, const Task& task, const fs::path& dir, TaskRe
   const double duration_s = cell.config.experiment.duration_s;
   const auto start = std::chrono::steady_clock::now();
   double sim_s = 0;
-  try {
-    fs::remove_all(run_dir);
+  try {  // jobs_to_do checked the folder holds only the run's files: run_one clears those
     RunHooks hooks;
     hooks.on_second = [&](double t_s) {
       report.add_sim_seconds(t_s - sim_s);

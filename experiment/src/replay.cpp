@@ -6,11 +6,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <iostream>
 #include <opencv2/core/utility.hpp>
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/experiment/own_files.hpp"
 #include "dcabot/experiment/train.hpp"
 #include "dcabot/robot/classifier.hpp"
 #include "dcabot/robot/controller.hpp"
@@ -257,6 +259,10 @@ RunSummary replay_run(const fs::path& run_dir, const fs::path& out, const Replay
        (options.source == ReplaySource::automatic && !header.sensors_hash.empty()));
   const RunModel model(
       config, {.vision = sensors, .localisation = sensors});  // before any output folder exists
+  check_out_folder(out, config::to_yaml(model.config()), options.force,
+                   options.log ? *options.log : std::cerr, "replay");
+  fs::create_directories(out);
+  const FolderLock lock(out, "replay");
   return sensors ? replay_sensors(model, model.config(), run_dir, seeds, out)
                  : replay_stream(model, model.config(), stream_file, seeds, out, options.partial);
 }

@@ -14,6 +14,7 @@
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/hash.hpp"
+#include "dcabot/experiment/own_files.hpp"
 #include "part_file.hpp"
 #include "run_coverage.hpp"
 #include "stream_sensors.hpp"
@@ -122,13 +123,10 @@ void write_run_marker(const fs::path& dir, const char* marker, const std::string
 }
 
 void clear_run_folder(const fs::path& dir) {
-  std::vector<std::string> names{
-      "config.yaml", "fpfn.csv",   "fpfn_truepose.csv", kLocalisationFile, kSensorsFile,
-      kCameraFile,   kRunDoneFile, kRunPartialFile,     kErrorFile,        "camera.part.avi"};
-  for (const char* f : kRecordedFiles) names.emplace_back(f);
-  for (const std::string& name : names) {
+  for (const std::string& name : run_file_names()) {
     fs::remove(dir / name);
     fs::remove(part_path(dir / name));
+    fs::remove(dir / (name + ".tmp"));
   }
 }
 

@@ -27,7 +27,8 @@ void write_run_marker(const std::filesystem::path& dir, const char* marker, cons
                       const std::vector<std::string>& files);
 
 /// Removes what an earlier run left in `dir`: each file a run writes (and its
-/// NAME.part), run.done, run.partial and error.txt.
+/// NAME.part and NAME.tmp), run.done, run.partial and error.txt: the files
+/// own_run_file names, and nothing else.
 void clear_run_folder(const std::filesystem::path& dir);
 
 /// dir/error.txt: `what`, and how much of the planned cycles was recorded.

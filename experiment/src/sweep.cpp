@@ -18,6 +18,7 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/model.hpp"
+#include "dcabot/experiment/own_files.hpp"
 #include "plan.hpp"
 
 namespace dcabot::experiment {
@@ -67,25 +68,17 @@ namespace {
 
 /// Runs whose folder is complete are skipped; one whose files are not those
 /// its run.done lists is redone (and said so); a folder holding another
-/// configuration's complete run is refused unless forced.
+/// configuration's complete run, or anything that is not a run's file, is
+/// refused unless forced (own_files.hpp); a symbolic link on the way always is.
 std::vector<Job> jobs_to_do(const Design& design, const std::vector<Job>& jobs, const fs::path& dir,
                             bool force, int& skipped, std::ostream& log) {
   std::vector<Job> todo;
   for (const Job& job : jobs) {
     const fs::path folder = job_folder(design, job);
     const fs::path run_dir = dir / folder;
+    refuse_links(dir, folder);
     std::error_code ec;
-    if (fs::exists(run_dir, ec) && !fs::is_directory(run_dir, ec)) {
-      if (!force) {
-        throw InputError(fmt::format(
-            "{}: a file where this run's folder belongs; dcabot deletes only what it wrote: "
-            "move it away, or --force to replace it",
-            run_dir.string()));
-      }
-      log << fmt::format("sweep: {}: a file where this run's folder belongs: replaced (--force)\n",
-                         folder.generic_string());
-    }
-    if (fs::exists(run_dir / kRunDoneFile)) {
+    if (fs::is_directory(run_dir, ec) && fs::exists(run_dir / kRunDoneFile)) {
       if (const RunCheck check = verify_run(run_dir); !check) {
         log << fmt::format("sweep: {}: {}: redoing the run\n", folder.generic_string(),
                            check.problem);
@@ -100,6 +93,7 @@ std::vector<Job> jobs_to_do(const Design& design, const std::vector<Job>& jobs, 
             (run_dir / "config.yaml").string()));
       }
     }
+    check_run_folder(dir, folder, force, log, "sweep");
     todo.push_back(job);
   }
   return todo;
@@ -131,8 +125,12 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
   result.dir = options.out.empty() ? fs::path(base.experiment.output) : options.out;
   std::ostream& log = options.log ? *options.log : std::cerr;
   const std::string base_yaml = config::to_yaml(base);
-  check_sweep_config(result.dir, base_yaml, options.force);
+  check_out_dir(result.dir);
   fs::create_directories(result.dir);
+  const FolderLock lock(result.dir, "sweep");
+  check_sweep_config(result.dir, base_yaml, options.force);
+  if (!options.shard && !options.force)  // before any run: merge would refuse after them
+    check_top_files(result.dir, foreign_top_files(result.dir, design), false, log);
   write_file_atomic(result.dir / "config.yaml", base_yaml);  // the design, for shards' merge
 
   std::vector<Job> jobs = job_list(design);
@@ -152,7 +150,7 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
   result.failures = plan.failures;
   result.simulated = plan.simulated;
   result.ran = static_cast<int>(todo.size() - result.failures.size());
-  if (!options.shard) merge(result.dir, options.figures, log, &design);
+  if (!options.shard) merge(result.dir, options.figures, log, &design, options.force);
   return result;
 }
 

@@ -14,6 +14,7 @@
 #include "dcabot/config/locations.hpp"
 #include "dcabot/experiment/cycle_stream.hpp"
 #include "dcabot/experiment/model.hpp"
+#include "dcabot/experiment/own_files.hpp"
 #include "dcabot/robot/vision.hpp"
 #include "dcabot/robot_io/antigen.hpp"
 #include "process_pool.hpp"
@@ -56,7 +57,6 @@ bool reusable(const RunModel& model, int i, const fs::path& dir) {
 
 /// Records training run `i` into `dir`.
 void record_training_run(const RunModel& model, int i, const fs::path& dir) {
-  fs::remove_all(dir);
   const RunKey key{static_cast<int>(std::lround(model.config().dca.migration_median)), i};
   run_one(model, key, dir, {.seeds = training_seeds(model.config(), i)});
 }
@@ -86,9 +86,17 @@ TrainResult train_mlp(const config::Config& config, const TrainOptions& options)
   const fs::path runs_dir =
       options.runs_dir.empty() ? fs::path(c.experiment.output) / "training" : options.runs_dir;
   TrainResult result;
+  check_out_dir(runs_dir);
+  fs::create_directories(runs_dir);
+  const FolderLock lock(runs_dir, "train");
   std::vector<int> todo;  // training runs without a complete folder
-  for (int i = 0; i < options.runs; ++i)
-    if (!reusable(model, i, runs_dir / fmt::format("run{}", i))) todo.push_back(i);
+  for (int i = 0; i < options.runs; ++i) {
+    const fs::path folder = fmt::format("run{}", i);
+    refuse_links(runs_dir, folder);
+    if (reusable(model, i, runs_dir / folder)) continue;
+    check_run_folder(runs_dir, folder, options.force, log, "train");  // run_one clears the rest
+    todo.push_back(i);
+  }
   result.recorded = static_cast<int>(todo.size());
   result.reused = options.runs - result.recorded;
   if (!todo.empty()) {

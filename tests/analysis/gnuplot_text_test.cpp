@@ -88,12 +88,12 @@ TEST(GnuplotText, GnuplotRunsNoCommandFromAnyLabel) {
   // A study's figures: a factor's name and levels in the title, axes, tics and key.
   const std::vector<BandPoint> points{{0, 0.1, Interval{0, 0.2}}, {1, 0.2, std::nullopt}};
   BandFigure bands;
-  bands.name = "bands";
+  bands.name = "bands_1e+3";  // a study's file_text keeps '+': a level 1e+3 was "not plain"
   bands.title = text;
   bands.x_label = text;
   bands.y_labels = {text};
   plot_bands(dir, bands, std::vector<BandSeries>{{text, {points}}});
-  EXPECT_TRUE(is_png(dir / "bands.png"));
+  EXPECT_TRUE(is_png(dir / "bands_1e+3.png"));
   EffectFigure effect;
   effect.name = "effect";
   effect.title = effect.factor = text;
@@ -104,6 +104,30 @@ TEST(GnuplotText, GnuplotRunsNoCommandFromAnyLabel) {
   EXPECT_TRUE(is_png(dir / "effect.png"));
 
   EXPECT_FALSE(fs::exists(marker)) << "gnuplot ran a command from a label";
+}
+
+// Issue 24, class 10: SIGINT while gnuplot draws left an empty PNG under its final name.
+TEST(GnuplotFigure, AnInterruptedFigureLeavesNoEmptyPng) {
+  const auto dir = testing::fresh_dir("gnuplot_interrupted");
+  // A stand-in for gnuplot that starts the output it is told to and is then interrupted.
+  const fs::path fake = dir / "interrupted-gnuplot";
+  write_file_atomic(fake,
+                    "#!/bin/sh\nout=$(sed -n \"s/^set output '\\(.*\\)'$/\\1/p\" \"$1\")\n"
+                    ": > \"$out\"\nkill -INT $$\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  write_file_atomic(dir / "fig.png", "the previous figure");
+  const std::string script = "set terminal pngcairo\nset output 'fig.png'\nplot x\n";
+  EXPECT_THROW(draw_figure(dir, "fig", script, Gnuplot{fake.string()}), std::runtime_error);
+  EXPECT_EQ(read_file(dir / "fig.png"), "the previous figure");  // not emptied
+  EXPECT_FALSE(fs::exists(dir / "fig.png.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "fig.gp.run.tmp"));
+  EXPECT_EQ(read_file(dir / "fig.gp"), script);  // the script a user reruns names fig.png
+  if (gnuplot_available()) {
+    draw_figure(dir, "fig", script);
+    EXPECT_TRUE(is_png(dir / "fig.png"));
+    EXPECT_FALSE(fs::exists(dir / "fig.png.tmp"));
+  }
+  EXPECT_THROW(draw_figure(dir, "fig", "plot x\n", Gnuplot{"true"}), std::logic_error);
 }
 
 }  // namespace

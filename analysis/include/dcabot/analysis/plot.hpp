@@ -45,9 +45,14 @@ std::string gnuplot_file_name(std::string_view path);
 /// Whether `program` can be started (found on PATH and executable).
 bool gnuplot_available(const Gnuplot& gnuplot = {});
 
-/// Runs `program script` in the script's folder. Throws std::runtime_error
-/// with a clear message when gnuplot is missing or the script fails.
-void run_gnuplot(const std::filesystem::path& script, const Gnuplot& gnuplot = {});
+/// Writes dir/NAME.gp (`script`, which must hold the line `set output
+/// 'NAME.png'` once) and runs gnuplot on it in `dir`. gnuplot draws
+/// NAME.png.tmp, renamed to NAME.png when it succeeds: an interrupted or
+/// failed figure leaves the previous NAME.png (or none), never an empty one.
+/// Throws std::runtime_error with a clear message when gnuplot is missing or
+/// the script fails.
+void draw_figure(const std::filesystem::path& dir, const std::string& name,
+                 const std::string& script, const Gnuplot& gnuplot = {});
 
 /// dir/truth.png (+ truth.gp, truth_sectors.dat, truth_obstacles.dat): the
 /// arena top-down, each square a rosette of its segments coloured by the

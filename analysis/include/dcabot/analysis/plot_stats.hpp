@@ -34,7 +34,7 @@ struct BandSeries {
 };
 
 struct BandFigure {
-  std::string name{"figure4_bands"};  ///< file stem: letters, digits, . _ - only
+  std::string name{"figure4_bands"};  ///< file stem: letters, digits, . _ - + only
   std::string title;                  ///< above the panels
   std::string x_label{"time (s)"};
   /// One per panel, left to right.
@@ -75,7 +75,7 @@ struct EffectSeries {
 };
 
 struct EffectFigure {
-  std::string name;                 ///< file stem: letters, digits, . _ - only
+  std::string name;                 ///< file stem: letters, digits, . _ - + only
   std::string title;                ///< above the panels
   std::string factor;               ///< x axis label, e.g. "dca.migration.median"
   std::vector<std::string> levels;  ///< x tick labels, left to right

@@ -28,6 +28,7 @@ struct CompareOptions {
   int runs{0};                ///< runs per kind; 0: experiment.runs_per_median
   int jobs{0};                ///< at a time; 0: the number of cores
   bool figures{true};
+  bool force{false};           ///< as SweepOptions::force
   std::ostream* log{nullptr};  ///< progress; nullptr: std::cerr
 };
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ struct ReplayOptions {
   /// An interrupted run (no run.done): replay the cycles its stream holds (up
   /// to its last whole block) and mark the output run.partial, `partial: true`.
   bool partial{false};
+  /// Replace what --out holds that is not a run's file, or a complete run of
+  /// another configuration (own_files.hpp); said in `log`.
+  bool force{false};
+  std::ostream* log{nullptr};  ///< nullptr: std::cerr
 };
 
 /// The seeds of a replay of `header`'s recording under `config`: world and

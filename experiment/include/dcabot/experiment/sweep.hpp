@@ -39,7 +39,9 @@ struct SweepOptions {
   std::filesystem::path out;  ///< sweep folder; empty: experiment.output
   int jobs{0};                ///< runs at a time; 0: the number of cores
   Workers workers{Workers::processes};
-  bool force{false};  ///< allow a folder made with a different configuration
+  /// allow a folder made with a different configuration, and remove what is
+  /// not dcabot's in its run folders (said in `log`)
+  bool force{false};
   std::optional<Shard> shard;
   bool figures{true};  ///< draw figures at the end (needs gnuplot)
   ProgressStyle progress{ProgressStyle::automatic};
@@ -75,8 +77,11 @@ struct MergeResult {
 /// folders of `dir` (each checked by verify_run: one that fails is named in
 /// `log` and left out); lists missing runs. The design is the sweep's, or else
 /// rebuilt from the sweep's config.yaml, or from the first complete run
-/// folder (a one-factor sweep of medians).
+/// folder (a one-factor sweep of medians). A top-level file dcabot did not
+/// write (not in sweep.files) is refused unless `force` (own_files.hpp); the
+/// files written are listed in sweep.files. Without `design` (merge, plot) it
+/// takes the folder's lock (FolderLock); sweep() holds it already.
 MergeResult merge(const std::filesystem::path& dir, bool figures, std::ostream& log,
-                  const Design* design = nullptr);
+                  const Design* design = nullptr, bool force = false);
 
 }  // namespace dcabot::experiment

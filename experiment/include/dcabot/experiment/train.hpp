@@ -36,6 +36,7 @@ struct TrainOptions {
   int history{0};                  ///< earlier cycles in each input row
   classify::MlpTrainParams params{};
   std::ostream* log{nullptr};  ///< progress; nullptr: std::cerr
+  bool force{false};           ///< remove what is not dcabot's in a training run folder
 };
 
 struct TrainResult {

@@ -1,0 +1,292 @@
+// The deletion rule (own_files.hpp): a run's own files, a sweep's manifest of
+// its top-level files, and the folder lock.
+#include "dcabot/experiment/own_files.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <vector>
+
+#include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/experiment/cycle_stream.hpp"
+#include "dcabot/experiment/run.hpp"
+#include "localisation_log.hpp"
+#include "recorder.hpp"
+#include "run_done.hpp"
+#include "stream_sensors.hpp"
+
+namespace dcabot::experiment {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The names listed under `files:` in dir/marker (run.done, run.partial), if any.
+std::vector<std::string> listed_files(const fs::path& marker) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(marker, ec))) return out;
+  std::ifstream in(marker);
+  std::string line;
+  bool in_files = false;
+  while (std::getline(in, line)) {
+    if (line == "files:") {
+      in_files = true;
+    } else if (in_files && line.rfind("  ", 0) == 0) {
+      const std::string name = line.substr(2, line.find(": {") - 2);
+      if (!name.empty() && name.find('/') == std::string::npos && name != "." && name != "..")
+        out.push_back(name);
+    }
+  }
+  return out;
+}
+
+/// What `entry` of a run folder is, when it is not the run's: "" when it is.
+std::string foreign_kind(const fs::directory_entry& entry, const std::vector<std::string>& listed) {
+  std::error_code ec;
+  const fs::file_status st = entry.symlink_status(ec);
+  if (fs::is_symlink(st)) return "a symbolic link";
+  if (fs::is_directory(st)) return "a folder";
+  const std::string name = entry.path().filename().string();
+  if (!fs::is_regular_file(st)) return "not a regular file";
+  if (own_run_file(name) || std::find(listed.begin(), listed.end(), name) != listed.end())
+    return {};
+  return "not a file dcabot writes in a run folder";
+}
+
+void remove_forced(const fs::path& path, std::ostream& log, const char* who) {
+  std::error_code ec;
+  log << fmt::format("{}: {}: removed (--force)\n", who, path.string());
+  fs::remove_all(path, ec);  // a symbolic link itself, never what it points to
+  if (ec)
+    throw std::runtime_error(fmt::format("cannot remove {}: {}", path.string(), ec.message()));
+}
+
+/// Refuses (or, forced, removes) every entry of `dir` that is not the run's.
+void check_entries(const fs::path& dir, bool force, std::ostream& log, const char* who) {
+  std::vector<std::string> listed = listed_files(dir / kRunDoneFile);
+  const std::vector<std::string> partial = listed_files(dir / kRunPartialFile);
+  listed.insert(listed.end(), partial.begin(), partial.end());
+  std::vector<fs::path> foreign;
+  std::string first_kind;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string kind = foreign_kind(entry, listed);
+    if (kind.empty()) continue;
+    if (foreign.empty()) first_kind = kind;
+    foreign.push_back(entry.path());
+  }
+  if (ec) throw InputError(fmt::format("{}: cannot list: {}", dir.string(), ec.message()));
+  std::sort(foreign.begin(), foreign.end());
+  if (foreign.empty()) return;
+  if (!force)
+    throw InputError(fmt::format(
+        "{}: {}{}; dcabot deletes only what it wrote: move it away, or --force to remove it",
+        foreign.front().string(), first_kind,
+        foreign.size() > 1 ? fmt::format(" (and {} more entries)", foreign.size() - 1) : ""));
+  for (const fs::path& path : foreign) remove_forced(path, log, who);
+}
+
+}  // namespace
+
+const std::vector<std::string>& run_file_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n{
+        "config.yaml", "fpfn.csv",   "fpfn_truepose.csv", kLocalisationFile, kSensorsFile,
+        kCameraFile,   kRunDoneFile, kRunPartialFile,     kErrorFile,        "camera.part.avi"};
+    for (const char* f : kRecordedFiles) n.emplace_back(f);
+    return n;
+  }();
+  return names;
+}
+
+bool own_run_file(const std::string& name) {
+  for (const std::string& own : run_file_names()) {
+    if (name == own || name == own + ".part" || name == own + ".tmp") return true;
+  }
+  return false;
+}
+
+void refuse_links(const fs::path& root, const fs::path& relative) {
+  std::error_code ec;
+  fs::path path = root;
+  for (const fs::path& part : relative) {
+    path /= part;
+    const fs::file_status st = fs::symlink_status(path, ec);
+    if (fs::is_symlink(st))
+      throw InputError(fmt::format(
+          "{}: a symbolic link inside the output folder; dcabot writes and deletes only below "
+          "--out and follows no link there: replace it by a folder",
+          path.string()));
+    if (!fs::is_directory(st)) return;
+  }
+}
+
+void check_out_dir(const fs::path& dir) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw InputError(fmt::format("{}: --out names a file, not a folder", dir.string()));
+}
+
+void check_run_folder(const fs::path& root, const fs::path& relative, bool force, std::ostream& log,
+                      const char* who) {
+  refuse_links(root, relative);
+  std::error_code ec;
+  fs::path path = root;
+  for (const fs::path& part : relative) {
+    path /= part;
+    const fs::file_status st = fs::symlink_status(path, ec);
+    if (!fs::exists(st)) return;  // nothing there yet
+    if (!fs::is_directory(st) && path != root / relative)
+      return;  // a file where a level belongs: the run fails to make its folder, nothing deleted
+    if (!fs::is_directory(st)) {
+      if (!force)
+        throw InputError(fmt::format(
+            "{}: a file where a run's folder belongs; dcabot deletes only what it wrote: move it "
+            "away, or --force to replace it",
+            path.string()));
+      remove_forced(path, log, who);
+      return;
+    }
+  }
+  check_entries(path, force, log, who);
+}
+
+void check_out_folder(const fs::path& dir, const std::string& config_yaml, bool force,
+                      std::ostream& log, const char* who) {
+  check_out_dir(dir);
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  check_entries(dir, force, log, who);
+  if (!fs::is_regular_file(dir / kRunDoneFile) || !verify_run(dir)) return;
+  std::string recorded;
+  try {
+    recorded = read_file(dir / "config.yaml");
+  } catch (const std::exception&) {
+  }
+  if (recorded == config_yaml) return;
+  if (!force)
+    throw InputError(fmt::format(
+        "{}: holds a complete run made with a different configuration; use another --out, or "
+        "--force to replace it",
+        (dir / "config.yaml").string()));
+  log << fmt::format("{}: {}: a complete run of another configuration: replaced (--force)\n", who,
+                     dir.string());
+}
+
+namespace {
+
+std::set<std::string> read_top_manifest(const fs::path& dir) {
+  std::set<std::string> out;
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(dir / kSweepFilesFile, ec))) return out;
+  std::ifstream in(dir / kSweepFilesFile);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') out.insert(line);
+  return out;
+}
+
+std::uint64_t inode(const fs::path& path) {
+  struct stat st {};
+  return ::lstat(path.c_str(), &st) == 0 ? static_cast<std::uint64_t>(st.st_ino) : 0;
+}
+
+/// The first folder of every run folder of the design ("M030").
+std::set<std::string> top_folders(const Design& design) {
+  std::set<std::string> out;
+  for (const Job& job : job_list(design)) out.insert(job_folder(design, job).begin()->string());
+  return out;
+}
+
+bool ends_with(const std::string& s, std::string_view tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+ForeignFiles foreign_top_files(const fs::path& dir, const Design& design) {
+  const std::set<std::string> own = read_top_manifest(dir);
+  const std::set<std::string> levels = top_folders(design);
+  ForeignFiles out;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const fs::file_status st = entry.symlink_status(ec);
+    if (fs::is_directory(st)) continue;  // levels and cells; merge names the foreign ones
+    const std::string name = entry.path().filename().string();
+    if (name == "config.yaml" || name == kSweepFilesFile || ends_with(name, ".tmp")) continue;
+    if ((fs::is_regular_file(st) && own.count(name)) || levels.count(name)) continue;
+    out[name] = inode(entry.path());
+  }
+  return out;
+}
+
+void check_top_files(const fs::path& dir, const ForeignFiles& foreign, bool force,
+                     std::ostream& log) {
+  if (foreign.empty()) return;
+  if (!force)
+    throw InputError(fmt::format(
+        "{}: not written by dcabot (not in {}); dcabot replaces only its own files at the top of "
+        "a sweep folder: move it away, or --force to let dcabot replace it{}",
+        (dir / foreign.begin()->first).string(), kSweepFilesFile,
+        foreign.size() > 1 ? fmt::format(" (and {} more files)", foreign.size() - 1) : ""));
+  for (const auto& [name, ino] : foreign)
+    log << fmt::format("merge: {}: not written by dcabot: replaced if merge writes it (--force)\n",
+                       (dir / name).string());
+}
+
+void record_top_files(const fs::path& dir, const ForeignFiles& foreign_before,
+                      const Design& design) {
+  const std::set<std::string> levels = top_folders(design);
+  std::set<std::string> own;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (!fs::is_regular_file(entry.symlink_status(ec))) continue;
+    const std::string name = entry.path().filename().string();
+    if (name == "config.yaml" || name == kSweepFilesFile || ends_with(name, ".tmp") ||
+        levels.count(name))
+      continue;
+    const auto before = foreign_before.find(name);
+    if (before != foreign_before.end() && before->second == inode(entry.path())) continue;
+    own.insert(name);
+  }
+  std::string text =
+      "# The files dcabot wrote at the top of this sweep folder, one a line: it replaces only\n"
+      "# these (and config.yaml); any other file here is the user's.\n";
+  for (const std::string& name : own) text += name + "\n";
+  write_file_atomic(dir / kSweepFilesFile, text);
+}
+
+FolderLock::FolderLock(const fs::path& dir, const char* who) {
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0)
+    throw InputError(
+        fmt::format("{}: cannot open the folder: {}", dir.string(), std::strerror(errno)));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw InputError(fmt::format(
+          "{}: another dcabot is writing into this folder (it holds its lock); {} waits for "
+          "nobody: let that one finish, or use another --out",
+          dir.string(), who));
+    throw std::runtime_error(
+        fmt::format("{}: cannot lock the folder: {}", dir.string(), std::strerror(err)));
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the lock
+}
+
+}  // namespace dcabot::experiment
