@@ -18,7 +18,7 @@ struct ReplayCliOptions {
   std::string run_dir;
   std::string out;
   std::vector<std::string> overrides;
-  std::optional<std::uint64_t> dca_seed;
+  std::string dca_seed;  ///< parse_seed: CLI11 would wrap -5 and 2^64
   std::string source{"auto"};
   bool partial{false};
   bool force{false};
@@ -43,7 +43,7 @@ void replay_command(const ReplayCliOptions& o) {
   }
   experiment::ReplayOptions options;
   options.overrides = o.overrides;
-  options.dca_seed = o.dca_seed;
+  if (!o.dca_seed.empty()) options.dca_seed = parse_seed(o.dca_seed, "--dca-seed");
   options.source = parse_source(o.source);
   options.partial = o.partial;
   options.force = o.force;
@@ -80,7 +80,9 @@ const Registrar reg{
           ->allow_extra_args(false);
       sub->add_option("--out", opts->out, "output folder (default: RUN_DIR-replay beside it)")
           ->check(kNonEmpty);
-      sub->add_option("--dca-seed", opts->dca_seed, "the DCA's seed instead of the derived one");
+      sub->add_option("--dca-seed", opts->dca_seed,
+                      "the DCA's seed instead of the derived one (0..2^64-1)")
+          ->check(kNonEmpty);
       sub->add_option("--from", opts->source, "auto (sensors if kept), stream or sensors");
       sub->add_flag("--partial", opts->partial,
                     "RUN_DIR is an interrupted run (error.txt, no run.done): replay the cycles "

@@ -4,7 +4,9 @@
 // that stands for a configuration key must lie in that key's range from the
 // schema (spec.hpp), NaN and infinities never do.
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -37,6 +39,20 @@ inline double checked(double value, std::string_view option, std::string_view ke
                      schema::number_text(value));
   return checked(value, option, info->field.range, integer ? "an integer" : "a number",
                  info->field.unit);
+}
+
+/// A seed option's text as a 64-bit seed: decimal digits only, 0..2^64-1; a
+/// sign, an exponent or a value beyond is InputError, never wrapped.
+inline std::uint64_t parse_seed(const std::string& text, std::string_view option) {
+  std::uint64_t seed = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, seed);
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || ec != std::errc() || ptr != end)
+    throw InputError(std::string(option) +
+                     ": expected an integer in 0..18446744073709551615, got " +
+                     (text.empty() ? std::string("nothing") : text));
+  return seed;
 }
 
 /// A CLI11 check for path options: `--out ''` is an error, not the working directory.

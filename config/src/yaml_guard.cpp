@@ -10,7 +10,9 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -20,6 +22,7 @@
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
+#include "dcabot/common/utf8.hpp"
 #include "yaml_read.hpp"
 
 namespace dcabot::config::detail {
@@ -162,10 +165,30 @@ void reject_duplicate_keys(const YAML::Node& node, const std::string& name) {
 
 }  // namespace
 
+namespace {
+
+/// yaml-cpp reads a byte that is not UTF-8 as nothing ("got nothing"): name its place instead.
+void refuse_non_utf8(std::string_view text, const std::string& name) {
+  const auto at = invalid_utf8_at(text);
+  if (!at) return;
+  const std::string_view before = text.substr(0, *at);
+  const auto line = 1 + std::count(before.begin(), before.end(), '\n');
+  const auto line_start = before.rfind('\n');
+  const auto column = *at - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1;
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[*at]));
+  throw InputError(
+      located(name, static_cast<int>(line), static_cast<int>(column), "",
+              std::string("not UTF-8 text (byte ") + byte + "): save the file as UTF-8"));
+}
+
+}  // namespace
+
 YAML::Node parse_yaml(std::string_view text, const std::string& name) {
   if (text.size() > kMaxFileBytes)
     throw InputError(name + ": larger than 16 MiB; no configuration is that large");
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte order mark
+  refuse_non_utf8(text, name);
   const std::string owned(text);
   try {
     std::istringstream in(owned);

@@ -21,7 +21,9 @@ std::string describe(const YAML::Node& node) {
   const std::string& text = node.Scalar();
   if (text.empty()) return "an empty string";
   constexpr std::size_t kShown = 60;  // a message quotes the start of a long value
-  return text.size() <= kShown ? text : text.substr(0, kShown) + "...";
+  return text.size() <= kShown
+             ? text
+             : text.substr(0, kShown) + "... (" + std::to_string(text.size()) + " bytes)";
 }
 
 std::string resolve_path(const std::string& value, const fs::path& base) {

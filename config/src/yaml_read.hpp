@@ -226,7 +226,8 @@ std::string Reader::expected_of(const schema::Field& f) {
   } else if constexpr (std::is_same_v<T, bool>) {
     return "true or false";
   } else if constexpr (std::is_same_v<T, std::string>) {
-    return f.size.min > 0 ? "a non-empty text" : "a text";
+    return std::string(f.size.min > 0 ? "a non-empty text" : "a text") + " of at most " +
+           std::to_string(f.size.max) + " bytes";
   } else if constexpr (std::is_same_v<T, Rgb>) {
     return "[r, g, b] with channels " + schema::range_text(f.range);
   } else if constexpr (std::is_same_v<T, std::vector<double>>) {

@@ -3,17 +3,21 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/config/locations.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "device.hpp"
 #include "run_loop.hpp"
 
 namespace dcabot::experiment {
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -63,32 +67,56 @@ Calibration calibrate(const config::Config& c, double duration_s,
 
 namespace {
 
-/// The line of `key:` (after indentation) and where its value starts, or npos.
-std::size_t find_key_line(const std::string& text, const std::string& key, std::size_t& value) {
-  for (std::size_t line = 0; line < text.size();) {
-    const std::size_t end = std::min(text.find('\n', line), text.size());
-    const std::size_t first = text.find_first_not_of(" \t", line);
-    if (first < end && text.compare(first, key.size() + 1, key + ":") == 0) {
-      value = first + key.size() + 1;
-      return line;
-    }
-    line = end + 1;
+constexpr const char* kScaleKey = "robot.vision.pamp_scale";
+
+/// The byte offset of (1-based) line:column in `text`, or npos.
+std::size_t offset_of(const std::string& text, int line, int column) {
+  std::size_t at = 0;
+  for (int l = 1; l < line; ++l) {
+    at = text.find('\n', at);
+    if (at == std::string::npos) return at;
+    ++at;
   }
-  return std::string::npos;
+  at += static_cast<std::size_t>(column - 1);
+  return at < text.size() ? at : std::string::npos;
+}
+
+/// Where the loader read robot.vision.pamp_scale's value in `file` (the yaml-cpp
+/// mark of its node, block or flow style alike): [begin, end) of the number, or
+/// InputError saying why it cannot be edited safely.
+std::pair<std::size_t, std::size_t> scale_token(const std::filesystem::path& file,
+                                                const std::string& text,
+                                                const config::Location& where) {
+  auto refuse = [&](const std::string& why) {
+    return InputError(located(file.string(), where.line, where.column, kScaleKey,
+                              why + ": set it by hand (calibrate printed the value)"));
+  };
+  const std::size_t begin = offset_of(text, where.line, where.column);
+  if (begin == std::string::npos) throw refuse("the loader's location is not in the file");
+  std::size_t end = begin;
+  while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) ||
+                               text[end] == '.' || text[end] == '+' || text[end] == '-'))
+    ++end;
+  double old = 0;
+  const auto [ptr, ec] = std::from_chars(text.data() + begin, text.data() + end, old);
+  if (end == begin || ec != std::errc() || ptr != text.data() + end)
+    throw refuse("the value there is not a plain number (quoted, an alias or a tag)");
+  return {begin, end};
 }
 
 }  // namespace
 
 void write_pamp_scale(const std::filesystem::path& file, double pamp_scale) {
+  const config::Config loaded = config::load_config(file);  // no --set: where the file has it
   std::string text = read_file(file);
   const std::string value = fmt::format("{:.6g}", pamp_scale);
-  std::size_t value_at = 0;
-  if (find_key_line(text, "pamp_scale", value_at) != std::string::npos) {
-    // Keep the indentation and any trailing comment; replace the number.
-    const std::size_t end = std::min(text.find('\n', value_at), text.size());
-    const std::size_t comment = std::min(text.find('#', value_at), end);
-    text.replace(value_at, comment - value_at, " " + value + (comment < end ? "   " : ""));
-  } else if (text.rfind("robot:", 0) != 0 && text.find("\nrobot:") == std::string::npos) {
+  if (!loaded.locations) throw std::logic_error("load_config recorded no key locations");
+  const auto& by_key = loaded.locations->by_key;
+  if (const auto where = by_key.find(kScaleKey); where != by_key.end() && where->second.line > 0) {
+    // Only the number changes: indentation, comments and flow style stay.
+    const auto [begin, end] = scale_token(file, text, where->second);
+    text.replace(begin, end - begin, value);
+  } else if (by_key.count("robot") == 0) {
     text +=
         fmt::format("\nrobot:\n  vision:\n    pamp_scale: {}   # from dcabot calibrate\n", value);
   } else {
@@ -97,10 +125,23 @@ void write_pamp_scale(const std::filesystem::path& file, double pamp_scale) {
         "robot.vision yourself",
         file.string(), value));
   }
+  // The edit must load, with the new value where it is read, before it replaces the
+  // file (a key added after a flow-style document would not).
+  double written = 0;
+  try {
+    written = config::parse_config(text, file.string(), fs::absolute(file).parent_path())
+                  .robot.vision.pamp_scale;
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: cannot add robot.vision.pamp_scale to this file safely ({}); "
+                                 "add `pamp_scale: {}` under robot.vision yourself",
+                                 file.string(), e.what(), value));
+  }
+  if (std::abs(written - std::stod(value)) > 1e-12)
+    throw InputError(fmt::format(
+        "{}: robot.vision.pamp_scale is not read where the edit wrote it; add `pamp_scale: {}` "
+        "under robot.vision yourself",
+        file.string(), value));
   write_file_atomic(file, text);
-  const config::Config check = config::load_config(file);  // the edit must still load
-  if (std::abs(check.robot.vision.pamp_scale - std::stod(value)) > 1e-12)
-    throw std::runtime_error(file.string() + ": pamp_scale was not written where it is read");
 }
 
 }  // namespace dcabot::experiment

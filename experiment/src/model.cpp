@@ -9,8 +9,7 @@ namespace dcabot::experiment {
 
 RunModel::RunModel(config::Config config, ModelOptions options)
     : config_(std::move(config)),
-      vision_(options.vision ? std::optional(robot::Vision::from_file(config_.robot.vision))
-                             : std::nullopt),
+      vision_(options.vision ? std::optional(robot::Vision::from_config(config_)) : std::nullopt),
       theory_(analysis::compute_theory(config_.scenario, config_.robot.antigen, config_.analysis)),
       scene_(sim::scene_from_scenario(config_.scenario)),
       classifier_models_(robot::ClassifierModels::load(config_)) {

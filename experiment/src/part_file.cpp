@@ -56,7 +56,8 @@ void PartFile::commit() {
   flush();
   const int fd = fd_;
   fd_ = -1;
-  if (::close(fd) != 0) throw std::runtime_error("write failed: " + part_.string());
+  if (::close(fd) != 0)
+    throw std::runtime_error("write failed: " + part_.string() + ": " + std::strerror(errno));
   std::error_code ec;
   fs::rename(part_, path_, ec);
   if (ec) throw std::runtime_error("cannot rename " + part_.string() + ": " + ec.message());

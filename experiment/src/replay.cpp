@@ -29,16 +29,41 @@ namespace fs = std::filesystem;
 
 namespace {
 
+std::string may_vary(ReplayLevel level) {
+  return fmt::format(
+      "only dca.*, classifier.*, analysis.*, robot.antigen.*, robot.vision.pamp_scale{} may change",
+      level == ReplayLevel::sensors ? ", robot.vision.*, robot.signals.*, robot.localisation.*"
+                                    : "");
+}
+
 void check_hash(const std::string& recorded, const config::Config& config, ReplayLevel level,
                 const char* what) {
   if (stream_config_hash(config, level) == recorded) return;
-  throw InputError(fmt::format(
-      "the replay's configuration differs from the recording's in keys a {} replay cannot vary "
-      "(only dca.*, classifier.*, analysis.*, robot.antigen.*, robot.vision.pamp_scale{} may "
-      "change)",
-      what,
-      level == ReplayLevel::sensors ? ", robot.vision.*, robot.signals.*, robot.localisation.*"
-                                    : ""));
+  throw InputError(
+      fmt::format("the replay's configuration differs from the recording's in keys a {} replay "
+                  "cannot vary ({})",
+                  what, may_vary(level)));
+}
+
+/// A --set of a key the replay cannot vary, named by its key (check_hash sees
+/// only that the whole configuration differs).
+void check_override_levels(const std::vector<std::string>& overrides, ReplayLevel level) {
+  for (const std::string& text : overrides) {
+    std::string key = text.substr(0, text.find('='));
+    if (const auto bracket = key.find('['); bracket != std::string::npos) key.resize(bracket);
+    const schema::KeyInfo* info = config::find_config_key(key);
+    if (!info) continue;  // an unknown key: the loader names it
+    const bool varies = info->level == schema::Replay::stream ||
+                        (level == ReplayLevel::sensors && info->level == schema::Replay::sensors);
+    if (varies || info->level == schema::Replay::sweep) continue;
+    throw InputError(fmt::format(
+        "--set {}: a {} replay cannot vary this key ({}: it changes {}); {}", text,
+        level == ReplayLevel::sensors ? "sensors" : "stream",
+        info->level == schema::Replay::world ? "a world key" : "a sensors key",
+        info->level == schema::Replay::world ? "what was simulated: run it again instead"
+                                             : "what the sensors gave (run --record-sensors)",
+        may_vary(level)));
+  }
 }
 
 /// A stream read through once: every block and record checked before any output exists.
@@ -257,6 +282,7 @@ RunSummary replay_run(const fs::path& run_dir, const fs::path& out, const Replay
       !options.partial &&
       (options.source == ReplaySource::sensors ||
        (options.source == ReplaySource::automatic && !header.sensors_hash.empty()));
+  check_override_levels(options.overrides, sensors ? ReplayLevel::sensors : ReplayLevel::stream);
   const RunModel model(
       config, {.vision = sensors, .localisation = sensors});  // before any output folder exists
   check_out_folder(out, config::to_yaml(model.config()), options.force,

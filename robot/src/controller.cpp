@@ -9,7 +9,7 @@ namespace dcabot::robot {
 
 Controller::Controller(const config::Config& config, std::uint64_t behaviour_seed,
                        std::uint64_t dca_seed)
-    : Controller(config, Vision::from_file(config.robot.vision), behaviour_seed, dca_seed) {}
+    : Controller(config, Vision::from_config(config), behaviour_seed, dca_seed) {}
 
 Controller::Controller(const config::Config& config, Vision vision, std::uint64_t behaviour_seed,
                        std::uint64_t dca_seed, const ClassifierModels* models,

@@ -73,7 +73,7 @@ LaserMap::LaserMap(const config::ScenarioSpec& s, const LaserMapOptions& o)
     throw std::invalid_argument("LaserMap: resolution and max distance must be positive");
   width_ = std::lround(std::ceil((s.max_x_m - s.min_x_m + 2 * o.margin_m) * inv_resolution_));
   height_ = std::lround(std::ceil((s.max_y_m - s.min_y_m + 2 * o.margin_m) * inv_resolution_));
-  if (width_ < 1 || height_ < 1 || width_ * height_ > 100'000'000L)
+  if (width_ < 1 || height_ < 1 || width_ * height_ > static_cast<long>(kMaxLaserMapCells))
     throw std::invalid_argument("LaserMap: the grid must have 1 to 1e8 cells");
   const Shapes shapes = laser_shapes(s, o.scan_height_m);
   occupied_.assign(static_cast<std::size_t>(width_ * height_), 0);

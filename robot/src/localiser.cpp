@@ -1,7 +1,11 @@
 #include "dcabot/robot/localiser.hpp"
 
+#include <cmath>
+
+#include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/common/units.hpp"
+#include "dcabot/config/locations.hpp"
 
 namespace dcabot::robot {
 
@@ -35,6 +39,16 @@ LaserMapOptions map_options(const config::Config& c) {
   o.resolution_m = c.robot.localisation.map_resolution_m;
   o.scan_height_m = c.sensors.laser.height_m;
   o.max_distance_m = c.robot.localisation.laser_likelihood_max_dist;
+  // LaserMap's own bound, named by the key that sets it (the pen is checked already).
+  const double cells =
+      std::ceil((c.scenario.max_x_m - c.scenario.min_x_m + 2 * o.margin_m) / o.resolution_m) *
+      std::ceil((c.scenario.max_y_m - c.scenario.min_y_m + 2 * o.margin_m) / o.resolution_m);
+  if (!(cells <= kMaxLaserMapCells))
+    throw config::located_error(
+        c, "robot.localisation.map_resolution_m",
+        format_double(o.resolution_m) + " m gives the MCL map of this pen (with a " +
+            format_double(o.margin_m) + " m margin) " + format_double(std::round(cells)) +
+            " cells, more than the 1e8 allowed: use a coarser resolution");
   return o;
 }
 }  // namespace

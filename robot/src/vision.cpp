@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "dcabot/common/error.hpp"
+#include "dcabot/config/locations.hpp"
 #include "regions.hpp"
 
 namespace dcabot::robot {
@@ -34,6 +36,14 @@ Vision::Vision(const config::VisionSpec& spec, const cv::Mat& training_bgr)
 
 Vision Vision::from_file(const config::VisionSpec& spec) {
   return Vision(std::make_shared<const VisionModel>(VisionModel::from_file(spec)));
+}
+
+Vision Vision::from_config(const config::Config& config) {
+  try {
+    return from_file(config.robot.vision);
+  } catch (const InputError& e) {
+    throw config::located_error(config, "robot.vision.training_image", e.what());
+  }
 }
 
 Vision::Matched Vision::threshold(const CameraImage& image) {

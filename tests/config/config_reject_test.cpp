@@ -48,7 +48,8 @@ TEST(ConfigReject, WrongTypes) {
   EXPECT_THAT(rejection("experiment: {seed: -1}"),
               HasSubstr("experiment.seed: expected a non-negative integer, got -1"));
   EXPECT_THAT(rejection("robot: {vision: {training_image: [a]}}"),
-              HasSubstr("robot.vision.training_image: expected a non-empty text, got a list"));
+              HasSubstr("robot.vision.training_image: expected a non-empty text of at most 4096 "
+                        "bytes, got a list"));
 }
 
 TEST(ConfigReject, NullAndEmptyValuesAreErrorsNotDefaults) {
@@ -57,8 +58,10 @@ TEST(ConfigReject, NullAndEmptyValuesAreErrorsNotDefaults) {
   EXPECT_THAT(rejection("dca:\n  cells:\n"),
               HasSubstr("dca.cells: expected an integer in 1..100000, got nothing"));
   EXPECT_THAT(rejection("robot:\n"), HasSubstr("robot: expected a mapping of keys, got nothing"));
-  EXPECT_THAT(rejection("experiment: {name: ''}"),
-              HasSubstr("experiment.name: expected a non-empty text, got an empty string"));
+  EXPECT_THAT(
+      rejection("experiment: {name: ''}"),
+      HasSubstr(
+          "experiment.name: expected a non-empty text of at most 200 bytes, got an empty string"));
   EXPECT_THAT(rejection("dca: {migration: null}"),
               HasSubstr("dca.migration: expected a mapping of keys, got nothing"));
   EXPECT_EQ(rejection("", {"dca.cells="}),
@@ -97,8 +100,10 @@ TEST(ConfigReject, OutOfRangeAndChoices) {
   EXPECT_THAT(rejection("p3dx: {baud: 12345}"),
               HasSubstr("p3dx.baud: expected one of 9600, 19200, 38400, 57600, 115200, got 12345"));
   // The p3dx device checks the name against its model table; the loader only wants one.
-  EXPECT_THAT(rejection("p3dx: {model: ''}"),
-              HasSubstr("p3dx.model: expected a non-empty text, got an empty string"));
+  EXPECT_THAT(
+      rejection("p3dx: {model: ''}"),
+      HasSubstr(
+          "p3dx.model: expected a non-empty text of at most 64 bytes, got an empty string"));
   EXPECT_THAT(rejection("p3dx: {sensor_timeout_s: 0}"),
               HasSubstr("p3dx.sensor_timeout_s: expected a number in 0.1..60 s, got 0"));
 }

@@ -9,3 +9,11 @@ if(TARGET dcabot)
     set_tests_properties(hostile.${name} PROPERTIES LABELS hostile TIMEOUT 60)
   endforeach()
 endif()
+# Issue 24 (classes 1, 2, 10) end to end: labels with every printable character
+# and backquoted commands through truth, a study's sweep and plot; the user's
+# files, links, the folder lock and the errors that name their key (about 20 s).
+if(TARGET dcabot)
+  add_test(NAME hostile.labels_and_files
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/labels_and_files.sh $<TARGET_FILE:dcabot>)
+  set_tests_properties(hostile.labels_and_files PROPERTIES LABELS hostile TIMEOUT 120)
+endif()

@@ -2,8 +2,10 @@
 // Output files are written whole or not at all: to a temporary name beside the
 // target, flushed, then renamed, so an interrupted run leaves only whole files.
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -14,20 +16,41 @@
 
 namespace dcabot {
 
+/// Why the last file operation failed: strerror(errno), or "unknown error".
+inline std::string last_error_text() {
+  const int err = errno;
+  return err != 0 ? std::strerror(err) : "unknown error";
+}
+
+/// Writes `content` to PATH.tmp, then renames it to `path`. On failure (a full
+/// disk, a file too large) PATH.tmp is removed and the message says why.
 inline void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   namespace fs = std::filesystem;
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   const fs::path temp = path.string() + ".tmp";
+  auto fail = [&](const std::string& what) {
+    const std::string reason = last_error_text();
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    throw std::runtime_error(what + temp.string() + ": " + reason);
+  };
   {
+    errno = 0;
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temp.string());
+    if (!out) fail("cannot write ");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
-    if (!out) throw std::runtime_error("write failed: " + temp.string());
+    if (!out) fail("write failed: ");
+    out.close();
+    if (!out) fail("write failed: ");
   }
   std::error_code ec;
   fs::rename(temp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + temp.string() + ": " + ec.message());
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    throw std::runtime_error("cannot rename " + temp.string() + ": " + ec.message());
+  }
 }
 
 inline std::string read_file(const std::filesystem::path& path) {

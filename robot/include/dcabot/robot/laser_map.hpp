@@ -12,6 +12,9 @@
 
 namespace dcabot::robot {
 
+/// The most cells a LaserMap may have (8 bytes of field and 1 of occupancy each).
+inline constexpr double kMaxLaserMapCells = 1e8;
+
 struct LaserMapOptions {
   double resolution_m{0.01};   ///< cell side
   double scan_height_m{0.33};  ///< objects at least this tall reach the laser plane

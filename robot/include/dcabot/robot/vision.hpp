@@ -37,6 +37,8 @@ class Vision {
   Vision(const config::VisionSpec& spec, const cv::Mat& training_bgr);
   /// A model of its own from spec.training_image; InputError if unreadable.
   static Vision from_file(const config::VisionSpec& spec);
+  /// from_file(config.robot.vision), its errors located at robot.vision.training_image.
+  static Vision from_config(const config::Config& config);
 
   /// A copy shares the (immutable) model and gets buffers of its own, so a
   /// Vision held by a sweep's compiled model can seed every run's.
