@@ -16,20 +16,25 @@ struct CompareCliOptions {
   std::string kinds;
   std::string out;
   int runs{0};
+  CLI::Option* runs_option{nullptr};
   int jobs{0};
   bool no_figures{false};
 };
 
 void compare_command(const CompareCliOptions& o) {
-  if (o.runs < 0 || o.runs > 1000) throw InputError("--runs: expected an integer in 1..1000");
+  std::vector<KeyOption> keys;  // --runs is --set study.runs
+  if (o.runs_option->count() > 0) {
+    if (o.runs < 1 || o.runs > 1000)
+      throw InputError("--runs: expected an integer in 1..1000, got " + std::to_string(o.runs));
+    keys.push_back({"--runs", "study.runs", std::to_string(o.runs)});
+  }
   if (o.jobs < 0 || o.jobs > 1024) throw InputError("-j: expected an integer in 0..1024");
   experiment::CompareOptions options;
   if (!o.kinds.empty()) options.kinds = experiment::parse_kinds(o.kinds);
   options.out = o.out;
-  options.runs = o.runs;
   options.jobs = o.jobs;
   options.figures = !o.no_figures;
-  const auto r = experiment::compare_classifiers(load(o.experiment), options);
+  const auto r = experiment::compare_classifiers(load(o.experiment, keys), options);
   for (const auto& f : r.failures)
     std::cerr << fmt::format("dcabot: run {} failed: {}\n", f.folder.generic_string(), f.error);
   std::cerr << fmt::format(
@@ -54,7 +59,10 @@ const Registrar reg{
                       "dca,ddca,threshold,fuzzy and mlp when classifier.mlp.model is set)");
       sub->add_option("--out", opts->out, "folder (default: <experiment.output>/compare)")
           ->check(kNonEmpty);
-      sub->add_option("--runs", opts->runs, "runs per kind (default: experiment.runs_per_median)");
+      opts->runs_option =
+          sub->add_option("--runs", opts->runs,
+                          "runs per kind, 1..1000: --set study.runs under another name (default: "
+                          "experiment.runs_per_median)");
       sub->add_option("-j,--jobs", opts->jobs, "at a time (default: the number of cores)");
       sub->add_flag("--no-figures", opts->no_figures, "CSVs only (no gnuplot)");
       sub->callback([opts] { compare_command(*opts); });

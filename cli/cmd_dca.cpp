@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
+#include "dcabot/config/command_keys.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/dca/replay.hpp"
 #include "dcabot/dca/stream.hpp"
@@ -29,6 +31,7 @@ struct DcaOptions {
 };
 
 config::Config load(const DcaOptions& options) {
+  config::check_settings("dca", config::settings_of(options.overrides));
   if (!options.config_file.empty())
     return config::load_config(options.config_file, options.overrides);
   // The defaults, resolved like a file's (scenario path made absolute), so the
@@ -37,7 +40,7 @@ config::Config load(const DcaOptions& options) {
 }
 
 void print_summary(const dca::ReplayResult& result, double threshold, const fs::path& out) {
-  const std::uint64_t presented = result.presentations.size();
+  const std::uint64_t presented = result.presented;
   fmt::print(
       "dcabot dca: {} cycles, {} antigen copies in, {} presentations ({} copies never presented)\n",
       result.cycles, result.copies, presented,
@@ -48,20 +51,48 @@ void print_summary(const dca::ReplayResult& result, double threshold, const fs::
              (out / "mcav.csv").string(), (out / "config.yaml").string());
 }
 
+/// presentations.csv written as the DCA goes (to a .tmp name, renamed when
+/// whole), as a run writes its own: memory does not grow with the stream.
+class PresentationsFile {
+ public:
+  explicit PresentationsFile(const fs::path& path) : path_(path), temp_(path.string() + ".tmp") {
+    fs::create_directories(path.parent_path());
+    out_.open(temp_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw std::runtime_error("cannot write " + temp_.string());
+    out_ << dca::kPresentationsHeader;
+  }
+  void add(const std::vector<dca::Presentation>& cycle) {
+    for (const dca::Presentation& p : cycle) out_ << dca::presentation_line(p);
+  }
+  void commit() {
+    out_.close();
+    if (!out_) throw std::runtime_error("write failed: " + temp_.string());
+    fs::rename(temp_, path_);
+  }
+
+ private:
+  fs::path path_, temp_;
+  std::ofstream out_;
+};
+
 void run_dca(const DcaOptions& options) {
   const config::Config config = load(options);
   const std::vector<dca::StreamRow> rows = dca::read_stream(options.signals_file);
   const std::uint64_t seed = derive_seed(config.experiment.seed, "dca", {});
+  const fs::path out(options.out_dir);
   dca::ReplayResult result;
   try {
-    result = dca::replay(config.dca, seed, rows);
+    dca::Dca check(config.dca, seed);  // the DCA's own refusals, before any file is made
   } catch (const std::invalid_argument& e) {
     // The loader checks ranges; this catches what only the DCA knows to refuse.
     const std::string name = options.config_file.empty() ? "(defaults)" : options.config_file;
     throw InputError(located(name, 0, 0, "", e.what()));
   }
-  const fs::path out(options.out_dir);
-  write_file_atomic(out / "presentations.csv", dca::presentations_csv(result.presentations));
+  PresentationsFile presentations(out / "presentations.csv");
+  result = dca::replay(config.dca, seed, rows, [&](const std::vector<dca::Presentation>& cycle) {
+    presentations.add(cycle);
+  });
+  presentations.commit();
   write_file_atomic(out / "mcav.csv", dca::mcav_csv(result.mcav));
   write_file_atomic(out / "config.yaml", config::to_yaml(config));
   print_summary(result, config.analysis.mcav_threshold, out);

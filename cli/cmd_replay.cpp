@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/error.hpp"
+#include "dcabot/config/command_keys.hpp"
 #include "dcabot/experiment/replay.hpp"
 #include "options.hpp"
 
@@ -40,6 +41,7 @@ void replay_command(const ReplayCliOptions& o) {
                                                   : run_dir.filename().string();
     out = fs::absolute(run_dir).lexically_normal().parent_path() / (name + "-replay");
   }
+  config::check_settings("replay", config::settings_of(o.overrides));
   experiment::ReplayOptions options;
   options.overrides = o.overrides;
   options.dca_seed = o.dca_seed;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 
 #include "command.hpp"
 #include "dcabot/analysis/fpfn.hpp"
+#include "dcabot/config/locations.hpp"
 #include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/run.hpp"
 #include "options.hpp"
@@ -53,18 +55,28 @@ class RunSignals {
 struct RunCli {
   ExperimentOptions experiment;
   int median{30};
+  CLI::Option* median_option{nullptr};
   int run{0};
   std::string out;
   bool record_sensors{false};
 };
 
 void run_command(const RunCli& o) {
-  checked(o.median, "--median", "experiment.medians");
+  std::vector<KeyOption> keys;  // --median is --set dca.migration.median
+  if (o.median_option->count() > 0)
+    keys.push_back({"--median", config::kMedianKey,
+                    format_double(checked(o.median, "--median", "experiment.medians"))});
   const double runs = config::find_config_key("experiment.runs_per_median")->field.range.max;
   checked(o.run, "--run", {0, runs - 1}, "a run index");
-  const experiment::RunModel model(load(o.experiment));  // before the run folder exists
+  const experiment::RunModel model(load(o.experiment, keys));  // before the run folder exists
   const config::Config& config = model.config();
-  const experiment::RunKey key{o.median, o.run};
+  const double median = config.dca.migration_median;
+  if (median != std::round(median) || median < 1 || median > 99999)
+    throw config::located_error(config, config::kMedianKey,
+                                format_double(median) +
+                                    " is not a whole number in 1..99999: runs are keyed by "
+                                    "integer medians (folders M###)");
+  const experiment::RunKey key{static_cast<int>(median), o.run};
   const std::filesystem::path dir =
       o.out.empty() ? std::filesystem::path(config.experiment.output) / experiment::run_folder(key)
                     : std::filesystem::path(o.out);
@@ -117,7 +129,10 @@ const Registrar reg{
           "fpfn.csv, fpfn_truepose.csv and run.done. SIGINT or SIGTERM stops the run and keeps "
           "what it recorded (error.txt, no run.done; see `dcabot replay --partial`)");
       add_experiment_options(sub, opts->experiment);
-      sub->add_option("--median", opts->median, "migration threshold median (default 30)");
+      opts->median_option = sub->add_option(
+          "--median", opts->median,
+          "migration threshold median: --set dca.migration.median under another name (default: "
+          "the file's dca.migration.median, 30)");
       sub->add_option("--run", opts->run,
                       "run index; with the median it fixes the run's seeds (default 0)");
       sub->add_option("--out", opts->out, "run folder")->check(kNonEmpty);

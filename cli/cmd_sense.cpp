@@ -20,6 +20,7 @@ struct SenseOptions {
   std::string scenario;
   std::string pose;
   std::string noise{"on"};
+  CLI::Option* noise_option{nullptr};
   std::string config;
   std::string out;
 };
@@ -57,7 +58,8 @@ void run_sense(const SenseOptions& o) {
   if (!o.config.empty()) config = config::load_config(o.config);
   config.scenario = config::load_scenario(o.scenario, config.robot.body.radius_m);
   config.scenario_file = config.scenario.source_file;
-  config.sensors.noise = o.noise == "on";
+  // --noise stands for sensors.noise: given, it wins over --config's value.
+  if (o.noise_option->count() > 0) config.sensors.noise = o.noise == "on";
   const sim::Snapshot snap = sim::take_snapshot(config, pose, config.experiment.seed);
   sim::write_snapshot(o.out, config, snap);
   std::printf("wrote laser.csv, sonar.csv, camera.png, map.png to %s\n", o.out.c_str());
@@ -75,8 +77,10 @@ Registrar reg{40, [](CLI::App& app) {
                 sub->add_option("--pose", o->pose, "robot pose in the pen frame")
                     ->required()
                     ->type_name("X,Y,HEADING_DEG");
-                sub->add_option("--noise", o->noise, "sensor noise (default on)")
-                    ->check(CLI::IsMember({"on", "off"}));
+                o->noise_option =
+                    sub->add_option("--noise", o->noise,
+                                    "sensor noise: sensors.noise (default: --config's, on)")
+                        ->check(CLI::IsMember({"on", "off"}));
                 sub->add_option("--config", o->config,
                                 "experiment file for the sensor specs (defaults if absent)")
                     ->check(CLI::ExistingFile);

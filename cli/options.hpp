@@ -12,6 +12,7 @@
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
+#include "dcabot/config/command_keys.hpp"
 #include "dcabot/config/load.hpp"
 
 namespace dcabot::cli {
@@ -45,6 +46,7 @@ inline const CLI::Validator kNonEmpty(
     "PATH", "non-empty");
 
 struct ExperimentOptions {
+  std::string command;  ///< the subcommand's name: which keys it uses (command_keys.hpp)
   std::string file{"experiments.yaml"};
   std::vector<std::string> overrides;  ///< --set key=value
   double duration_s{0};                ///< --duration, if given
@@ -53,6 +55,7 @@ struct ExperimentOptions {
 
 /// Adds FILE, --set and --duration to a subcommand.
 inline void add_experiment_options(CLI::App* sub, ExperimentOptions& o) {
+  o.command = sub->get_name();
   sub->add_option("config", o.file, "experiment file (YAML)")->required()->check(kNonEmpty);
   sub->add_option("--set", o.overrides,
                   "override a configuration key, e.g. --set dca.cells=200 (repeatable); "
@@ -63,12 +66,33 @@ inline void add_experiment_options(CLI::App* sub, ExperimentOptions& o) {
                                "seconds per run (overrides experiment.duration_s)");
 }
 
-inline config::Config load(const ExperimentOptions& o) {
-  std::vector<std::string> overrides = o.overrides;
+/// A command-line option that stands for a configuration key, when it was given.
+struct KeyOption {
+  std::string option;  ///< "--median"
+  std::string key;     ///< "dca.migration.median"
+  std::string value;   ///< as YAML
+};
+
+/// Loads the experiment file with --set and the options that stand for keys
+/// (--duration and `options`). The one rule (command_keys.hpp): such an option
+/// is its key's --set, so an option and a --set of one key, a setting of a key
+/// the command does not use, or of a key a study factor varies, is exit 2.
+inline config::Config load(const ExperimentOptions& o, std::vector<KeyOption> options = {}) {
   if (o.duration && o.duration->count() > 0)
-    overrides.push_back("experiment.duration_s=" + format_double(checked(o.duration_s, "--duration",
-                                                                         "experiment.duration_s")));
-  return config::load_config(o.file, overrides);
+    options.insert(options.begin(),
+                   {"--duration", "experiment.duration_s",
+                    format_double(checked(o.duration_s, "--duration", "experiment.duration_s"))});
+  std::vector<config::GivenSetting> given;
+  std::vector<std::string> overrides = o.overrides;
+  for (const KeyOption& k : options) {
+    given.push_back({k.option + " " + k.value, k.key});
+    overrides.push_back(k.key + "=" + k.value);
+  }
+  for (config::GivenSetting& g : config::settings_of(o.overrides)) given.push_back(std::move(g));
+  config::check_settings(o.command, given);
+  config::Config c = config::load_config(o.file, overrides);
+  if (!config::unused_by(o.command, "study.factors")) config::check_not_varied(c, given);
+  return c;
 }
 
 }  // namespace dcabot::cli

@@ -4,6 +4,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <climits>
+
 #include "dcabot/common/error.hpp"
 #include "dcabot/config/load.hpp"
 #include "study_read.hpp"
@@ -56,6 +59,13 @@ Factor read_factor(const Context& ctx, const std::string& key, const YAML::Node&
       if (earlier == text) fail_at(ctx, level, item, text + " is listed twice");
     factor.levels.push_back(text);
     nodes.push_back(level);
+    if (ctx.locations) {  // for errors found later (the design's folder names)
+      const bool set = ctx.overridden.count(full) > 0;
+      const YAML::Mark mark = level.Mark();
+      ctx.locations->by_key[item] = set || mark.is_null()
+                                        ? Location{set ? "--set" : ctx.file, 0, 0}
+                                        : Location{ctx.file, mark.line + 1, mark.column + 1};
+    }
   }
   return factor;
 }
@@ -99,6 +109,7 @@ std::optional<StudyNodes> take_study(YAML::Node& root, const Context& ctx) {
 void check_levels(const YAML::Node& root, const Context& ctx, const StudyNodes& nodes) {
   for (std::size_t f = 0; f < nodes.study.factors.size(); ++f) {
     const std::string& key = nodes.study.factors[f].key;
+    std::vector<std::string> values;  ///< the configuration each earlier level gives
     for (const YAML::Node& level : nodes.levels[f]) {
       YAML::Node tree = YAML::Clone(root);
       YAML::Node at;
@@ -122,6 +133,16 @@ void check_levels(const YAML::Node& root, const Context& ctx, const StudyNodes& 
       Reader reader(tree, inner, "");
       visit(reader, c);
       reader.finish();
+      // Levels are compared by value: [0.5, 0.50], [0.3, 3e-1] and [30, 30.0]
+      // give one configuration, so the second is a repeated level.
+      std::string resolved = to_yaml(c);
+      for (std::size_t j = 0; j < values.size(); ++j)
+        if (values[j] == resolved)
+          fail_at(ctx, level, "study.factors." + key + "[" + std::to_string(values.size()) + "]",
+                  nodes.study.factors[f].levels[values.size()] + " is the same value as " +
+                      nodes.study.factors[f].levels[j] + " (level " + std::to_string(j) +
+                      "): a level is listed twice");
+      values.push_back(std::move(resolved));
     }
   }
 }
@@ -145,18 +166,22 @@ Config with_levels(const Config& base,
   return c;
 }
 
-int study_run_count(const Config& config) {
-  std::size_t cells = 1;
+double study_runs(const Config& config) {
+  double cells = 1;
   bool median = false;
   if (config.study)
     for (const Factor& f : config.study->factors) {
-      cells *= f.levels.size();
+      cells *= static_cast<double>(f.levels.size());
       median = median || f.key == kMedianKey;
     }
-  if (!median) cells *= config.experiment.medians.size();
+  if (!median) cells *= static_cast<double>(config.experiment.medians.size());
   const int runs = config.study && config.study->runs > 0 ? config.study->runs
                                                           : config.experiment.runs_per_median;
-  return static_cast<int>(cells) * runs;
+  return cells * runs;
+}
+
+int study_run_count(const Config& config) {
+  return static_cast<int>(std::min(study_runs(config), double{INT_MAX}));
 }
 
 std::string study_yaml(const StudySpec& study) {

@@ -95,6 +95,9 @@ StreamRow parse_row(std::string_view line, int line_number, const std::string& n
   }
   row.antigen = parser.non_negative<AntigenType>(kColumns[4], antigen);
   row.copies = parser.non_negative<int>(kColumns[5], copies);
+  if (row.copies > kMaxCopiesPerRow)
+    parser.fail(kColumns[5], "at most " + std::to_string(kMaxCopiesPerRow) +
+                                 " copies in one cycle, got " + std::string(copies));
   return row;
 }
 

@@ -65,7 +65,9 @@ config::Config compare_study(const config::Config& base, const CompareOptions& o
   config::Factor kinds{"classifier.kind", {}};
   for (ClassifierKind k : options.kinds.empty() ? default_kinds(base) : options.kinds)
     kinds.levels.push_back(kind_text(k));
-  c.study = config::StudySpec{{kinds}, options.runs};
+  // --runs, else the file's (or --set) study.runs, else experiment.runs_per_median.
+  const int runs = options.runs > 0 ? options.runs : base.study ? base.study->runs : 0;
+  c.study = config::StudySpec{{kinds}, runs};
   c.experiment.medians = {static_cast<int>(median)};
   c.sweep.pairing = config::Pairing::automatic;
   c.experiment.output = (fs::path(c.experiment.output) / "compare").string();  // default folder

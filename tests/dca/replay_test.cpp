@@ -131,5 +131,28 @@ TEST(Replay, EmptyStream) {
   EXPECT_TRUE(result.presentations.empty());
 }
 
+TEST(Replay, StreamedHandsOnEveryCyclesPresentationsAndKeepsNone) {
+  const auto rows = example();
+  const ReplayResult whole = replay(example_params(Variant::classic), 0, rows);
+  std::vector<Presentation> streamed;
+  std::size_t calls = 0;
+  const ReplayResult r =
+      replay(example_params(Variant::classic), 0, rows, [&](const std::vector<Presentation>& c) {
+        ++calls;
+        for (const Presentation& p : c) EXPECT_LE(p.t_s, rows.back().t_s);
+        streamed.insert(streamed.end(), c.begin(), c.end());
+      });
+  EXPECT_EQ(calls, rows.size() + 1);  // one per row, one for the end
+  EXPECT_TRUE(r.presentations.empty());
+  EXPECT_EQ(r.presented, whole.presentations.size());
+  EXPECT_EQ(r.presented, whole.presented);
+  EXPECT_EQ(lines(streamed), lines(whole.presentations));
+  EXPECT_EQ(mcav_csv(r.mcav), mcav_csv(whole.mcav));
+  // The CSV lines are presentations_csv's, piece by piece.
+  std::string csv(kPresentationsHeader);
+  for (const Presentation& p : streamed) csv += presentation_line(p);
+  EXPECT_EQ(csv, presentations_csv(whole.presentations));
+}
+
 }  // namespace
 }  // namespace dcabot::dca

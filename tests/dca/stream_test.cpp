@@ -99,5 +99,13 @@ TEST(Stream, ReadsTheShippedExample) {
   EXPECT_FALSE(rows.front().antigen.has_value());
 }
 
+TEST(Stream, CopiesPerRowAreBounded) {
+  EXPECT_EQ(rejection(kHeader + "0.1,0,0,0,7,102\n0.2,0,0,0,7,100000\n"), "accepted");
+  EXPECT_EQ(rejection(kHeader + "0.1,0,0,0,7,102\n0.2,0,0,0,7,100001\n"),
+            "stream.csv:3: copies: at most 100000 copies in one cycle, got 100001");
+  EXPECT_EQ(rejection(kHeader + "0.1,0,0,0,7,2000000000\n"),
+            "stream.csv:2: copies: at most 100000 copies in one cycle, got 2000000000");
+}
+
 }  // namespace
 }  // namespace dcabot::dca

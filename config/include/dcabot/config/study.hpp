@@ -41,7 +41,10 @@ struct StudySpec {
 Config with_levels(const Config& base,
                    const std::vector<std::pair<std::string, std::string>>& levels);
 
-/// Cells x runs of the design (experiment.medians crossed in unless a factor names the median).
+/// Cells x runs of the design (experiment.medians crossed in unless a factor
+/// names the median), counted from the levels without expanding the design.
+double study_runs(const Config& config);
+/// The same as an int (at most INT_MAX).
 int study_run_count(const Config& config);
 
 /// The study section as YAML (appended to config.yaml by to_yaml).

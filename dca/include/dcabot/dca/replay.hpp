@@ -2,7 +2,9 @@
 // The DCA alone on a recorded stream (`dcabot dca`): what the paper did to
 // verify its implementation. The CLI only reads files and calls these.
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dcabot/dca/dca.hpp"
@@ -12,7 +14,8 @@
 namespace dcabot::dca {
 
 struct ReplayResult {
-  std::vector<Presentation> presentations;  ///< in the order presented
+  std::vector<Presentation> presentations;  ///< in the order presented (empty when streamed)
+  std::uint64_t presented{0};               ///< presentations made
   McavTable mcav;                           ///< per antigen type
   std::uint64_t cycles{0};                  ///< rows replayed
   std::uint64_t copies{0};                  ///< antigen copies that entered the tissue
@@ -21,6 +24,18 @@ struct ReplayResult {
 /// One Dca::cycle per row (origin = row index), then Dca::finish at the last
 /// row's time. Throws std::invalid_argument for invalid params.
 ReplayResult replay(const Params& params, std::uint64_t seed, const std::vector<StreamRow>& rows);
+
+/// Each cycle's presentations, as they are made.
+using PresentationSink = std::function<void(const std::vector<Presentation>&)>;
+
+/// The same, streamed: each cycle's presentations go to `sink` and are not
+/// kept (only the MCAV table grows), so memory does not grow with the stream.
+ReplayResult replay(const Params& params, std::uint64_t seed, const std::vector<StreamRow>& rows,
+                    const PresentationSink& sink);
+
+/// The header line of presentations.csv, and one presentation's line (with '\n').
+inline constexpr std::string_view kPresentationsHeader = "t_s,cell,antigen,context\n";
+std::string presentation_line(const Presentation& p);
 
 /// `t_s,cell,antigen,context` with one line per presentation, in order.
 std::string presentations_csv(const std::vector<Presentation>& presentations);

@@ -8,7 +8,7 @@
 //
 // t_s, pamp, danger, safe: finite decimal numbers; t_s never decreases.
 // antigen: a non-negative integer type, or empty: no antigen that cycle.
-// copies: a non-negative integer. It may be empty only when antigen is empty;
+// copies: an integer in 0..kMaxCopiesPerRow. It may be empty only when antigen is empty;
 // when antigen is empty, copies (if given, e.g. by a recorder that writes
 // equation 2's count every cycle) must still be valid but is ignored.
 // Spaces around fields, a UTF-8 byte order mark, CRLF line ends and blank
@@ -25,6 +25,10 @@
 namespace dcabot::dca {
 
 inline constexpr std::string_view kStreamHeader = "t_s,pamp,danger,safe,antigen,copies";
+
+/// The most antigen copies one row may hand to the tissue: 1000 times the
+/// 102 of equation 2 (a robot standing still); each copy costs the DCA work.
+inline constexpr int kMaxCopiesPerRow = 100000;
 
 struct StreamRow {
   double t_s{0};                       ///< time of the cycle, seconds

@@ -25,8 +25,8 @@ struct CompareOptions {
   /// Empty: dca, ddca, threshold, fuzzy, and mlp when classifier.mlp.model is set.
   std::vector<config::ClassifierKind> kinds;
   std::filesystem::path out;  ///< empty: <experiment.output>/compare
-  int runs{0};                ///< runs per kind; 0: experiment.runs_per_median
-  int jobs{0};                ///< at a time; 0: the number of cores
+  int runs{0};  ///< runs per kind; 0: the base's study.runs, else experiment.runs_per_median
+  int jobs{0};  ///< at a time; 0: the number of cores
   bool figures{true};
   std::ostream* log{nullptr};  ///< progress; nullptr: std::cerr
 };
