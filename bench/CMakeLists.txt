@@ -1,7 +1,7 @@
 # Google Benchmark targets (speed is measured here, never asserted in tests).
 add_executable(dcabot_sim_bench sim_bench.cpp controller_bench.cpp)
 target_link_libraries(dcabot_sim_bench PRIVATE dcabot_sim dcabot_robot dcabot_config
-                                               benchmark::benchmark)
+                                               opencv_core benchmark::benchmark)
 # controller_bench.cpp reads the shipped experiments.yaml and training image.
 target_compile_definitions(dcabot_sim_bench PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dcabot_set_warnings(dcabot_sim_bench)

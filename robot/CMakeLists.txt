@@ -6,10 +6,11 @@ file(GLOB DCABOT_ROBOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 add_library(dcabot_robot ${DCABOT_ROBOT_SOURCES})
 add_library(dcabot::robot ALIAS dcabot_robot)
 target_include_directories(dcabot_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# Only the OpenCV modules the controller uses: its headers use core; imgproc for
-# the vision; media reads the training image (without loading imgcodecs).
+# OpenCV is private: no header of robot's includes it (tests/robot/
+# opencv_private_test.cpp). core and imgproc for the vision; media reads the
+# training image (without loading imgcodecs).
 target_link_libraries(dcabot_robot PUBLIC dcabot::classify dcabot::config dcabot::dca
-                                          dcabot::robot_io opencv_core
-                                   PRIVATE opencv_imgproc dcabot_media)
-target_include_directories(dcabot_robot SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+                                          dcabot::robot_io
+                                   PRIVATE opencv_core opencv_imgproc dcabot_media)
+target_include_directories(dcabot_robot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 dcabot_set_warnings(dcabot_robot)

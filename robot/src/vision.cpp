@@ -10,14 +10,18 @@
 
 namespace dcabot::robot {
 
+struct Vision::Buffers {
+  cv::Mat mask;  ///< CV_8U, the image's size
+  cv::Mat kernel{cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3))};  ///< 3x3 rectangle
+  detail::LargestRegion largest;
+};
+
 double pamp_from_area(double area_px, double pamp_scale) {
   return std::clamp(area_px * pamp_scale, 0.0, 100.0);
 }
 
 Vision::Vision(std::shared_ptr<const VisionModel> model)
-    : model_(std::move(model)),
-      kernel_(cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3))),
-      largest_(std::make_unique<detail::LargestRegion>()) {}
+    : model_(std::move(model)), buffers_(std::make_unique<Buffers>()) {}
 
 Vision::Vision(Vision&&) noexcept = default;
 Vision& Vision::operator=(Vision&&) noexcept = default;
@@ -36,21 +40,28 @@ Vision Vision::from_file(const config::VisionSpec& spec) {
   return Vision(std::make_shared<const VisionModel>(VisionModel::from_file(spec)));
 }
 
-Vision::Matched Vision::threshold(const CameraImage& image) {
+namespace {
+
+struct Matched {
+  int count{0};  ///< pixels set before the opening
+  cv::Rect box;  ///< their bounding box (empty when count is 0)
+};
+
+/// The colour table's mask of `image` into `mask` and the box of its set pixels.
+Matched threshold(const VisionModel& model, const CameraImage& image, cv::Mat& mask) {
   const int w = image.width_px, h = image.height_px;
   const auto expected = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3U;
   if (w <= 0 || h <= 0 || image.rgb.size() != expected) {
-    mask_.create(std::max(h, 1), std::max(w, 1), CV_8U);
-    mask_.setTo(0);
+    mask.create(std::max(h, 1), std::max(w, 1), CV_8U);
+    mask.setTo(0);
     return {};
   }
-  mask_.create(h, w, CV_8U);
-  const VisionModel& model = *model_;
+  mask.create(h, w, CV_8U);
   Matched out;
   int x0 = w, x1 = -1, y0 = h, y1 = -1;
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* px = image.rgb.data() + static_cast<std::size_t>(y) * std::size_t(w) * 3;
-    std::uint8_t* row = mask_.ptr<std::uint8_t>(y);
+    std::uint8_t* row = mask.ptr<std::uint8_t>(y);
     const int in_row = model.classify_row(px, row, w);
     if (in_row == 0) continue;
     out.count += in_row;
@@ -70,18 +81,21 @@ Vision::Matched Vision::threshold(const CameraImage& image) {
 // areas. It never sets a pixel outside the box of the set ones, and inside the
 // box grown by one pixel it sees exactly the neighbours the whole mask has, so
 // opening that grown box alone gives the whole mask's opening.
-cv::Rect Vision::open(const cv::Rect& box) {
+cv::Rect open(cv::Mat& mask, const cv::Mat& kernel, const cv::Rect& box) {
   const cv::Rect grown = cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) &
-                         cv::Rect(0, 0, mask_.cols, mask_.rows);
-  cv::Mat view = mask_(grown);
-  cv::morphologyEx(view, view, cv::MORPH_OPEN, kernel_);
+                         cv::Rect(0, 0, mask.cols, mask.rows);
+  cv::Mat view = mask(grown);
+  cv::morphologyEx(view, view, cv::MORPH_OPEN, kernel);
   return grown;
 }
 
+}  // namespace
+
 const cv::Mat& Vision::mask(const CameraImage& image) {
-  const Matched matched = threshold(image);
-  if (matched.count > 0) open(matched.box);
-  return mask_;
+  Buffers& b = *buffers_;
+  const Matched matched = threshold(*model_, image, b.mask);
+  if (matched.count > 0) open(b.mask, b.kernel, matched.box);
+  return b.mask;
 }
 
 double Vision::largest_region_px(const cv::Mat& mask) {
@@ -91,11 +105,12 @@ double Vision::largest_region_px(const cv::Mat& mask) {
 
 VisionResult Vision::analyse(const CameraImage& image) {
   const config::VisionSpec& spec = model_->spec();
-  const Matched matched = threshold(image);
+  Buffers& b = *buffers_;
+  const Matched matched = threshold(*model_, image, b.mask);
   double area = 0.0;
   // The opening only clears pixels, so no region is larger than the count.
   if (matched.count > 0 && !(matched.count < spec.min_region_px)) {
-    area = static_cast<double>((*largest_)(mask_, open(matched.box)));
+    area = static_cast<double>(b.largest(b.mask, open(b.mask, b.kernel, matched.box)));
   }
   if (area < spec.min_region_px) area = 0.0;
   return {area, pamp_from_area(area, spec.pamp_scale)};

@@ -1,6 +1,7 @@
 #include "dcabot/robot/vision_model.hpp"
 
 #include <cstring>
+#include <memory>
 
 #include <opencv2/imgproc.hpp>
 
@@ -43,7 +44,8 @@ VisionModel::VisionModel(const config::VisionSpec& spec, const cv::Mat& training
               mask);
   if (cv::countNonZero(mask) == 0)
     throw InputError(spec.training_image + ": training image has no coloured pixel");
-  histogram_ = histogram_of(hsv, mask, spec.hue_bins, spec.saturation_bins);
+  histogram_ =
+      std::make_shared<const cv::Mat>(histogram_of(hsv, mask, spec.hue_bins, spec.saturation_bins));
   build_colour_table();
 }
 
@@ -63,7 +65,7 @@ cv::Mat VisionModel::threshold_hsv(const cv::Mat& hsv) const {
   const int channels[] = {0, 1};
   const float* ranges[] = {kHueRange, kSaturationRange};
   cv::Mat back;
-  cv::calcBackProject(&hsv, 1, channels, histogram_, back, ranges, 1.0, true);
+  cv::calcBackProject(&hsv, 1, channels, *histogram_, back, ranges, 1.0, true);
   cv::Mat binary;
   cv::threshold(back, binary, spec_.threshold, 255, cv::THRESH_BINARY);
   return binary;

@@ -5,6 +5,8 @@ target_sources(dcabot_experiment_tests PRIVATE replay_test.cpp plan_test.cpp pro
                                                train_test.cpp compare_test.cpp study_results_test.cpp
                                                run_coverage_test.cpp)
 target_include_directories(dcabot_experiment_tests PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
+# vision_render_test measures the rendered cylinder with OpenCV (robot's headers do not include it).
+target_link_libraries(dcabot_experiment_tests PRIVATE opencv_core opencv_imgproc)
 # The localisation runs (two of 600 s) in their own binary, so they run beside the others.
 dcabot_add_test(dcabot_localisation_tests
   SOURCES localisation_test.cpp localisation_log_test.cpp

@@ -10,18 +10,16 @@
 // The first three steps are one lookup per pixel in VisionModel's colour
 // table; the opening and the labelling run only on the box around the pixels
 // that matched, which holds every region (the rest of the mask is zero).
+//
+// OpenCV stays behind vision.cpp: cv::Mat is only named (vision_model.hpp),
+// for the training image and mask(), which callers holding OpenCV use.
 #include <memory>
-
-#include <opencv2/core.hpp>
 
 #include "dcabot/config/spec.hpp"
 #include "dcabot/robot/vision_model.hpp"
 #include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::robot {
-namespace detail {
-class LargestRegion;
-}
 
 struct VisionResult {
   double area_px{0};  ///< pixels in the largest matching region (0 below min_region_px)
@@ -59,17 +57,10 @@ class Vision {
   const VisionModel& model() const { return *model_; }
 
  private:
-  struct Matched {
-    int count{0};  ///< pixels set before the opening
-    cv::Rect box;  ///< their bounding box (empty when count is 0)
-  };
-  Matched threshold(const CameraImage& image);
-  cv::Rect open(const cv::Rect& box);
+  struct Buffers;  ///< the mask, the opening's kernel, the labelling's buffers
 
   std::shared_ptr<const VisionModel> model_;
-  cv::Mat mask_;    ///< CV_8U, the image's size
-  cv::Mat kernel_;  ///< 3x3 rectangle
-  std::unique_ptr<detail::LargestRegion> largest_;
+  std::unique_ptr<Buffers> buffers_;
 };
 
 /// PAMP from an area: area_px * scale, clipped to 0..100.

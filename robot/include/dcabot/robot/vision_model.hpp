@@ -6,11 +6,16 @@
 // (const reference or shared_ptr<const VisionModel>) between runs and threads;
 // robot::Vision holds the per-run buffers.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
 #include "dcabot/config/spec.hpp"
+
+// Only named here: the training image and the reference pipeline take OpenCV
+// images, but no header of robot's includes OpenCV (callers that pass one do).
+namespace cv {
+class Mat;
+}
 
 namespace dcabot::robot {
 
@@ -42,7 +47,7 @@ class VisionModel {
 
   const config::VisionSpec& spec() const { return spec_; }
   /// CV_32F hue x saturation, normalised to 0..255.
-  const cv::Mat& histogram() const { return histogram_; }
+  const cv::Mat& histogram() const { return *histogram_; }
 
  private:
   /// Bit of a colour in the table: the three bytes as a little-endian number.
@@ -54,7 +59,7 @@ class VisionModel {
   void build_colour_table();
 
   config::VisionSpec spec_;
-  cv::Mat histogram_;
+  std::shared_ptr<const cv::Mat> histogram_;  ///< immutable: copies share it
   /// 2^24 bits, by colour_index: set = the colour matches.
   std::vector<std::uint64_t> colour_bits_;
   /// 2^16 bits, by colour_index >> 8 (green and blue): set = some red matches.
