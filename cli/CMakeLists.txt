@@ -1,10 +1,11 @@
 # The dcabot executable: main.cpp plus one cmd_*.cpp per subcommand, each
 # registering itself (see command.hpp). Commands only parse and call libraries.
 file(GLOB DCABOT_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(dcabot main.cpp ${DCABOT_CLI_COMMANDS})
+add_executable(dcabot main.cpp process.cpp ${DCABOT_CLI_COMMANDS})
 target_include_directories(dcabot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dcabot PRIVATE CLI11::CLI11 fmt::fmt)
-foreach(lib dca config robot_io robot sim analysis experiment p3dx serve cluster)
+# opencv_core: main sets OpenCV's thread count (process.cpp), a process-wide setting.
+target_link_libraries(dcabot PRIVATE CLI11::CLI11 fmt::fmt opencv_core)
+foreach(lib dca config robot_io robot sim draw analysis experiment p3dx serve cluster)
   if(TARGET dcabot_${lib})
     target_link_libraries(dcabot PRIVATE dcabot_${lib})
   endif()

@@ -10,6 +10,7 @@
 #include "command.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/draw/snapshot_png.hpp"
 #include "dcabot/sim/snapshot.hpp"
 #include "options.hpp"
 
@@ -58,16 +59,18 @@ void run_sense(const SenseOptions& o) {
   config.scenario = config::load_scenario(o.scenario, config.robot.body.radius_m);
   config.scenario_file = config.scenario.source_file;
   config.sensors.noise = o.noise == "on";
+  apply_process_settings(config);
   const sim::Snapshot snap = sim::take_snapshot(config, pose, config.experiment.seed);
-  sim::write_snapshot(o.out, config, snap);
+  draw::write_snapshot(o.out, config, snap);
   std::printf("wrote laser.csv, sonar.csv, camera.png, map.png to %s\n", o.out.c_str());
 }
 
 Registrar reg{40, [](CLI::App& app) {
                 auto* sub = app.add_subcommand(
-                    "sense",
-                    "place the simulated robot at a pose and write its sensor readings, "
-                    "camera image and a top-down map");
+                    "sense", "place the robot and write its sensors, camera and map");
+                sub->footer(
+                    "Place the simulated robot at a pose and write its sensor readings, camera\n"
+                    "image and a top-down map.");
                 auto o = std::make_shared<SenseOptions>();
                 sub->add_option("--scenario", o->scenario, "scenario file (YAML)")
                     ->required()
@@ -75,10 +78,11 @@ Registrar reg{40, [](CLI::App& app) {
                 sub->add_option("--pose", o->pose, "robot pose in the pen frame")
                     ->required()
                     ->type_name("X,Y,HEADING_DEG");
-                sub->add_option("--noise", o->noise, "sensor noise (default on)")
+                sub->add_option("--noise", o->noise, "sensor noise")
+                    ->capture_default_str()
                     ->check(CLI::IsMember({"on", "off"}));
-                sub->add_option("--config", o->config,
-                                "experiment file for the sensor specs (defaults if absent)")
+                add_experiment_file(sub, o->config,
+                                    "experiment file for the sensor specs (defaults if absent)")
                     ->check(CLI::ExistingFile);
                 sub->add_option("--out", o->out, "output folder")->required()->check(kNonEmpty);
                 sub->callback([o] { run_sense(*o); });

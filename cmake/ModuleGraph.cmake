@@ -15,12 +15,21 @@ set(DCABOT_MODULE_GRAPH
   "robot|robot|classify,common,config,dca,media,robot_io|opencv"
   "p3dx|robot/devices/p3dx|common,config,media,robot_io|opencv"
   "render|render|common,media|gl,opencv"
-  "sim|sim|common,config,media,render,robot_io|bullet,eigen,opencv"
+  "sim|sim|common,config,render,robot_io|bullet,eigen"
+  "draw|draw|common,config,media,robot_io,sim|opencv"
   "serve|serve|common,config,media,p3dx,robot_io,sim|opencv"
   "analysis|analysis|common,config,dca,robot_io|boost,fmt"
   "experiment|experiment|analysis,classify,common,config,dca,media,p3dx,render,robot,robot_io,sim|fmt,opencv"
   "cluster|cluster|common,config|fmt"
-  "cli|cli|analysis,cluster,common,config,dca,experiment,p3dx,robot,robot_io,serve,sim|cli11,fmt"
+  "cli|cli|analysis,cluster,common,config,dca,draw,experiment,p3dx,robot,robot_io,serve,sim|cli11,fmt,opencv"
+)
+
+# External families a module keeps private, NAME|FAMILIES: they may appear in its
+# src/ but not in its include/ folder (the module_graph test), so its users
+# compile without them (tests/robot/opencv_private_test.cpp checks the headers
+# they include in turn).
+set(DCABOT_PRIVATE_EXTERNAL
+  "robot|opencv"
 )
 
 # dcabot_check_module_links(): every dcabot_* library a module's target links

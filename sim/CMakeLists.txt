@@ -5,8 +5,8 @@ add_library(dcabot_sim ${DCABOT_SIM_SOURCES})
 add_library(dcabot::sim ALIAS dcabot_sim)
 target_include_directories(dcabot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# robot_io for the Device interface; OpenCV draws the top-down map.
+# robot_io for the Device interface. No OpenCV: draw/ makes the pictures.
 target_link_libraries(dcabot_sim PUBLIC dcabot::config dcabot::common dcabot::robot_io dcabot_render
                                         Eigen3::Eigen
-                                 PRIVATE PkgConfig::BULLET opencv_core opencv_imgproc dcabot_media)
+                                 PRIVATE PkgConfig::BULLET)
 dcabot_set_warnings(dcabot_sim)

@@ -1,13 +1,10 @@
-// Placing the robot, reading every sensor once, and writing the files.
+// Placing the robot and reading every sensor once.
 #include "dcabot/sim/snapshot.hpp"
-
-#include <opencv2/imgproc.hpp>
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/common/units.hpp"
-#include "dcabot/media/media.hpp"
 #include "dcabot/sim/camera.hpp"
 #include "dcabot/sim/sensors.hpp"
 
@@ -32,10 +29,6 @@ void check_pose(const config::ScenarioSpec& s, const config::Pose2& p, const Wor
   }
 }
 
-std::vector<std::uint8_t> encode_png(const cv::Mat& bgr) {
-  return media::encode_image(".png", bgr);
-}
-
 }  // namespace
 
 Snapshot take_snapshot(const config::Config& config, const config::Pose2& pose, std::uint64_t seed,
@@ -52,7 +45,7 @@ Snapshot take_snapshot(const config::Config& config, const config::Pose2& pose, 
     snap.sonar.push_back({0.0, i, ring.fire(world, i, noise ? &sonar_rng : nullptr)});
   }
   if (camera) {
-    SimCamera cam(config.scenario, config.sensors.camera, config.sim.render_threads);
+    SimCamera cam(config.scenario, config.sensors.camera);
     snap.camera = cam.capture(pose, 0.0);
   }
   return snap;
@@ -75,26 +68,6 @@ std::string sonar_csv(const std::vector<robot::SonarEcho>& echoes, const config:
            format_fixed(e.range_m, 4) + "\n";
   }
   return out;
-}
-
-std::vector<std::uint8_t> camera_png(const robot::CameraImage& image) {
-  const cv::Mat rgb(image.height_px, image.width_px, CV_8UC3,
-                    const_cast<std::uint8_t*>(image.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  return encode_png(bgr);
-}
-
-void write_snapshot(const std::filesystem::path& dir, const config::Config& config,
-                    const Snapshot& snapshot) {
-  const auto bytes = [](const std::vector<std::uint8_t>& v) {
-    return std::string_view(reinterpret_cast<const char*>(v.data()), v.size());
-  };
-  write_file_atomic(dir / "laser.csv", laser_csv(snapshot.laser));
-  write_file_atomic(dir / "sonar.csv", sonar_csv(snapshot.sonar, config.sensors.sonar));
-  if (!snapshot.camera.rgb.empty())
-    write_file_atomic(dir / "camera.png", bytes(camera_png(snapshot.camera)));
-  write_file_atomic(dir / "map.png", bytes(map_png(config, snapshot)));
 }
 
 }  // namespace dcabot::sim

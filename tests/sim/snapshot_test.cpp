@@ -1,7 +1,6 @@
-// take_snapshot (what `dcabot sense` writes): pose checks, CSV shape, pictures.
+// take_snapshot (what `dcabot sense` writes): pose checks, CSV shape (the
+// pictures: tests/draw).
 #include <gtest/gtest.h>
-
-#include <opencv2/imgcodecs.hpp>
 
 #include "analytic.hpp"
 #include "dcabot/common/error.hpp"
@@ -62,18 +61,6 @@ TEST(Snapshot, LargePenRangesEqualAnalyticCasts) {
     if (truth < 1.2) ++hits_crate;
   }
   EXPECT_GT(hits_crate, 5);  // the crate at (2.2, 1.5) is right ahead
-}
-
-TEST(Snapshot, PicturesHaveTheirSizes) {
-  const config::Config c = shipped("oates2007.yaml");
-  const Snapshot snap = take_snapshot(c, {1.5, 0.4, 90}, 1, true);
-  const auto cam = camera_png(snap.camera);
-  const cv::Mat camera = cv::imdecode(cam, cv::IMREAD_COLOR);
-  EXPECT_EQ(camera.cols, 320);
-  EXPECT_EQ(camera.rows, 240);
-  const cv::Mat map = cv::imdecode(map_png(c, snap), cv::IMREAD_COLOR);
-  EXPECT_EQ(map.rows, 800);  // the pen's long side sets the size; the legend is beside it
-  EXPECT_GT(map.cols, 800);
 }
 
 }  // namespace

@@ -7,9 +7,11 @@
 
 #include "dcabot/common/files.hpp"
 #include "dcabot/media/media.hpp"
-#include "dcabot/sim/snapshot.hpp"
+#include "dcabot/draw/snapshot_png.hpp"
 
-namespace dcabot::sim {
+namespace dcabot::draw {
+
+using sim::Snapshot;
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -167,4 +169,4 @@ std::vector<std::uint8_t> map_png(const config::Config& cfg, const Snapshot& sna
   return media::encode_image(".png", img);
 }
 
-}  // namespace dcabot::sim
+}  // namespace dcabot::draw
