@@ -3,13 +3,13 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 
 #include "command.hpp"
 #include "dcabot/analysis/fpfn.hpp"
+#include "dcabot/common/stop.hpp"
 #include "dcabot/experiment/model.hpp"
 #include "dcabot/experiment/run.hpp"
 #include "options.hpp"
@@ -17,42 +17,9 @@
 namespace dcabot::cli {
 namespace {
 
-// A signal handler can reach nothing else: the run polls this once a cycle.
-volatile std::sig_atomic_t g_run_stop = 0;
-extern "C" void on_run_signal(int /*signal*/) { g_run_stop = 1; }
-
-/// While a simulated run's loop goes, SIGINT and SIGTERM stop it at the next
-/// cycle and its recording is kept; once the loop has ended the previous
-/// handlers are back, so a signal during the analysis ends dcabot as usual.
-/// (A p3dx device installs its own, which stop the robot first.)
-class RunSignals {
- public:
-  RunSignals() {
-    struct sigaction action {};
-    action.sa_handler = on_run_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_int_);
-    sigaction(SIGTERM, &action, &previous_term_);
-  }
-  void restore() {
-    if (restored_) return;
-    restored_ = true;
-    sigaction(SIGINT, &previous_int_, nullptr);
-    sigaction(SIGTERM, &previous_term_, nullptr);
-  }
-  ~RunSignals() { restore(); }
-  RunSignals(const RunSignals&) = delete;
-  RunSignals& operator=(const RunSignals&) = delete;
-
- private:
-  struct sigaction previous_int_ {};
-  struct sigaction previous_term_ {};
-  bool restored_{false};
-};
-
 struct RunCli {
   ExperimentOptions experiment;
-  int median{30};
+  int median{static_cast<int>(default_of<double, config::Config>("dca.migration.median"))};
   int run{0};
   std::string out;
   bool record_sensors{false};
@@ -73,11 +40,14 @@ void run_command(const RunCli& o) {
   experiment::RunOptions options;
   options.record_sensors = o.record_sensors;
   experiment::RunHooks hooks;
-  std::optional<RunSignals> signals;
+  // While a simulated run's loop goes, SIGINT and SIGTERM stop it at the next
+  // cycle and its recording is kept; once the loop has ended a signal ends
+  // dcabot as usual. (A p3dx device holds a scope of its own, and stops the robot first.)
+  std::optional<StopScope> stop;
   if (config.device == config::DeviceKind::sim) {
-    signals.emplace();
-    hooks.stop_requested = [] { return g_run_stop != 0; };
-    hooks.on_loop_end = [&signals] { signals->restore(); };
+    stop.emplace();
+    hooks.stop_requested = [] { return stop_signal() != 0; };
+    hooks.on_loop_end = [&stop] { stop->close(); };
   }
   const double duration_s = config.experiment.duration_s;
   if (tty) {
@@ -109,17 +79,20 @@ void run_command(const RunCli& o) {
 const Registrar reg{
     20, [](CLI::App& app) {
       auto opts = std::make_shared<RunCli>();
-      auto* sub = app.add_subcommand(
-          "run",
-          "One run of the experiment: the robot wanders, the DCA classifies, files are written "
-          "to OUT (default <experiment.output>/M030/run0) as the run goes: config.yaml, "
-          "signals.csv, trajectory.csv, presentations.csv, mcav.csv, stream.bin, then "
-          "fpfn.csv, fpfn_truepose.csv and run.done. SIGINT or SIGTERM stops the run and keeps "
-          "what it recorded (error.txt, no run.done; see `dcabot replay --partial`)");
+      auto* sub = app.add_subcommand("run", "one run of the experiment: one median, one run index");
+      sub->footer(
+          "One run of the experiment: the robot wanders, the DCA classifies, files are\n"
+          "written to OUT (default <experiment.output>/M<median>/run<index>) as the run goes:\n"
+          "config.yaml, signals.csv, trajectory.csv, presentations.csv, mcav.csv,\n"
+          "stream.bin, then fpfn.csv, fpfn_truepose.csv and run.done. SIGINT or SIGTERM\n"
+          "stops the run and keeps what it recorded (error.txt, no run.done; see `dcabot\n"
+          "replay --partial`).");
       add_experiment_options(sub, opts->experiment);
-      sub->add_option("--median", opts->median, "migration threshold median (default 30)");
-      sub->add_option("--run", opts->run,
-                      "run index; with the median it fixes the run's seeds (default 0)");
+      sub->add_option("--median", opts->median,
+                      "migration threshold median (dca.migration.median's default)")
+          ->capture_default_str();
+      sub->add_option("--run", opts->run, "run index; with the median it fixes the run's seeds")
+          ->capture_default_str();
       sub->add_option("--out", opts->out, "run folder")->check(kNonEmpty);
       sub->add_flag(
           "--record-sensors", opts->record_sensors,

@@ -1,8 +1,6 @@
 // dcabot serve: the simulated robot behind the P3-DX protocol on 127.0.0.1.
 #include <fmt/format.h>
 
-#include <atomic>
-#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -10,23 +8,21 @@
 
 #include "command.hpp"
 #include "dcabot/common/error.hpp"
+#include "dcabot/common/stop.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/p3dx/robot_model.hpp"
 #include "dcabot/serve/serve.hpp"
+#include "options.hpp"
 
 namespace dcabot::cli {
 namespace {
-
-std::atomic<bool> g_serve_stop{false};  // reached from the signal handler only
-extern "C" void on_serve_signal(int /*signal*/) { g_serve_stop = true; }
 
 struct ServeArgs {
   std::string scenario;
   std::string config;
   std::string log;
   std::string model{p3dx::kDefaultServedModel};
-  int port{8101};
-  int camera_port{8102};
+  serve::ServeOptions ports;  ///< --port and --camera-port: the schema's defaults and ranges
   bool no_laser{false};
   bool log_commands{false};
 };
@@ -73,9 +69,10 @@ void run_serve(const ServeArgs& a) {
   if (!a.config.empty()) config = config::load_config(a.config);
   config.scenario = config::load_scenario(a.scenario, config.robot.body.radius_m);
   config.scenario_file = config.scenario.source_file;
+  apply_process_settings(config);
   serve::ServeOptions options;
-  options.arcos_port = a.port;
-  options.camera_port = a.camera_port;
+  options.arcos_port = a.ports.arcos_port;
+  options.camera_port = a.ports.camera_port;
   options.seed = config.experiment.seed;
   options.model = served_model(a.model);
   options.ignore_laser_requests = a.no_laser;
@@ -98,9 +95,8 @@ void run_serve(const ServeArgs& a) {
     };
   if (log.is_open())
     callbacks.on_status = [&log](const serve::ServeStatus& s) { log << log_line(s) << std::flush; };
-  std::signal(SIGINT, on_serve_signal);
-  std::signal(SIGTERM, on_serve_signal);
-  const p3dx::ServerStats stats = serve::serve(config, options, g_serve_stop, callbacks);
+  const StopScope stop;  // SIGINT or SIGTERM ends the serving cleanly
+  const p3dx::ServerStats stats = serve::serve(config, options, stop_flag(), callbacks);
   const p3dx::DecodeStats& d = stats.decode;
   std::cout << fmt::format(
       "served: sessions {} refused {} sync_timeouts {} watchdog_stops {} sips {} packets {} "
@@ -109,27 +105,29 @@ void run_serve(const ServeArgs& a) {
       d.packets, d.bad_checksum, d.bad_length, d.unknown_id, counts_text(stats.commands));
 }
 
-Registrar reg{70, [](CLI::App& app) {
-                auto args = std::make_shared<ServeArgs>();
-                auto* sub = app.add_subcommand(
-                    "serve", "serve the simulated robot over the P3-DX (ARCOS) protocol");
-                sub->add_option("--scenario", args->scenario, "scenario file (YAML)")->required();
-                sub->add_option("--config", args->config, "experiment file (YAML)");
-                sub->add_option("--port", args->port, "ARCOS TCP port on 127.0.0.1 (0: any free)")
-                    ->check(CLI::Range(0, 65535));
-                sub->add_option("--camera-port", args->camera_port, "MJPEG camera port (-1: none)")
-                    ->check(CLI::Range(-1, 65535));
-                sub->add_option("--log", args->log,
-                                "CSV of the true pose and served command, once a simulated second");
-                sub->add_option("--model", args->model,
-                                "Pioneer model to emulate: its SYNC2 subclass and SIP units "
-                                "(default p3dx-sh; p3dx, p3at, ... as in the README)");
-                sub->add_flag("--no-laser", args->no_laser,
-                              "ignore laser requests (commands 35-38, 230-233): no laser packets");
-                sub->add_flag("--log-commands", args->log_commands,
-                              "print every ARCOS command processed on stderr");
-                sub->callback([args] { run_serve(*args); });
-              }};
+Registrar reg{
+    70, [](CLI::App& app) {
+      auto args = std::make_shared<ServeArgs>();
+      auto* sub =
+          app.add_subcommand("serve", "serve the simulated robot over the P3-DX (ARCOS) protocol");
+      sub->footer("Serve the simulated robot over the P3-DX (ARCOS) protocol.");
+      sub->add_option("--scenario", args->scenario, "scenario file (YAML)")->required();
+      add_experiment_file(sub, args->config, "experiment file (YAML; defaults if absent)");
+      add_key_option<serve::ServeOptions>(sub, "--port", args->ports.arcos_port, "port");
+      add_key_option<serve::ServeOptions>(sub, "--camera-port", args->ports.camera_port,
+                                          "camera_port");
+      sub->add_option("--log", args->log,
+                      "CSV of the true pose and served command, once a simulated second");
+      sub->add_option("--model", args->model,
+                      "Pioneer model to emulate: its SYNC2 subclass and SIP units "
+                      "(p3dx, p3at, ... as in the README)")
+          ->capture_default_str();
+      sub->add_flag("--no-laser", args->no_laser,
+                    "ignore laser requests (commands 35-38, 230-233): no laser packets");
+      sub->add_flag("--log-commands", args->log_commands,
+                    "print every ARCOS command processed on stderr");
+      sub->callback([args] { run_serve(*args); });
+    }};
 
 }  // namespace
 }  // namespace dcabot::cli

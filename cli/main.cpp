@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <utility>
 #include <vector>
 
 #include "command.hpp"
 #include "dcabot/common/error.hpp"
+#include "process.hpp"
 
 namespace dcabot::cli {
 namespace {
@@ -33,6 +35,7 @@ int exit_status() { return exit_status_ref(); }
 
 int main(int argc, char** argv) {
   using namespace dcabot::cli;
+  set_process_defaults();
   CLI::App app{
       "dcabot: the Dendritic Cell Algorithm robotic classifier of Oates et al. (2007),\n"
       "rebuilt as a simulated (or real) Pioneer 3-DX experiment harness."};
@@ -43,6 +46,11 @@ int main(int argc, char** argv) {
   std::stable_sort(commands.begin(), commands.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [order, add] : commands) add(app);
+  // The list of commands in 80 columns: a narrower name column for this page
+  // only (the subcommands keep the formatter they were made with).
+  auto list = std::make_shared<CLI::Formatter>();
+  list->column_width(14);
+  app.formatter(list);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -2,11 +2,9 @@
 #include "dcabot/experiment/run.hpp"
 
 #include <fmt/format.h>
-#include <malloc.h>
 
 #include <cmath>
 #include <memory>
-#include <opencv2/core/utility.hpp>
 #include <optional>
 
 #include "dcabot/common/files.hpp"
@@ -104,13 +102,6 @@ RunSummary run_one(const RunModel& model, const RunKey& key, const fs::path& dir
 
 RunSummary run_one(const RunModel& model, const config::Config& c, const RunKey& key,
                    const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
-  cv::setNumThreads(1);  // parallel runs, not parallel pixels
-  // Every camera frame allocates and frees image-sized buffers (vision): keep
-  // them in the heap instead of faulting in fresh pages each frame. With a
-  // small, steady heap glibc's dynamic thresholds otherwise cost about 2 s of
-  // system time per 600 s run (measured: 2.8 s against 0.2 s).
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   fs::create_directories(dir);
   clear_run_folder(dir);
   write_file_atomic(dir / "config.yaml", config::to_yaml(c));  // first: a cut run keeps it

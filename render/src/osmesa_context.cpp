@@ -5,7 +5,6 @@
 #include <GL/osmesa.h>
 
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -35,14 +34,6 @@ namespace {
 std::mutex& osmesa_mutex() {
   static std::mutex mutex;
   return mutex;
-}
-
-// llvmpipe reads LP_NUM_THREADS when its screen is created with the first context.
-void set_render_threads_once(int threads) {
-  static std::once_flag once;
-  std::call_once(once, [threads] {
-    setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), /*overwrite=*/0);
-  });
 }
 
 class OsMesaContext final : public GlContext {
@@ -95,12 +86,11 @@ class OsMesaContext final : public GlContext {
 
 }  // namespace
 
-std::unique_ptr<GlContext> make_osmesa_context(int width_px, int height_px, int threads) {
+std::unique_ptr<GlContext> make_osmesa_context(int width_px, int height_px) {
   if (width_px <= 0 || height_px <= 0) {
     throw std::invalid_argument("camera image size must be positive, got " +
                                 std::to_string(width_px) + "x" + std::to_string(height_px));
   }
-  set_render_threads_once(threads);
   return std::make_unique<OsMesaContext>(width_px, height_px);
 }
 

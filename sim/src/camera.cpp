@@ -60,14 +60,13 @@ render::CameraModel camera_model(const config::CameraSpec& spec) {
   return model;
 }
 
-SimCamera::SimCamera(const config::ScenarioSpec& scenario, const config::CameraSpec& spec,
-                     int render_threads)
-    : SimCamera(scene_from_scenario(scenario), spec, render_threads) {}
+SimCamera::SimCamera(const config::ScenarioSpec& scenario, const config::CameraSpec& spec)
+    : SimCamera(scene_from_scenario(scenario), spec) {}
 
-SimCamera::SimCamera(const render::Scene& scene, const config::CameraSpec& spec, int render_threads)
+SimCamera::SimCamera(const render::Scene& scene, const config::CameraSpec& spec)
     : spec_(spec),
       renderer_(scene, camera_model(spec),
-                render::make_osmesa_context(spec.width_px, spec.height_px, render_threads)) {}
+                render::make_osmesa_context(spec.width_px, spec.height_px)) {}
 
 robot::CameraImage SimCamera::capture(const config::Pose2& pose, double stamp_s) {
   // The renderer writes straight into the frame's buffer.

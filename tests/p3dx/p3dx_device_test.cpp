@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "dcabot/common/error.hpp"
+#include "dcabot/common/stop.hpp"
 #include "served_robot.hpp"
 
 namespace dcabot::p3dx {
@@ -274,19 +275,16 @@ TEST(P3dxDevice, StopSignalEndsTheRunAndStopsTheRobot) {
   EXPECT_EQ(robot.sessions()[0].commands.at("CLOSE"), 1U);
 }
 
-TEST(P3dxDevice, SignalHandlersLiveFromConnectToDeactivate) {
-  auto handler = [] {
-    struct sigaction current {};
-    sigaction(SIGTERM, nullptr, &current);
-    return current.sa_handler;
-  };
-  ASSERT_EQ(handler(), SIG_DFL);
+// main's one handler (common/stop.hpp) records a signal only inside a scope:
+// the device holds one from its set-up to its stop sequence.
+TEST(P3dxDevice, SignalsAreTheDevicesFromConnectToDeactivate) {
+  ASSERT_FALSE(stop_scope_open());
   ServedRobot robot(ServerOptions{}, moving_state());
   auto device = make(robot, test_config(), true);
-  EXPECT_NE(handler(), SIG_DFL);  // a signal during the set-up is seen by activate()
+  EXPECT_TRUE(stop_scope_open());  // a signal during the set-up is seen by activate()
   device->activate();
   device->deactivate();
-  EXPECT_EQ(handler(), SIG_DFL);  // after the stop, SIGTERM ends the process again
+  EXPECT_FALSE(stop_scope_open());  // after the stop, SIGTERM ends the process again
 }
 
 TEST(P3dxDevice, ASignalBeforeActivateKeepsTheMotorsOff) {

@@ -22,9 +22,10 @@ class GlContext {
   virtual int height_px() const = 0;
 };
 
-/// OSMesa (llvmpipe) context. The first call sets LP_NUM_THREADS to `threads`
-/// unless the environment already sets it (0: rasterise in the calling thread).
-std::unique_ptr<GlContext> make_osmesa_context(int width_px, int height_px, int threads = 0);
+/// OSMesa (llvmpipe) context. llvmpipe's rasteriser threads are a process-wide
+/// setting, LP_NUM_THREADS, read when the first context is made: dcabot's main
+/// sets it (from sim.render_threads); the library never does.
+std::unique_ptr<GlContext> make_osmesa_context(int width_px, int height_px);
 
 /// Pixel (column, row from the top, continuous) where a world point projects,
 /// or nothing if it is behind the camera or outside the image.

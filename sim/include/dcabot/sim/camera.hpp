@@ -17,11 +17,11 @@ render::CameraModel camera_model(const config::CameraSpec& spec);
 
 class SimCamera {
  public:
-  /// `render_threads` goes to llvmpipe as LP_NUM_THREADS (SimSpec.render_threads).
-  SimCamera(const config::ScenarioSpec& scenario, const config::CameraSpec& spec,
-            int render_threads);
+  /// llvmpipe's threads are the process's (LP_NUM_THREADS: dcabot's main sets
+  /// it from sim.render_threads).
+  SimCamera(const config::ScenarioSpec& scenario, const config::CameraSpec& spec);
   /// The same over a scene built once (experiment::RunModel::scene()).
-  SimCamera(const render::Scene& scene, const config::CameraSpec& spec, int render_threads);
+  SimCamera(const render::Scene& scene, const config::CameraSpec& spec);
   robot::CameraImage capture(const config::Pose2& pose, double stamp_s);
   const config::CameraSpec& spec() const { return spec_; }
 
