@@ -49,19 +49,16 @@ std::string value_text(const T& v) {
 }
 
 /// The values of a `.tuple` item, e.g. [0, 100].
-struct TupleText {
+struct TupleText : schema::ArchiveBase<TupleText> {
   std::string text;
   template <class T>
   void operator()(T& v, const char*, const schema::Field&) {
     text += (text.empty() ? "" : ", ") + value_text(v);
   }
-  void check(bool, std::string_view, std::string_view) {}
-  template <class F>
-  void check_with(F&&) {}
 };
 
 /// One table row per key, depth first; list items as `key[].field`.
-class Rows {
+class Rows : public schema::ArchiveBase<Rows> {
  public:
   Rows(std::string* out, std::string path, schema::Replay level)
       : out_(out), path_(std::move(path)), level_(level) {}
@@ -117,10 +114,6 @@ class Rows {
     Rows inner(out_, schema::join(path_, key), level_of(f.replay, level_));
     fields(inner);
   }
-
-  void check(bool, std::string_view, std::string_view) {}
-  template <class F>
-  void check_with(F&&) {}
 
  private:
   template <class T>

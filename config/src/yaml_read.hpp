@@ -50,7 +50,7 @@ bool parse_number(const std::string& text, double& out);
 bool parse_integer(const std::string& text, long long& out);
 bool parse_boolean(const std::string& text, bool& out);
 
-class Reader {
+class Reader : public schema::ArchiveBase<Reader> {
  public:
   /// `map` must be a mapping (or undefined: every key takes its default).
   Reader(YAML::Node map, Context& ctx, std::string path);
@@ -179,15 +179,12 @@ class Reader {
 };
 
 /// Reads the items of a `.tuple` list element ([v1, v2]) into a struct's fields in order.
-class TupleReader {
+class TupleReader : public schema::ArchiveBase<TupleReader> {
  public:
   TupleReader(const YAML::Node& seq, Reader& owner, std::string key)
       : seq_(seq), owner_(owner), key_(std::move(key)) {}
   template <class T>
   void operator()(T& v, const char* name, const schema::Field& f);
-  void check(bool, std::string_view, std::string_view) {}
-  template <class F>
-  void check_with(F&&) {}
   std::size_t used() const { return next_; }
 
  private:
@@ -198,15 +195,12 @@ class TupleReader {
 };
 
 /// How many fields a struct's visit() declares (a tuple's length).
-struct FieldCounter {
+struct FieldCounter : schema::ArchiveBase<FieldCounter> {
   std::size_t n{0};
   template <class T>
   void operator()(T&, const char*, const schema::Field&) {
     ++n;
   }
-  void check(bool, std::string_view, std::string_view) {}
-  template <class F>
-  void check_with(F&&) {}
 };
 
 inline std::string count_text(const schema::Size& s) {

@@ -16,7 +16,7 @@
 
 namespace dcabot::config::detail {
 
-class Writer {
+class Writer : public schema::ArchiveBase<Writer> {
  public:
   /// `omit`: key paths to leave out (see schema::reset_for_replay); may be null.
   Writer(YAML::Emitter& out, const std::vector<std::string>* omit, std::string path)
@@ -39,18 +39,6 @@ class Writer {
       if (c.value == v) out_ << YAML::Key << key << YAML::Value << c.name;
   }
 
-  template <class T, class V, std::size_t N>
-  void one_of(T& v, const char* key, const V (&)[N], const schema::Field& f) {
-    (*this)(v, key, f);
-  }
-
-  void path(std::string& v, const char* key, const schema::Field& f) { (*this)(v, key, f); }
-
-  template <class S>
-  void file_or_section(S& s, std::string&, const char* key, const schema::Field& f) {
-    (*this)(s, key, f);
-  }
-
   template <class F>
   void group(const char* key, const schema::Field&, F&& fields) {
     if (omitted(key)) return;
@@ -59,10 +47,6 @@ class Writer {
     fields(inner);
     out_ << YAML::EndMap;
   }
-
-  void check(bool, std::string_view, std::string_view) {}
-  template <class F>
-  void check_with(F&&) {}
 
  private:
   bool omitted(const char* key) const {
@@ -128,15 +112,13 @@ class Writer {
   }
 
   /// The fields of a `.tuple` item as a flow list of their values.
-  struct Values {
+  struct Values : schema::ArchiveBase<Values> {
+    explicit Values(Writer& w) : writer(w) {}
     Writer& writer;
     template <class T>
     void operator()(T& v, const char* key, const schema::Field& f) {
       writer.write(v, key, f);
     }
-    void check(bool, std::string_view, std::string_view) {}
-    template <class F>
-    void check_with(F&&) {}
   };
 
   YAML::Emitter& out_;

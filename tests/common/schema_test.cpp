@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -48,12 +49,56 @@ void visit(A& a, Outer& s) {
   a.check(s.values.size() < 3 || s.values[2] > s.values[1], "values[2]", "must increase");
 }
 
+// Every kind of call but a plain field, for the archive base's forwarding.
+enum class Colour { red, blue };
+inline constexpr dcabot::schema::Choice<Colour> kColours[] = {{"red", Colour::red},
+                                                              {"blue", Colour::blue}};
+inline constexpr int kSizes[] = {1, 2, 4};
+
+struct Calls {
+  Colour colour{Colour::blue};
+  int size{2};
+  std::string file{"f.yaml"};
+  Inner section{};
+  std::string section_file{"s.yaml"};
+  double grouped{0.25};
+};
+
+template <class A>
+void visit(A& a, Calls& s) {
+  a.choice(s.colour, "colour", kColours, {});
+  a.one_of(s.size, "size", kSizes, {});
+  a.path(s.file, "file", {});
+  a.file_or_section(s.section, s.section_file, "section", {});
+  a.group("group", {}, [&](auto& g) { g(s.grouped, "fraction", {}); });
+  a.check(false, "never", "only validating archives look");
+  a.check_with([]() -> std::optional<dcabot::schema::Problem> { return {{"x", "y"}}; });
+}
+
 }  // namespace toy
 
 namespace dcabot::schema {
 namespace {
 
 using ::testing::ElementsAre;
+
+/// An archive with nothing but operator(): the base gives it the rest.
+struct Seen : ArchiveBase<Seen> {
+  std::vector<std::string> keys;
+  template <class T>
+  void operator()(T&, const char* key, const Field&) {
+    keys.push_back(std::string(key) + (Section<T> ? " (section)" : ""));
+  }
+};
+
+// choice, one_of and path reach operator() as fields, file_or_section as its
+// section, a group's fields as the struct's own; the rules are ignored.
+TEST(SchemaArchiveBase, ForwardsEveryCallToTheFieldOperator) {
+  toy::Calls calls;
+  Seen seen;
+  visit(seen, calls);
+  EXPECT_THAT(seen.keys, ElementsAre("colour", "size", "file", "section (section)", "fraction"));
+}
 
 std::string rejection(const toy::Outer& o) {
   try {

@@ -8,7 +8,8 @@
 //     a.check(s.front_m < s.length_m, "front_m", "must be less than length_m");
 //   }
 //
-// lists every key once, in file order, with its metadata. Archives walk it:
+// lists every key once, in file order, with its metadata. Archives walk it
+// (each inherits ArchiveBase, below, and overrides what it treats specially):
 // the strict YAML reader and the emitter (config/src/yaml_read.hpp,
 // yaml_write.hpp), validation (schema_validate.hpp: the DCA's own check),
 // the replay classification (schema_replay.hpp: the stream's configuration
@@ -103,24 +104,46 @@ struct Problem {
   std::string reason;
 };
 
-namespace detail {
-/// An archive that accepts every call and does nothing; only used to ask
-/// whether a type has a visit().
-struct Probe {
-  template <class T>
-  void operator()(T&, const char*, const Field&) {}
+/// What every archive has, inherited (CRTP: `class Lister : public
+/// ArchiveBase<Lister>`): choice, one_of and path go to the archive's
+/// operator() as plain fields, file_or_section as its section, a group's
+/// fields as this struct's own, and the rules are ignored. An archive defines
+/// operator()(T&, const char* key, const Field&) and overrides only the
+/// members it treats otherwise.
+template <class Derived>
+class ArchiveBase {
+ public:
   template <class E, std::size_t N>
-  void choice(E&, const char*, const Choice<E> (&)[N], const Field&) {}
+  void choice(E& v, const char* key, const Choice<E> (&)[N], const Field& f) {
+    self()(v, key, f);
+  }
   template <class T, class V, std::size_t N>
-  void one_of(T&, const char*, const V (&)[N], const Field&) {}
-  void path(std::string&, const char*, const Field&) {}
+  void one_of(T& v, const char* key, const V (&)[N], const Field& f) {
+    self()(v, key, f);
+  }
+  void path(std::string& v, const char* key, const Field& f) { self()(v, key, f); }
   template <class T>
-  void file_or_section(T&, std::string&, const char*, const Field&) {}
+  void file_or_section(T& s, std::string&, const char* key, const Field& f) {
+    self()(s, key, f);
+  }
   template <class F>
-  void group(const char*, const Field&, F&&) {}
+  void group(const char*, const Field&, F&& fields) {
+    fields(self());
+  }
   void check(bool, std::string_view, std::string_view) {}
   template <class F>
   void check_with(F&&) {}
+
+ private:
+  Derived& self() { return static_cast<Derived&>(*this); }
+};
+
+namespace detail {
+/// An archive that accepts every call and does nothing; only used to ask
+/// whether a type has a visit().
+struct Probe : ArchiveBase<Probe> {
+  template <class T>
+  void operator()(T&, const char*, const Field&) {}
 };
 template <class T>
 struct is_vector : std::false_type {};

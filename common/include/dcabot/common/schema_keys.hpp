@@ -23,7 +23,7 @@ struct KeyInfo {
 
 /// Every key a struct's visit declares, depth first; lists of sections are
 /// keys of their own (their items are not addressed one by one).
-class KeyLister {
+class KeyLister : public ArchiveBase<KeyLister> {
  public:
   KeyLister(std::vector<KeyInfo>* out, std::string path, Replay level)
       : out_(out), path_(std::move(path)), level_(level) {}
@@ -44,11 +44,6 @@ class KeyLister {
   void choice(E&, const char* key, const Choice<E> (&)[N], const Field& f) {
     out_->push_back({join(path_, key), Kind::choice, f, level_of(f.replay, level_)});
   }
-  template <class T, class V, std::size_t N>
-  void one_of(T& v, const char* key, const V (&)[N], const Field& f) {
-    (*this)(v, key, f);
-  }
-  void path(std::string& v, const char* key, const Field& f) { (*this)(v, key, f); }
   template <class T>
   void file_or_section(T& s, std::string&, const char* key, const Field& f) {
     nested(s, key, f, level_of(f.replay, level_));
@@ -60,9 +55,6 @@ class KeyLister {
     KeyLister inner(out_, join(path_, key), level);
     fields(inner);
   }
-  void check(bool, std::string_view, std::string_view) {}
-  template <class F>
-  void check_with(F&&) {}
 
  private:
   template <class T>

@@ -16,37 +16,17 @@ namespace dcabot::schema {
 namespace detail {
 
 /// Each direct field's value of a default-constructed struct, in visit order.
-class DefaultValues {
+class DefaultValues : public ArchiveBase<DefaultValues> {
  public:
   template <class T>
   void operator()(T& v, const char*, const Field&) {
     values.emplace_back(v);
   }
-  template <class E, std::size_t N>
-  void choice(E& v, const char*, const Choice<E> (&)[N], const Field&) {
-    values.emplace_back(v);
-  }
-  template <class T, class V, std::size_t N>
-  void one_of(T& v, const char*, const V (&)[N], const Field&) {
-    values.emplace_back(v);
-  }
-  void path(std::string& v, const char*, const Field&) { values.emplace_back(v); }
-  template <class T>
-  void file_or_section(T& s, std::string&, const char*, const Field&) {
-    values.emplace_back(s);
-  }
-  template <class F>
-  void group(const char*, const Field&, F&& fields) {
-    fields(*this);
-  }
-  void check(bool, std::string_view, std::string_view) {}
-  template <class F>
-  void check_with(F&&) {}
 
   std::vector<std::any> values;
 };
 
-class Resetter {
+class Resetter : public ArchiveBase<Resetter> {
  public:
   Resetter(std::vector<std::any> defaults, Replay replay, Replay level, int since, std::string path,
            std::vector<std::string>* omit)
@@ -78,15 +58,6 @@ class Resetter {
     }
   }
 
-  template <class E, std::size_t N>
-  void choice(E& v, const char* key, const Choice<E> (&)[N], const Field& f) {
-    (*this)(v, key, f);
-  }
-  template <class T, class V, std::size_t N>
-  void one_of(T& v, const char* key, const V (&)[N], const Field& f) {
-    (*this)(v, key, f);
-  }
-  void path(std::string& v, const char* key, const Field& f) { (*this)(v, key, f); }
   template <class T>
   void file_or_section(T& s, std::string&, const char* key, const Field& f) {
     ++next_;
@@ -103,9 +74,6 @@ class Resetter {
     fields(*this);
     std::tie(path_, level_, since_) = saved;
   }
-  void check(bool, std::string_view, std::string_view) {}
-  template <class F>
-  void check_with(F&&) {}
 
   /// Whether every field of this section was left out (a new section at its defaults).
   bool all_omitted() const { return fields_ > 0 && omitted_ == fields_; }

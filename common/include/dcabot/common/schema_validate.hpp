@@ -26,7 +26,7 @@ inline std::string indexed(const std::string& key, std::size_t i) {
 
 /// Checks every value against its field's range, size and choices, and every
 /// cross-field rule; throws std::invalid_argument("path.key: reason").
-class Validator {
+class Validator : public ArchiveBase<Validator> {
  public:
   explicit Validator(std::string path) : path_(std::move(path)) {}
 
@@ -66,13 +66,6 @@ class Validator {
   void one_of(T& v, const char* key, const V (&values)[N], const Field&) {
     if (std::find(std::begin(values), std::end(values), v) == std::end(values))
       fail(join(path_, key), "not one of the allowed values");
-  }
-
-  void path(std::string& v, const char* key, const Field& f) { (*this)(v, key, f); }
-
-  template <class T>
-  void file_or_section(T& s, std::string&, const char* key, const Field& f) {
-    (*this)(s, key, f);
   }
 
   template <class F>
