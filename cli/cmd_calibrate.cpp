@@ -45,13 +45,14 @@ void calibrate_command(const CalibrateCli& o) {
 const Registrar reg{
     40, [](CLI::App& app) {
       auto o = std::make_shared<CalibrateCli>();
-      auto* sub = app.add_subcommand(
-          "calibrate",
-          "Wander for seven minutes (as the paper did) and derive the PAMP scale "
-          "factor from the largest pink region of each camera frame: the 95th "
-          "percentile of the non-zero areas maps to PAMP 100.");
+      auto* sub =
+          app.add_subcommand("calibrate", "derive robot.vision.pamp_scale from a random walk");
+      sub->footer(
+          "Wander for seven minutes (as the paper did) and derive the PAMP scale factor\n"
+          "from the largest pink region of each camera frame: the 95th percentile of the\n"
+          "non-zero areas maps to PAMP 100.");
       add_experiment_options(sub, o->experiment);
-      sub->add_option("--walk", o->walk_s, "length of the random walk in s (default 420)");
+      sub->add_option("--walk", o->walk_s, "length of the random walk in s")->capture_default_str();
       sub->add_flag("--write", o->write,
                     "write the factor into the experiment file (robot.vision.pamp_scale)");
       sub->callback([o] { calibrate_command(*o); });

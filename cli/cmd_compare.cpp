@@ -21,8 +21,7 @@ struct CompareCliOptions {
 };
 
 void compare_command(const CompareCliOptions& o) {
-  if (o.runs < 0 || o.runs > 1000) throw InputError("--runs: expected an integer in 1..1000");
-  if (o.jobs < 0 || o.jobs > 1024) throw InputError("-j: expected an integer in 0..1024");
+  if (o.runs != 0) checked(o.runs, "--runs", "experiment.runs_per_median");  // 0: not given
   experiment::CompareOptions options;
   if (!o.kinds.empty()) options.kinds = experiment::parse_kinds(o.kinds);
   options.out = o.out;
@@ -42,12 +41,13 @@ void compare_command(const CompareCliOptions& o) {
 const Registrar reg{
     47, [](CLI::App& app) {
       auto opts = std::make_shared<CompareCliOptions>();
-      auto* sub = app.add_subcommand(
-          "compare",
-          "Compare classifiers: a study of the factor classifier.kind at dca.migration.median, "
-          "each run index simulated once and every other kind replayed on its recorded stream; "
-          "report.md, summary.csv (final FP and FN, 95% CI), comparisons.csv (every pair of "
-          "kinds, paired by run, 95% CI and sign-flip p), Figure 4 per kind");
+      auto* sub = app.add_subcommand("compare", "compare classifiers on the same runs (a study)");
+      sub->footer(
+          "Compare classifiers: a study of the factor classifier.kind at\n"
+          "dca.migration.median, each run index simulated once and every other kind\n"
+          "replayed on its recorded stream; report.md, summary.csv (final FP and FN, 95%\n"
+          "CI), comparisons.csv (every pair of kinds, paired by run, 95% CI and sign-flip\n"
+          "p), Figure 4 per kind.");
       add_experiment_options(sub, opts->experiment);
       sub->add_option("--kinds", opts->kinds,
                       "comma-separated, the factor's levels in order (default: "
@@ -55,7 +55,7 @@ const Registrar reg{
       sub->add_option("--out", opts->out, "folder (default: <experiment.output>/compare)")
           ->check(kNonEmpty);
       sub->add_option("--runs", opts->runs, "runs per kind (default: experiment.runs_per_median)");
-      sub->add_option("-j,--jobs", opts->jobs, "at a time (default: the number of cores)");
+      add_jobs_option(sub, opts->jobs);
       sub->add_flag("--no-figures", opts->no_figures, "CSVs only (no gnuplot)");
       sub->callback([opts] { compare_command(*opts); });
     }};

@@ -31,12 +31,14 @@ void config_command(const ConfigCli& o) {
 const Registrar reg{
     15, [](CLI::App& app) {
       auto o = std::make_shared<ConfigCli>();
-      auto* sub = app.add_subcommand(
-          "config",
-          "Print an experiment file's resolved configuration (every default filled in, the "
-          "scenario inline, paths absolute: what a run saves as config.yaml), or with "
-          "--reference every key's type, default, range, unit and replay level (Markdown)");
-      sub->add_option("config", o->file, "experiment file (YAML)")->check(kNonEmpty);
+      auto* sub =
+          app.add_subcommand("config", "print the resolved configuration (--reference: every key)");
+      sub->footer(
+          "Print an experiment file's resolved configuration (every default filled in,\n"
+          "the scenario inline, paths absolute: what a run saves as config.yaml), or with\n"
+          "--reference every key's type, default, range, unit and replay level\n"
+          "(Markdown).");
+      add_experiment_file(sub, o->file, "experiment file (YAML)");
       sub->add_option("--set", o->overrides, "override a key, e.g. --set dca.cells=200")
           ->type_name("KEY=VALUE")
           ->allow_extra_args(false);

@@ -70,16 +70,18 @@ void run_dca(const DcaOptions& options) {
 const Registrar reg{
     60, [](CLI::App& app) {
       auto options = std::make_shared<DcaOptions>();
-      auto* sub = app.add_subcommand(
-          "dca",
+      auto* sub = app.add_subcommand("dca", "the DCA alone on a recorded stream of signals");
+      sub->footer(
           "Run the DCA alone on a recorded stream of signals and antigen; write\n"
           "DIR/presentations.csv (t_s,cell,antigen,context), DIR/mcav.csv\n"
-          "(antigen,presentations,mature,mcav) and DIR/config.yaml.\n"
-          "Random draws (thresholds, random assignment) are seeded with\n"
-          "derive_seed(experiment.seed, \"dca\") from the config (default seed 2007).");
-      sub->add_option("--config", options->config_file,
-                      "YAML file; its dca: section sets the DCA, experiment.seed the seed and\n"
-                      "analysis.mcav_threshold the summary's cut (default: all defaults)")
+          "(antigen,presentations,mature,mcav) and DIR/config.yaml. Random draws\n"
+          "(thresholds, random assignment) are seeded with derive_seed(experiment.seed,\n"
+          "\"dca\") from the config (default seed " +
+          std::to_string(default_of<std::uint64_t, config::Config>("experiment.seed")) + ").");
+      add_experiment_file(sub, options->config_file,
+                          "experiment file: its dca section sets the DCA, experiment.seed the "
+                          "seed and analysis.mcav_threshold the summary's cut (default: all "
+                          "defaults)")
           ->check(CLI::ExistingFile);
       sub->add_option("--signals", options->signals_file,
                       "CSV stream: header t_s,pamp,danger,safe,antigen,copies, one row per\n"

@@ -11,12 +11,12 @@ namespace {
 const Registrar plot_reg{
     32, [](CLI::App& app) {
       auto dir = std::make_shared<std::string>();
-      auto* sub = app.add_subcommand(
-          "plot",
-          "Redraw a sweep folder's figures with gnuplot: figure4.png, figure4_truepose.png "
-          "(with 95% bands), effect_<factor>.png, map_MXXX.png per median and truth.png, each "
-          "beside its .gp script, from the complete run folders; rewrites the CSVs and "
-          "report.md.");
+      auto* sub = app.add_subcommand("plot", "redraw a sweep folder's figures (gnuplot)");
+      sub->footer(
+          "Redraw a sweep folder's figures with gnuplot: figure4.png,\n"
+          "figure4_truepose.png (with 95% bands), effect_<factor>.png, map_MXXX.png per\n"
+          "median and truth.png, each beside its .gp script, from the complete run\n"
+          "folders; rewrites the CSVs and report.md.");
       sub->add_option("dir", *dir, "sweep folder (holding M###/runN/)")->required();
       sub->callback([dir] {
         experiment::merge(*dir, true, std::cerr);

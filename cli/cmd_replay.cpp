@@ -57,23 +57,23 @@ void replay_command(const ReplayCliOptions& o) {
 const Registrar reg{
     25, [](CLI::App& app) {
       auto opts = std::make_shared<ReplayCliOptions>();
-      auto* sub = app.add_subcommand(
-          "replay",
-          "Re-run the DCA and the analysis on a run folder's recorded stream (stream.bin), or, if "
-          "the "
-          "run kept its raw sensors (run --record-sensors), vision, signals and the DCA; writes "
-          "the "
-          "same files as a run into OUT. The DCA seed is the one a run of the replay's median and "
-          "the "
-          "recorded run index has, so --set dca.migration.median=60 gives a paired run at 60");
+      auto* sub =
+          app.add_subcommand("replay", "classify a recorded run again (its stream or raw sensors)");
+      sub->footer(
+          "Re-run the DCA and the analysis on a run folder's recorded stream\n"
+          "(stream.bin), or, if the run kept its raw sensors (run --record-sensors),\n"
+          "vision, signals and the DCA; writes the same files as a run into OUT. The DCA\n"
+          "seed is the one a run of the replay's median and the recorded run index has,\n"
+          "so --set dca.migration.median=60 gives a paired run at 60.");
       sub->add_option("run_dir", opts->run_dir,
                       "a complete run folder (or, with --partial, an "
                       "interrupted one)")
           ->required();
       sub->add_option("--set", opts->overrides,
-                      "override a key of RUN_DIR/config.yaml (repeatable): dca.*, classifier.*, "
-                      "analysis.*, robot.antigen.*, robot.vision.pamp_scale; with raw sensors "
-                      "also robot.vision.*, robot.signals.* and robot.localisation.*")
+                      "override a key of RUN_DIR/config.yaml (repeatable): " +
+                          config::keys_at_level(schema::Replay::stream) +
+                          "; with raw sensors also " +
+                          config::keys_at_level(schema::Replay::sensors))
           ->type_name("KEY=VALUE")
           ->allow_extra_args(false);
       sub->add_option("--out", opts->out, "output folder (default: RUN_DIR-replay beside it)")

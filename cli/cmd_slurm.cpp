@@ -91,9 +91,10 @@ void run_slurm(const SlurmOptions& options) {
 const Registrar reg{
     70, [](CLI::App& app) {
       auto options = std::make_shared<SlurmOptions>();
-      auto* sub = app.add_subcommand(
-          "slurm",
-          "Write (and with --submit, submit) the sweep as a Slurm job array plus a merge job");
+      auto* sub = app.add_subcommand("slurm", "the sweep as a Slurm job array and a merge job");
+      sub->footer(
+          "Write (and with --submit, submit) the sweep as a Slurm job array plus a merge\n"
+          "job.");
       sub->add_option("config", options->config_file, "experiments YAML file")->required();
       sub->add_option("--out", options->out_dir,
                       "shared sweep folder, seen by every node (default: experiment.output)")
@@ -105,7 +106,8 @@ const Registrar reg{
               ->check(CLI::Range(1, 100000));
       sub->add_option("--time", options->time_limit, "time limit per task, Slurm format")
           ->capture_default_str();
-      sub->add_option("--cpus-per-task", options->cpus_per_task, "CPUs per task, the sweep's -j")
+      sub->add_option("-j,--jobs,--cpus-per-task", options->cpus_per_task,
+                      "CPUs per task (Slurm's --cpus-per-task), the sweep's -j")
           ->capture_default_str()
           ->check(CLI::Range(1, 1024));
       sub->add_option("--set", options->overrides,

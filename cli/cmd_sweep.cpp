@@ -17,7 +17,7 @@ struct SweepCli {
   std::string out;
   int jobs{0};
   bool force{false};
-  bool threads{false};
+  std::string workers;  ///< threads or processes (--workers; --threads is its old spelling)
   bool no_figures{false};
   std::string shard;
   std::string progress{"auto"};
@@ -29,7 +29,9 @@ void sweep_command(const SweepCli& o) {
   options.out = o.out;
   options.jobs = o.jobs;
   options.force = o.force;
-  options.workers = o.threads ? experiment::Workers::threads : experiment::Workers::processes;
+  if (!o.workers.empty())
+    options.workers =
+        o.workers == "threads" ? experiment::Workers::threads : experiment::Workers::processes;
   options.figures = !o.no_figures;
   if (!o.shard.empty()) options.shard = experiment::parse_shard(o.shard);
   options.progress = o.progress == "bar"     ? experiment::ProgressStyle::bar
@@ -47,21 +49,34 @@ void sweep_command(const SweepCli& o) {
 const Registrar sweep_reg{
     30, [](CLI::App& app) {
       auto o = std::make_shared<SweepCli>();
-      auto* sub = app.add_subcommand(
-          "sweep",
-          "Run every migration median x run of the experiment file (the paper's section 4), N at a "
-          "time, then write fpfn_by_median.csv, summary.csv (and _truepose variants), truth.csv, "
-          "figure4.png and map_MXXX.png. Resumable: complete runs are skipped, incomplete ones "
-          "redone. "
-          "The same file gives the same bytes whatever -j is.");
+      auto* sub = app.add_subcommand("sweep", "every median x run, then the CSVs and Figure 4");
+      sub->footer(
+          "Run every migration median x run of the experiment file (the paper's section\n"
+          "4), N at a time, then write fpfn_by_median.csv, summary.csv (and _truepose\n"
+          "variants), truth.csv, figure4.png and map_MXXX.png. Resumable: complete runs\n"
+          "are skipped, incomplete ones redone. The same file gives the same bytes\n"
+          "whatever -j is.");
       add_experiment_options(sub, o->experiment);
       sub->add_option("--out", o->out, "sweep folder (default: experiment.output)")
           ->check(kNonEmpty);
-      sub->add_option("-j,--jobs", o->jobs, "runs at a time (default: the number of cores)")
-          ->check(CLI::Range(0, 1024));
-      sub->add_flag("--threads", o->threads,
-                    "run side by side in threads of one process, not in worker processes "
-                    "(slower: llvmpipe renders one process's cameras one at a time)");
+      add_jobs_option(sub, o->jobs);
+      o->workers = experiment::SweepOptions{}.workers == experiment::Workers::threads ? "threads"
+                                                                                      : "processes";
+      auto* workers =
+          sub->add_option("--workers", o->workers,
+                          "processes, or threads of one process (slower: llvmpipe renders one "
+                          "process's cameras one at a time)")
+              ->check(CLI::IsMember({"processes", "threads"}))
+              ->capture_default_str();
+      sub->add_flag_callback(
+             "--threads",
+             [o] {
+               warn_deprecated("sweep --threads", "use --workers threads");
+               o->workers = "threads";
+             },
+             "deprecated: --workers threads")
+          ->excludes(workers)
+          ->group("Deprecated");
       sub->add_flag(
           "--force", o->force,
           "use a folder that holds results of a different configuration (replacing them)");
@@ -84,10 +99,12 @@ struct MergeCli {
 const Registrar merge_reg{
     31, [](CLI::App& app) {
       auto o = std::make_shared<MergeCli>();
-      auto* sub = app.add_subcommand(
-          "merge",
-          "Build a sweep folder's CSVs and figures from its complete run folders (e.g. after "
-          "`sweep --shard`); lists missing or incomplete runs and exits 1 if there are any.");
+      auto* sub =
+          app.add_subcommand("merge", "a sweep folder's CSVs and figures from its run folders");
+      sub->footer(
+          "Build a sweep folder's CSVs and figures from its complete run folders (e.g.\n"
+          "after `sweep --shard`); lists missing or incomplete runs and exits 1 if there\n"
+          "are any.");
       sub->add_option("dir", o->dir, "sweep folder")->required()->check(CLI::ExistingDirectory);
       sub->add_flag("--no-figures", o->no_figures, "skip the gnuplot figures");
       sub->callback([o] {

@@ -3,38 +3,33 @@
 
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
 #include "command.hpp"
+#include "dcabot/common/schema_validate.hpp"
 #include "dcabot/experiment/train.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {
 namespace {
 
+/// The training's settings start at their schema defaults (experiment/train.hpp).
 struct TrainCliOptions {
   ExperimentOptions experiment;
-  int runs{10};
+  experiment::TrainOptions train;
   std::string out;
   std::string runs_dir;
-  int jobs{0};
-  int history{0};
-  std::vector<int> hidden{8};
 };
 
 void train_command(const TrainCliOptions& o) {
-  if (o.runs < 1 || o.runs > 1000) throw InputError("--runs: expected an integer in 1..1000");
-  if (o.history < 0 || o.history > 100)
-    throw InputError("--history: expected an integer in 0..100");
-  if (o.jobs < 0 || o.jobs > 1024) throw InputError("-j: expected an integer in 0..1024");
-  for (int h : o.hidden)
-    if (h < 1 || h > 1000) throw InputError("--hidden: expected integers in 1..1000");
-  experiment::TrainOptions options;
-  options.runs = o.runs;
+  experiment::TrainOptions options = o.train;
   options.out = o.out;
   options.runs_dir = o.runs_dir;
-  options.jobs = o.jobs;
-  options.history = o.history;
-  options.params.hidden = o.hidden;
+  try {  // the schema's ranges (CLI11 checked each value; this the list's length too)
+    schema::validate(options, "train");
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
   const auto r = experiment::train_mlp(load(o.experiment), options);
   fmt::print(
       "{}: trained on {} cycles ({} anomalous) of {} training runs ({} recorded, {} reused); "
@@ -46,14 +41,16 @@ void train_command(const TrainCliOptions& o) {
 const Registrar reg{
     45, [](CLI::App& app) {
       auto opts = std::make_shared<TrainCliOptions>();
-      auto* sub = app.add_subcommand(
-          "train",
-          "Train the MLP classifier (classifier.kind mlp; supervised, unlike the DCA): record or "
-          "reuse N training runs on seeds no evaluation run uses, label every cycle by the "
-          "theoretical class of the antigen of the TRUE pose, train, and save the network with "
-          "its training seeds (OpenCV FileStorage YAML)");
+      auto* sub =
+          app.add_subcommand("train", "train the MLP classifier on training runs of its own");
+      sub->footer(
+          "Train the MLP classifier (classifier.kind mlp; supervised, unlike the DCA):\n"
+          "record or reuse N training runs on seeds no evaluation run uses, label every\n"
+          "cycle by the theoretical class of the antigen of the TRUE pose, train, and\n"
+          "save the network with its training seeds (OpenCV FileStorage YAML).");
       add_experiment_options(sub, opts->experiment);
-      sub->add_option("--runs", opts->runs, "training runs (default 10)");
+      using Train = experiment::TrainOptions;
+      add_key_option<Train>(sub, "--runs", opts->train.runs, "runs");
       sub->add_option("--out", opts->out, "the model file, e.g. model.yml")
           ->required()
           ->check(kNonEmpty);
@@ -61,10 +58,9 @@ const Registrar reg{
                       "training run folders (default: <experiment.output>/training); complete "
                       "ones are reused")
           ->check(kNonEmpty);
-      sub->add_option("-j,--jobs", opts->jobs, "runs at a time (default: the number of cores)");
-      sub->add_option("--history", opts->history, "earlier cycles in each input row (default 0)");
-      sub->add_option("--hidden", opts->hidden, "neurons per hidden layer (default 8)")
-          ->delimiter(',');
+      add_jobs_option(sub, opts->train.jobs);
+      add_key_option<Train>(sub, "--history", opts->train.history, "history");
+      add_key_option<Train>(sub, "--hidden", opts->train.params.hidden, "mlp.hidden");
       sub->callback([opts] { train_command(*opts); });
     }};
 

@@ -46,16 +46,19 @@ void truth_command(const TruthCli& o) {
 const Registrar truth_reg{
     40, [](CLI::App& app) {
       auto o = std::make_shared<TruthCli>();
-      auto* sub = app.add_subcommand(
-          "truth",
-          "The theoretical model: for every antigen type (grid square x heading segment) of the "
-          "scenario, the fraction of poses from which an anomalous object is the nearest thing in "
-          "the field ahead within range (2D, sensor at the robot centre). Writes DIR/truth.csv and "
-          "DIR/truth.png (gnuplot; the .gp script is kept beside it).");
+      auto* sub =
+          app.add_subcommand("truth", "a scenario's theoretical model: truth.csv, truth.png");
+      sub->footer(
+          "The theoretical model: for every antigen type (grid square x heading segment)\n"
+          "of the scenario, the fraction of poses from which an anomalous object is the\n"
+          "nearest thing in the field ahead within range (2D, sensor at the robot\n"
+          "centre). Writes DIR/truth.csv and DIR/truth.png (gnuplot; the .gp script is\n"
+          "kept beside it).");
       sub->add_option("--scenario", o->scenario, "scenario file (YAML)");
-      sub->add_option("--config", o->config,
-                      "experiment file: its antigen grid and analysis settings (and its scenario "
-                      "unless --scenario is given)");
+      add_experiment_file(
+          sub, o->config,
+          "experiment file: its antigen grid and analysis settings (and its scenario "
+          "unless --scenario is given)");
       sub->add_option("--out", o->out, "output folder")->required()->check(kNonEmpty);
       sub->callback([o] { truth_command(*o); });
     }};

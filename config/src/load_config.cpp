@@ -88,4 +88,17 @@ const schema::KeyInfo* find_config_key(std::string_view path) {
   return nullptr;
 }
 
+std::string keys_at_level(schema::Replay level) {
+  std::string out;
+  for (const auto& k : config_keys()) {
+    if (k.level != level) continue;
+    const auto dot = k.path.rfind('.');
+    const schema::KeyInfo* parent =
+        dot == std::string::npos ? nullptr : find_config_key(k.path.substr(0, dot));
+    if (parent && parent->level == level) continue;  // `parent.*` says it
+    out += (out.empty() ? "" : ", ") + k.path + (k.kind == schema::Kind::section ? ".*" : "");
+  }
+  return out;
+}
+
 }  // namespace dcabot::config

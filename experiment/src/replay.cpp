@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <opencv2/core/utility.hpp>
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
@@ -30,13 +29,14 @@ namespace {
 void check_hash(const std::string& recorded, const config::Config& config, ReplayLevel level,
                 const char* what) {
   if (stream_config_hash(config, level) == recorded) return;
+  // The keys a replay may vary, from their replay levels in the schema.
+  std::string may_vary = config::keys_at_level(schema::Replay::stream);
+  if (level == ReplayLevel::sensors)
+    may_vary += ", " + config::keys_at_level(schema::Replay::sensors);
   throw InputError(fmt::format(
       "the replay's configuration differs from the recording's in keys a {} replay cannot vary "
-      "(only dca.*, classifier.*, analysis.*, robot.antigen.*, robot.vision.pamp_scale{} may "
-      "change)",
-      what,
-      level == ReplayLevel::sensors ? ", robot.vision.*, robot.signals.*, robot.localisation.*"
-                                    : ""));
+      "(only {} may change)",
+      what, may_vary));
 }
 
 /// A stream read through once: every block and record checked before any output exists.
@@ -214,7 +214,6 @@ RunSummary replay_sensors(const RunModel& model, const config::Config& config,
                      ": the run kept no raw sensors (dcabot run --record-sensors)");
   check_hash(info.header.sensors_hash, config, ReplayLevel::sensors, "sensors");
   check_length(stream_file, info, config, false);
-  cv::setNumThreads(1);
   RecordedDevice device(run_dir, info.header.sensors_hash);
   prepare_output(out, config);
   robot::Controller controller(config, model.vision(), seeds.behaviour, seeds.dca,

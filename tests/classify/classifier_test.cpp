@@ -82,7 +82,7 @@ TEST(Threshold, AnomalousWhenPampAtLeastAndSafeBelow) {
   EXPECT_TRUE(t->anomalous({20, 0, 29.9}));
   EXPECT_FALSE(t->anomalous({19.99, 100, 0}));
   EXPECT_FALSE(t->anomalous({100, 0, 30}));
-  auto c = make_deciding(make_threshold({}));
+  auto c = make_deciding(make_threshold({.pamp_min = 20, .safe_max = 20}));
   const auto m = test::mcavs(*c, test::known_stream());
   EXPECT_EQ(m.at(1), 1.0);
   EXPECT_EQ(m.at(2), 0.0);

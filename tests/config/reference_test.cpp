@@ -25,6 +25,15 @@ TEST(Reference, TheReadmeTableIsTheGeneratedOne) {
       << "regenerate it: dcabot config --reference, between the markers in README.md";
 }
 
+// The keys a replay may vary, as messages and `dcabot replay --help` list them,
+// come from the levels in the schema (robot_spec.hpp, spec.hpp), not a text.
+TEST(Reference, ReplayableKeysFollowTheSchemasLevels) {
+  EXPECT_EQ(keys_at_level(schema::Replay::stream),
+            "robot.vision.pamp_scale, robot.antigen.*, dca.*, analysis.*, classifier.*");
+  EXPECT_EQ(keys_at_level(schema::Replay::sensors),
+            "robot.vision.*, robot.signals.*, robot.localisation.*");
+}
+
 TEST(Reference, EveryKeyHasARowWithItsRangeAndLevel) {
   const std::string table = reference_markdown();
   for (const auto& key : config_keys()) {

@@ -21,4 +21,8 @@ if(TARGET dcabot)
   add_test(NAME partial_run_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/partial_run_e2e.sh
                                         $<TARGET_FILE:dcabot>)
   set_tests_properties(partial_run_e2e PROPERTIES LABELS e2e TIMEOUT 300)
+  # The command line's conventions: --help in 80 columns, defaults that agree
+  # between the reference, --help and config.yaml, old spellings kept; about 10 s.
+  add_test(NAME cli_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_e2e.sh $<TARGET_FILE:dcabot>)
+  set_tests_properties(cli_e2e PROPERTIES LABELS e2e TIMEOUT 120)
 endif()

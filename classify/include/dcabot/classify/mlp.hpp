@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dcabot/classify/classifier.hpp"
+#include "dcabot/common/schema.hpp"
 
 namespace cv::ml {
 class ANN_MLP;
@@ -44,12 +45,23 @@ struct TrainingSet {
   std::size_t samples() const { return labels.size(); }
 };
 
+/// The defaults here, the ranges in visit() (the schema `dcabot train`'s options come from).
 struct MlpTrainParams {
   std::vector<int> hidden{8};  ///< neurons per hidden layer
   int max_iterations{300};
   double epsilon{1e-5};        ///< RPROP stops when the error changes less than this
   bool balance_classes{true};  ///< weight samples so both classes weigh the same in total
 };
+
+template <class Archive>
+void visit(Archive& a, MlpTrainParams& p) {
+  a(p.hidden, "hidden", {.range = {1, 1000}, .size = {1, 16}, .help = "neurons per hidden layer"});
+  a(p.max_iterations, "max_iterations",
+    {.range = {1, 1000000}, .help = "RPROP iterations at most"});
+  a(p.epsilon, "epsilon",
+    {.range = {.min = 0, .min_open = true}, .help = "RPROP stops when the error changes less"});
+  a(p.balance_classes, "balance_classes", {.help = "both classes weigh the same in total"});
+}
 
 class MlpModel {
  public:

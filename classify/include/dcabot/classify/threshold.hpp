@@ -7,9 +7,10 @@
 
 namespace dcabot::classify {
 
+/// No defaults here: they are the schema's (config's classifier.threshold).
 struct ThresholdParams {
-  double pamp_min{20.0};  ///< PAMP at least this (0..100) ...
-  double safe_max{20.0};  ///< ... and safe below this (0..100): anomalous
+  double pamp_min{0};  ///< PAMP at least this (0..100) ...
+  double safe_max{0};  ///< ... and safe below this (0..100): anomalous
 };
 
 std::unique_ptr<Decider> make_threshold(const ThresholdParams& params);

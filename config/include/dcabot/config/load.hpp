@@ -56,6 +56,10 @@ const std::vector<schema::KeyInfo>& config_keys();
 const std::vector<schema::KeyInfo>& scenario_keys();
 /// The key `path` of an experiment file (`experiment.duration_s`), or null.
 const schema::KeyInfo* find_config_key(std::string_view path);
+/// The keys whose replay level is `level`, as the schema's levels say, for
+/// messages and --help: a section whose keys all share it is `section.*`
+/// ("dca.*, classifier.*, analysis.*, robot.antigen.*, robot.vision.pamp_scale").
+std::string keys_at_level(schema::Replay level);
 
 /// The README's configuration reference: Markdown tables of every key of an
 /// experiment file and of a scenario file (`dcabot config --reference`).

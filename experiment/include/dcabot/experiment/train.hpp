@@ -38,6 +38,15 @@ struct TrainOptions {
   std::ostream* log{nullptr};  ///< progress; nullptr: std::cerr
 };
 
+/// The settings of a training, with their ranges (`dcabot train`'s options
+/// take their defaults and ranges from here; the paths, the log and -j are not keys).
+template <class Archive>
+void visit(Archive& a, TrainOptions& o) {
+  a(o.runs, "runs", {.range = {1, 1000}, .help = "training runs"});
+  a(o.history, "history", {.range = {0, 100}, .help = "earlier cycles in each input row"});
+  a(o.params, "mlp", {.help = "the network and its training (classify::MlpTrainParams)"});
+}
+
 struct TrainResult {
   int recorded{0};  ///< training runs simulated now
   int reused{0};    ///< complete training run folders found

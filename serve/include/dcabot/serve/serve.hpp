@@ -6,21 +6,31 @@
 #include <functional>
 #include <string>
 
+#include "dcabot/common/schema.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/p3dx/arcos_server.hpp"
 #include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::serve {
 
+/// The defaults here, the ranges in visit() (`dcabot serve`'s options come from them).
 struct ServeOptions {
-  int arcos_port{8101};         ///< 0 picks a free port
-  int camera_port{8102};        ///< 0 picks a free port; -1 = no camera stream
-  std::uint64_t seed{2007};     ///< world seed (sensor noise)
-  double status_period_s{1.0};  ///< simulated seconds between on_status calls
+  int arcos_port{8101};   ///< 0 picks a free port
+  int camera_port{8102};  ///< 0 picks a free port; -1 = no camera stream
+  std::uint64_t seed{config::ExperimentSpec{}.seed};  ///< world seed (sensor noise)
+  double status_period_s{1.0};                        ///< simulated seconds between on_status calls
   /// The Pioneer model emulated (SYNC2 subclass, units of every SIP field).
   p3dx::RobotModel model{*p3dx::find_robot_model(p3dx::kDefaultServedModel)};
   bool ignore_laser_requests{false};  ///< --no-laser: a simulator whose laser never answers
 };
+
+template <class Archive>
+void visit(Archive& a, ServeOptions& o) {
+  a(o.arcos_port, "port",
+    {.range = {0, 65535}, .help = "ARCOS TCP port on 127.0.0.1 (0: any free)"});
+  a(o.camera_port, "camera_port",
+    {.range = {-1, 65535}, .help = "MJPEG camera port (0: any free; -1: none)"});
+}
 
 /// What the served world is doing, for logs and tests (the client never sees it).
 struct ServeStatus {
