@@ -4,7 +4,6 @@ find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(spdlog REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 # Boost.Math (header-only: distributions and quantiles for the analysis statistics).
 find_package(Boost REQUIRED)

@@ -1,16 +1,29 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package dcabot needs to build, test and plot.
-# Idempotent; safe to run on a machine that already has them.
+# Installs the Debian 12 packages dcabot needs. Idempotent; safe to run on a
+# machine that already has them.
+#   scripts/install-deps.sh          what building and running dcabot needs
+#                                    (scripts/run-paper.sh: the paper's sweep and figures)
+#   scripts/install-deps.sh --tests  that and what the tests, benchmarks, sanitizer
+#                                    build and fuzzers need (scripts/test.sh, CI)
 set -euo pipefail
-packages=(
+build_and_run=(
   build-essential cmake ninja-build pkg-config git ca-certificates
-  libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libyaml-cpp-dev libcli11-dev libfmt-dev
   libbullet-dev libeigen3-dev libboost-math-dev libopencv-dev libosmesa6-dev mesa-common-dev
   libfuzzylite-dev libpng-dev
-  gnuplot-nox clang libclang-rt-14-dev
+  gnuplot-nox
+)
+tests=(
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
   time
 )
+packages=("${build_and_run[@]}")
+case "${1:-}" in
+  "") ;;
+  --tests) packages+=("${tests[@]}") ;;
+  *) echo "usage: $0 [--tests]" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -10,7 +10,7 @@ started=$(date +%s)
 stage() { echo; echo "=== $* ($(( $(date +%s) - started )) s)"; }
 
 stage "installing packages"
-"$root/scripts/install-deps.sh"
+"$root/scripts/install-deps.sh" --tests
 
 stage "building (Release, -Werror)"
 "$root/scripts/build.sh" "$root/build-ci" -DDCABOT_WERROR=ON -DDCABOT_BUILD_BENCH=ON
