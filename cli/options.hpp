@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -16,6 +17,8 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/command_keys.hpp"
 #include "dcabot/config/load.hpp"
+#include "process.hpp"
+#include "schema_options.hpp"
 
 namespace dcabot::cli {
 
@@ -61,18 +64,55 @@ inline const CLI::Validator kNonEmpty(
     [](std::string& value) { return value.empty() ? std::string("must not be empty") : ""; },
     "PATH", "non-empty");
 
+/// -j/--jobs of every command that runs in parallel: its default and range.
+struct JobsSpec {
+  int jobs{0};
+};
+
+template <class Archive>
+void visit(Archive& a, JobsSpec& s) {
+  a(s.jobs, "jobs", {.range = {0, 1024}, .help = "runs at a time (0: the number of cores)"});
+}
+
+/// Adds -j/--jobs bound to `jobs` (set here to the default).
+inline CLI::Option* add_jobs_option(CLI::App* sub, int& jobs, std::string help = {}) {
+  jobs = default_of<int, JobsSpec>("jobs");
+  return add_key_option<JobsSpec>(sub, "-j,--jobs", jobs, "jobs", std::move(help));
+}
+
+/// "dcabot: warning: OLD is deprecated ...; NEW" on stderr. A renamed option
+/// keeps its old spelling for one release (README, "Renamed options").
+inline void warn_deprecated(std::string_view old_spelling, std::string_view instead) {
+  std::fprintf(stderr, "dcabot: warning: %.*s is deprecated and will be removed: %.*s\n",
+               int(old_spelling.size()), old_spelling.data(), int(instead.size()), instead.data());
+}
+
+/// The experiment file, the first positional argument of every command that
+/// takes one; `--config FILE` is its deprecated spelling. Returns the positional.
+inline CLI::Option* add_experiment_file(CLI::App* sub, std::string& file, const std::string& help) {
+  CLI::Option* positional = sub->add_option("config", file, help)->check(kNonEmpty);
+  sub->add_option("--config", file, "deprecated: give the experiment file as the first argument")
+      ->check(kNonEmpty)
+      ->excludes(positional)
+      ->group("Deprecated")
+      ->each([](const std::string&) {
+        warn_deprecated("--config FILE", "give the experiment file as the first argument");
+      });
+  return positional;
+}
+
 struct ExperimentOptions {
   std::string command;  ///< the subcommand's name: which keys it uses (command_keys.hpp)
-  std::string file{"experiments.yaml"};
+  std::string file;
   std::vector<std::string> overrides;  ///< --set key=value
   double duration_s{0};                ///< --duration, if given
   CLI::Option* duration{nullptr};
 };
 
-/// Adds FILE, --set and --duration to a subcommand.
+/// Adds FILE (required), --set and --duration to a subcommand.
 inline void add_experiment_options(CLI::App* sub, ExperimentOptions& o) {
   o.command = sub->get_name();
-  sub->add_option("config", o.file, "experiment file (YAML)")->required()->check(kNonEmpty);
+  add_experiment_file(sub, o.file, "experiment file (YAML)");
   sub->add_option("--set", o.overrides,
                   "override a configuration key, e.g. --set dca.cells=200 (repeatable); "
                   "recorded in the saved config.yaml")
@@ -94,6 +134,7 @@ struct KeyOption {
 /// is its key's --set, so an option and a --set of one key, a setting of a key
 /// the command does not use, or of a key a study factor varies, is exit 2.
 inline config::Config load(const ExperimentOptions& o, std::vector<KeyOption> options = {}) {
+  if (o.file.empty()) throw CLI::RequiredError("config");  // neither FILE nor --config FILE
   if (o.duration && o.duration->count() > 0)
     options.insert(options.begin(),
                    {"--duration", "experiment.duration_s",
@@ -108,6 +149,7 @@ inline config::Config load(const ExperimentOptions& o, std::vector<KeyOption> op
   config::check_settings(o.command, given);
   config::Config c = config::load_config(o.file, overrides);
   if (!config::unused_by(o.command, "study.factors")) config::check_not_varied(c, given);
+  apply_process_settings(c);
   return c;
 }
 

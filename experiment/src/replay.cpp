@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <opencv2/core/utility.hpp>
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
@@ -30,11 +29,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The keys a replay may vary, from their replay levels in the schema.
 std::string may_vary(ReplayLevel level) {
-  return fmt::format(
-      "only dca.*, classifier.*, analysis.*, robot.antigen.*, robot.vision.pamp_scale{} may change",
-      level == ReplayLevel::sensors ? ", robot.vision.*, robot.signals.*, robot.localisation.*"
-                                    : "");
+  std::string keys = config::keys_at_level(schema::Replay::stream);
+  if (level == ReplayLevel::sensors) keys += ", " + config::keys_at_level(schema::Replay::sensors);
+  return "only " + keys + " may change";
 }
 
 void check_hash(const std::string& recorded, const config::Config& config, ReplayLevel level,
@@ -242,7 +241,6 @@ RunSummary replay_sensors(const RunModel& model, const config::Config& config,
                      ": the run kept no raw sensors (dcabot run --record-sensors)");
   check_hash(info.header.sensors_hash, config, ReplayLevel::sensors, "sensors");
   check_length(stream_file, info, config, false);
-  cv::setNumThreads(1);
   RecordedDevice device(run_dir, info.header.sensors_hash);
   prepare_output(out, config);
   robot::Controller controller(config, model.vision(), seeds.behaviour, seeds.dca,
