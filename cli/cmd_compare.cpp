@@ -55,7 +55,7 @@ const Registrar reg{
                       "comma-separated, the factor's levels in order (default: "
                       "dca,ddca,threshold,fuzzy and mlp when classifier.mlp.model is set)");
       sub->add_option("--out", opts->out, "folder (default: <experiment.output>/compare)")
-          ->check(kNonEmpty);
+          ->check(kOutFolder);
       sub->add_option("--runs", opts->runs, "runs per kind (default: experiment.runs_per_median)");
       sub->add_option("-j,--jobs", opts->jobs, "at a time (default: the number of cores)");
       sub->add_flag("--no-figures", opts->no_figures, "CSVs only (no gnuplot)");

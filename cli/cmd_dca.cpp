@@ -87,7 +87,7 @@ const Registrar reg{
           ->required();
       sub->add_option("--out", options->out_dir, "output folder (created if missing)")
           ->required()
-          ->check(kNonEmpty);
+          ->check(kOutFolder);
       sub->add_option("--set", options->overrides, "key.path=value override, e.g. dca.cells=50");
       sub->callback([options] { run_dca(*options); });
     }};

@@ -79,7 +79,7 @@ const Registrar reg{
           ->type_name("KEY=VALUE")
           ->allow_extra_args(false);
       sub->add_option("--out", opts->out, "output folder (default: RUN_DIR-replay beside it)")
-          ->check(kNonEmpty);
+          ->check(kOutFolder);
       sub->add_option("--dca-seed", opts->dca_seed,
                       "the DCA's seed instead of the derived one (0..2^64-1)")
           ->check(kNonEmpty);

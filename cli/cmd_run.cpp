@@ -127,7 +127,7 @@ const Registrar reg{
       sub->add_option("--median", opts->median, "migration threshold median (default 30)");
       sub->add_option("--run", opts->run,
                       "run index; with the median it fixes the run's seeds (default 0)");
-      sub->add_option("--out", opts->out, "run folder")->check(kNonEmpty);
+      sub->add_option("--out", opts->out, "run folder")->check(kOutFolder);
       sub->add_flag(
           "--record-sensors", opts->record_sensors,
           "also keep the raw sensors (sensors.bin, camera.avi) so `dcabot replay` can re-run "

@@ -80,7 +80,7 @@ Registrar reg{40, [](CLI::App& app) {
                 sub->add_option("--config", o->config,
                                 "experiment file for the sensor specs (defaults if absent)")
                     ->check(CLI::ExistingFile);
-                sub->add_option("--out", o->out, "output folder")->required()->check(kNonEmpty);
+                sub->add_option("--out", o->out, "output folder")->required()->check(kOutFolder);
                 sub->callback([o] { run_sense(*o); });
               }};
 

@@ -97,7 +97,7 @@ const Registrar reg{
       sub->add_option("config", options->config_file, "experiments YAML file")->required();
       sub->add_option("--out", options->out_dir,
                       "shared sweep folder, seen by every node (default: experiment.output)")
-          ->check(kNonEmpty);
+          ->check(kOutFolder);
       sub->add_option("--partition", options->partition,
                       "Slurm partition (default: the cluster's)");
       auto* tasks =

@@ -56,7 +56,7 @@ const Registrar sweep_reg{
           "The same file gives the same bytes whatever -j is.");
       add_experiment_options(sub, o->experiment);
       sub->add_option("--out", o->out, "sweep folder (default: experiment.output)")
-          ->check(kNonEmpty);
+          ->check(kOutFolder);
       sub->add_option("-j,--jobs", o->jobs, "runs at a time (default: the number of cores)")
           ->check(CLI::Range(0, 1024));
       sub->add_flag("--threads", o->threads,

@@ -62,7 +62,7 @@ const Registrar reg{
       sub->add_option("--runs-dir", opts->runs_dir,
                       "training run folders (default: <experiment.output>/training); complete "
                       "ones are reused")
-          ->check(kNonEmpty);
+          ->check(kOutFolder);
       sub->add_option("-j,--jobs", opts->jobs, "runs at a time (default: the number of cores)");
       sub->add_flag("--force", opts->force,
                     "remove what is not dcabot's in a training run folder (each removal is named)");

@@ -56,7 +56,7 @@ const Registrar truth_reg{
       sub->add_option("--config", o->config,
                       "experiment file: its antigen grid and analysis settings (and its scenario "
                       "unless --scenario is given)");
-      sub->add_option("--out", o->out, "output folder")->required()->check(kNonEmpty);
+      sub->add_option("--out", o->out, "output folder")->required()->check(kOutFolder);
       sub->callback([o] { truth_command(*o); });
     }};
 

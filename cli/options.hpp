@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -59,6 +60,19 @@ inline std::uint64_t parse_seed(const std::string& text, std::string_view option
 inline const CLI::Validator kNonEmpty(
     [](std::string& value) { return value.empty() ? std::string("must not be empty") : ""; },
     "PATH", "non-empty");
+
+/// An output folder option: not empty, and not a file that exists (exit 2, not
+/// mkdir's "File exists" at the first write).
+inline const CLI::Validator kOutFolder(
+    [](std::string& value) {
+      if (value.empty()) return std::string("must not be empty");
+      std::error_code ec;
+      const auto st = std::filesystem::status(value, ec);
+      if (std::filesystem::exists(st) && !std::filesystem::is_directory(st))
+        return value + " names a file, not a folder";
+      return std::string();
+    },
+    "DIR", "a folder");
 
 struct ExperimentOptions {
   std::string file{"experiments.yaml"};

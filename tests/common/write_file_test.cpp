@@ -54,6 +54,18 @@ TEST(WriteFileAtomic, AFailedWriteRemovesItsTempFileAndSaysWhy) {
   fs::remove_all(dir);
 }
 
+TEST(WriteFileAtomic, APlantedTempLinkIsNotWrittenThrough) {
+  const fs::path dir = fs::temp_directory_path() / ("dcabot_planted_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  write_file_atomic(dir / "precious.txt", "mine");
+  fs::create_symlink(dir / "precious.txt", dir / "summary.csv.tmp");  // in a received folder
+  write_file_atomic(dir / "summary.csv", "dcabot's");
+  EXPECT_EQ(read_file(dir / "precious.txt"), "mine");
+  EXPECT_EQ(read_file(dir / "summary.csv"), "dcabot's");
+  EXPECT_FALSE(fs::is_symlink(dir / "summary.csv"));
+  fs::remove_all(dir);
+}
+
 TEST(Utf8, FirstInvalidByte) {
   EXPECT_EQ(invalid_utf8_at("plain ascii"), std::nullopt);
   EXPECT_EQ(invalid_utf8_at("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82"), std::nullopt);

@@ -34,6 +34,8 @@ inline void write_file_atomic(const std::filesystem::path& path, std::string_vie
     fs::remove(temp, ignored);
     throw std::runtime_error(what + temp.string() + ": " + reason);
   };
+  std::error_code planted;
+  fs::remove(temp, planted);  // a NAME.tmp found here (a link, say) is never written through
   {
     errno = 0;
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
