@@ -60,7 +60,7 @@ const Registrar reg{
                       "comma-separated, the factor's levels in order (default: "
                       "dca,ddca,threshold,fuzzy and mlp when classifier.mlp.model is set)");
       sub->add_option("--out", opts->out, "folder (default: <experiment.output>/compare)")
-          ->check(kNonEmpty);
+          ->check(kOutFolder);
       opts->runs_option =
           sub->add_option("--runs", opts->runs,
                           "runs per kind, 1..1000: --set study.runs under another name (default: "

@@ -113,7 +113,7 @@ const Registrar reg{
                           "name (default: the file's dca.migration.median)");
       sub->add_option("--run", opts->run, "run index; with the median it fixes the run's seeds")
           ->capture_default_str();
-      sub->add_option("--out", opts->out, "run folder")->check(kNonEmpty);
+      sub->add_option("--out", opts->out, "run folder")->check(kOutFolder);
       sub->add_flag(
           "--record-sensors", opts->record_sensors,
           "also keep the raw sensors (sensors.bin, camera.avi) so `dcabot replay` can re-run "

@@ -87,7 +87,7 @@ Registrar reg{40, [](CLI::App& app) {
                 add_experiment_file(sub, o->config,
                                     "experiment file for the sensor specs (defaults if absent)")
                     ->check(CLI::ExistingFile);
-                sub->add_option("--out", o->out, "output folder")->required()->check(kNonEmpty);
+                sub->add_option("--out", o->out, "output folder")->required()->check(kOutFolder);
                 sub->callback([o] { run_sense(*o); });
               }};
 

@@ -58,7 +58,7 @@ const Registrar sweep_reg{
           "whatever -j is.");
       add_experiment_options(sub, o->experiment);
       sub->add_option("--out", o->out, "sweep folder (default: experiment.output)")
-          ->check(kNonEmpty);
+          ->check(kOutFolder);
       add_jobs_option(sub, o->jobs);
       o->workers = experiment::SweepOptions{}.workers == experiment::Workers::threads ? "threads"
                                                                                       : "processes";

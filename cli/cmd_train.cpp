@@ -59,7 +59,7 @@ const Registrar reg{
       sub->add_option("--runs-dir", opts->runs_dir,
                       "training run folders (default: <experiment.output>/training); complete "
                       "ones are reused")
-          ->check(kNonEmpty);
+          ->check(kOutFolder);
       add_jobs_option(sub, opts->train.jobs);
       sub->add_flag("--force", opts->force,
                     "remove what is not dcabot's in a training run folder (each removal is named)");

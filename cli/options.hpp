@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -100,6 +101,18 @@ inline CLI::Option* add_experiment_file(CLI::App* sub, std::string& file, const 
       });
   return positional;
 }
+/// An output folder option: not empty, and not a file that exists (exit 2, not
+/// mkdir's "File exists" at the first write).
+inline const CLI::Validator kOutFolder(
+    [](std::string& value) {
+      if (value.empty()) return std::string("must not be empty");
+      std::error_code ec;
+      const auto st = std::filesystem::status(value, ec);
+      if (std::filesystem::exists(st) && !std::filesystem::is_directory(st))
+        return value + " names a file, not a folder";
+      return std::string();
+    },
+    "DIR", "a folder");
 
 struct ExperimentOptions {
   std::string command;  ///< the subcommand's name: which keys it uses (command_keys.hpp)
