@@ -13,9 +13,7 @@
 // of paths dcabot only takes to refuse the file. LeakSanitizer ignores leaks
 // allocated inside libfuzzylite; dcabot owns the engine it returns at once.
 extern "C" const char* __lsan_default_suppressions();
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libfuzzylite.so\n";
-}
+extern "C" const char* __lsan_default_suppressions() { return "leak:libfuzzylite.so\n"; }
 
 namespace dcabot::classify {
 namespace {
