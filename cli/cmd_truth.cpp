@@ -23,7 +23,7 @@ struct TruthCli {
 
 void truth_command(const TruthCli& o) {
   if (o.scenario.empty() && o.config.empty()) {
-    throw InputError("dcabot truth: give --scenario FILE (and/or --config EXP.yaml)");
+    throw InputError("dcabot truth: give --scenario FILE (and/or the experiment file EXP.yaml)");
   }
   config::Config cfg;  // defaults: 300 mm x 30 deg antigen, +-22 deg, 1200 mm, 0.6
   if (!o.config.empty()) cfg = config::load_config(o.config);
