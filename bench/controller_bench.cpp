@@ -24,7 +24,7 @@ constexpr int kRun = 0;
 
 const config::Config& paper_config() {
   static const config::Config c = [] {
-    cv::setNumThreads(1);  // as run_one does: parallel runs, not parallel pixels
+    cv::setNumThreads(1);  // as dcabot's main does: parallel runs, not parallel pixels
     config::Config out = config::load_config(DCABOT_SOURCE_DIR "/experiments.yaml");
     out.dca.migration_median = kMedian;
     return out;

@@ -49,7 +49,7 @@ void BM_SonarSweep16(benchmark::State& state) {
 BENCHMARK(BM_SonarSweep16);
 
 void BM_CameraFrame(benchmark::State& state) {
-  SimCamera camera(pen(), {}, 0);
+  SimCamera camera(pen(), {});
   double heading = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(camera.capture({1.5, 1.5, heading}, 0.0));

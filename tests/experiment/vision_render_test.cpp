@@ -40,7 +40,7 @@ double projected_area_px(const config::CameraSpec& spec, const config::Pose2& po
 
 TEST(VisionOnRenderedFrames, LargestRegionIsTheProjectedCylinder) {
   const config::Config c = config::load_config(kRoot / "experiments.yaml");
-  sim::SimCamera camera(c.scenario, c.sensors.camera, 0);
+  sim::SimCamera camera(c.scenario, c.sensors.camera);
   robot::Vision vision = robot::Vision::from_file(c.robot.vision);
   const config::CylinderSpec& a = c.scenario.cylinders[0];
   for (const config::Pose2 pose :
@@ -56,7 +56,7 @@ TEST(VisionOnRenderedFrames, LargestRegionIsTheProjectedCylinder) {
 
 TEST(VisionOnRenderedFrames, NoPinkNoPamp) {
   const config::Config c = config::load_config(kRoot / "experiments.yaml");
-  sim::SimCamera camera(c.scenario, c.sensors.camera, 0);
+  sim::SimCamera camera(c.scenario, c.sensors.camera);
   robot::Vision vision = robot::Vision::from_file(c.robot.vision);
   const auto result = vision.analyse(camera.capture({2.5, 2.5, 0}, 0.0));
   EXPECT_EQ(result.area_px, 0);
@@ -67,7 +67,7 @@ TEST(VisionOnRenderedFrames, NoPinkNoPamp) {
 // area on what the camera really renders, at random poses across the pen.
 TEST(VisionOnRenderedFrames, FastVisionEqualsTheDirectPipeline) {
   const config::Config c = config::load_config(kRoot / "experiments.yaml");
-  sim::SimCamera camera(c.scenario, c.sensors.camera, 0);
+  sim::SimCamera camera(c.scenario, c.sensors.camera);
   const auto model =
       std::make_shared<const robot::VisionModel>(robot::VisionModel::from_file(c.robot.vision));
   robot::Vision vision(model);

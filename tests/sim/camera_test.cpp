@@ -65,7 +65,7 @@ bool pink(const std::uint8_t* rgb) {
 TEST(Camera, PinkPixelsFillTheProjectionOfCylinderA) {
   const config::ScenarioSpec scenario = test::oates_pen();
   const config::CameraSpec spec;
-  SimCamera camera(scenario, spec, 0);
+  SimCamera camera(scenario, spec);
   // 1.1 m from A, facing it (heading 135 deg); B is behind the robot.
   const double back_m = 1.1 / std::sqrt(2.0);
   const config::Pose2 pose{0.9 + back_m, 2.1 - back_m, 135};
@@ -140,7 +140,7 @@ TEST(Camera, APenMakesAnEnclosureOfItsInnerFaces) {
   // Same frames with and without it.
   render::Scene open = scene;
   open.enclosure.reset();
-  SimCamera fast(scene, {}, 0), plain(open, {}, 0);
+  SimCamera fast(scene, {}), plain(open, {});
   for (const config::Pose2& pose :
        {config::Pose2{2.0, 1.2, 30}, config::Pose2{0.3, 0.3, 225}, config::Pose2{3.6, 2.2, 100}}) {
     EXPECT_EQ(fast.capture(pose, 0.0).rgb, plain.capture(pose, 0.0).rgb);
