@@ -68,7 +68,9 @@ void run_command(const RunCli& o) {
                     format_double(checked(o.median, "--median", "experiment.medians"))});
   const double runs = config::find_config_key("experiment.runs_per_median")->field.range.max;
   checked(o.run, "--run", {0, runs - 1}, "a run index");
-  const experiment::RunModel model(load(o.experiment, keys));  // before the run folder exists
+  config::Config loaded = load(o.experiment, keys);
+  loaded.study.reset();  // a file's study is the sweep's: one run neither uses nor records it
+  const experiment::RunModel model(std::move(loaded));  // before the run folder exists
   const config::Config& config = model.config();
   const double median = config.dca.migration_median;
   if (median != std::round(median) || median < 1 || median > 99999)

@@ -17,6 +17,7 @@ struct SweepCli {
   std::string out;
   int jobs{0};
   bool force{false};
+  double max_runs{experiment::kDefaultMaxRuns};
   bool threads{false};
   bool no_figures{false};
   std::string shard;
@@ -29,6 +30,7 @@ void sweep_command(const SweepCli& o) {
   options.out = o.out;
   options.jobs = o.jobs;
   options.force = o.force;
+  options.max_runs = o.max_runs;
   options.workers = o.threads ? experiment::Workers::threads : experiment::Workers::processes;
   options.figures = !o.no_figures;
   if (!o.shard.empty()) options.shard = experiment::parse_shard(o.shard);
@@ -70,6 +72,10 @@ const Registrar sweep_reg{
           "I/N: run only shard I (0-based) of N: run k of the sorted list when k mod N = I; "
           "writes run folders only (see `dcabot merge`)");
       sub->add_flag("--no-figures", o->no_figures, "skip the gnuplot figures");
+      sub->add_option("--max-runs", o->max_runs,
+                      "refuse a design of more runs (cells x runs per cell) than this, before "
+                      "it is expanded (default 10000)")
+          ->check(CLI::Range(1.0, 1e9));
       sub->add_option("--progress", o->progress,
                       "auto (a bar on a terminal, lines otherwise), bar, lines or quiet")
           ->check(CLI::IsMember({"auto", "bar", "lines", "quiet"}));

@@ -29,8 +29,12 @@ void truth_command(const TruthCli& o) {
   if (!o.config.empty()) cfg = config::load_config(o.config);
   if (!o.scenario.empty())
     cfg.scenario = config::load_scenario(o.scenario, cfg.robot.body.radius_m);
-  const analysis::TheoreticalModel theory =
-      analysis::compute_theory(cfg.scenario, cfg.robot.antigen, cfg.analysis);
+  analysis::TheoreticalModel theory;
+  try {
+    theory = analysis::compute_theory(cfg.scenario, cfg.robot.antigen, cfg.analysis);
+  } catch (const InputError& e) {  // the model's bound: name the file it came from
+    throw InputError((o.scenario.empty() ? o.config : o.scenario) + ": " + e.what());
+  }
   const std::filesystem::path dir(o.out);
   write_file_atomic(dir / "truth.csv", analysis::theory_csv(theory));
   std::size_t anomalous = 0;

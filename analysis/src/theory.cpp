@@ -219,6 +219,9 @@ TheoreticalModel compute_theory(const config::ScenarioSpec& scenario,
                                 const config::AntigenSpec& antigen,
                                 const config::AnalysisSpec& analysis,
                                 const TheoryOptions& options) {
+  // The bound the loader checks holds wherever the model is built (truth --scenario too).
+  if (const auto problem = config::theory_problem(scenario, antigen, analysis))
+    throw InputError(problem->key + ": " + problem->reason);
   const World2d world = make_world(scenario);
   const double square_m = antigen.square_mm / 1000.0;
   // Squares overlapping the bounds; a tiny tolerance keeps 3.0 / 0.3 from adding a column.

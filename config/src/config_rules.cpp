@@ -13,9 +13,11 @@ constexpr double kMaxAntigenTypes =
     2e6;  ///< squares x segments in the arena (a 100 m pen at 300 mm: 1.3e6)
 constexpr double kMaxTruthPositions = 1e6;  ///< positions the theoretical model samples
 
-std::optional<schema::Problem> grid_problem(const Config& c) {
-  const ScenarioSpec& s = c.scenario;
-  const double square_m = c.robot.antigen.square_mm / 1000.0;
+}  // namespace
+
+std::optional<schema::Problem> theory_problem(const ScenarioSpec& s, const AntigenSpec& antigen,
+                                              const AnalysisSpec& analysis) {
+  const double square_m = antigen.square_mm / 1000.0;
   // As analysis::compute_truth counts them: squares overlapping the arena.
   const double x0 = std::floor(s.min_x_m / square_m + 1e-9),
                x1 = std::ceil(s.max_x_m / square_m - 1e-9);
@@ -27,17 +29,15 @@ std::optional<schema::Problem> grid_problem(const Config& c) {
         "robot.antigen.square_mm",
         fmt::format("{} mm squares number the arena up to {}; antigen ids hold square indices "
                     "-{}..{}",
-                    format_double(c.robot.antigen.square_mm), reach, kMaxSquareIndex,
-                    kMaxSquareIndex)};
+                    format_double(antigen.square_mm), reach, kMaxSquareIndex, kMaxSquareIndex)};
   const double squares = (x1 - x0) * (y1 - y0);
-  const double types = squares * std::round(360.0 / c.robot.antigen.segment_deg);
+  const double types = squares * std::round(360.0 / antigen.segment_deg);
   if (types > kMaxAntigenTypes)
     return schema::Problem{
         "robot.antigen.square_mm",
         fmt::format("the arena holds {} antigen types (squares x heading segments); at most {}",
                     types, kMaxAntigenTypes)};
-  const double grid =
-      std::max(1.0, std::round(c.robot.antigen.square_mm / c.analysis.truth_grid_mm));
+  const double grid = std::max(1.0, std::round(antigen.square_mm / analysis.truth_grid_mm));
   if (squares * grid * grid > kMaxTruthPositions)
     return schema::Problem{
         "analysis.truth_grid_mm",
@@ -46,8 +46,6 @@ std::optional<schema::Problem> grid_problem(const Config& c) {
                     squares * grid * grid, kMaxTruthPositions)};
   return std::nullopt;
 }
-
-}  // namespace
 
 std::optional<schema::Problem> config_problem(const Config& c) {
   const auto& sonars = c.robot.signals.danger_sonars;
@@ -62,7 +60,7 @@ std::optional<schema::Problem> config_problem(const Config& c) {
         "analysis.report_period_s",
         fmt::format("{} s is shorter than one control cycle ({} s at robot.controller.rate_hz)",
                     format_double(c.analysis.report_period_s), format_double(cycle_s))};
-  if (auto p = grid_problem(c)) return p;
+  if (auto p = theory_problem(c.scenario, c.robot.antigen, c.analysis)) return p;
   if (auto p = start_pose_problem(c.scenario, c.robot.body.radius_m))
     return schema::Problem{"scenario." + p->key, p->reason};
   return std::nullopt;

@@ -34,6 +34,13 @@ Config parse_config(std::string_view yaml, const std::string& name, const fs::pa
   if (root.IsDefined() && !root.IsNull() && !root.IsMap())
     throw InputError(located(name, 1, 1, "", "expected a mapping of keys at the top level"));
   if (!root.IsMap()) root = YAML::Node(YAML::NodeType::Map);
+  return detail::read_config(root, name, base_dir, overrides);
+}
+
+namespace detail {
+
+Config read_config(YAML::Node& root, const std::string& name, const fs::path& base_dir,
+                   const std::vector<std::string>& overrides) {
   auto locations = std::make_shared<KeyLocations>();
   locations->file = name;
   detail::Context ctx{name, base_dir, detail::apply_overrides(root, overrides), locations.get(),
@@ -50,6 +57,8 @@ Config parse_config(std::string_view yaml, const std::string& name, const fs::pa
   c.locations = std::move(locations);
   return c;
 }
+
+}  // namespace detail
 
 Config load_config(const fs::path& file, const std::vector<std::string>& overrides) {
   const std::string text = detail::read_yaml_file(file, "experiment file");

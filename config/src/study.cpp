@@ -149,21 +149,41 @@ void check_levels(const YAML::Node& root, const Context& ctx, const StudyNodes& 
 
 }  // namespace detail
 
-Config with_levels(const Config& base,
-                   const std::vector<std::pair<std::string, std::string>>& levels) {
-  if (levels.empty()) {
-    Config c = base;
-    c.study.reset();
-    return c;
-  }
-  Config plain = base;
-  plain.study.reset();
+/// The base emitted and parsed once; each cell clones the tree.
+struct LevelApplier::Tree {
+  Config base;  ///< the study left out
+  YAML::Node root;
+  std::string name;
+  std::filesystem::path base_dir;
+};
+
+LevelApplier::LevelApplier(const Config& base) {
+  auto tree = std::make_shared<Tree>();
+  tree->base = base;
+  tree->base.study.reset();
+  tree->name = base.source_file.empty() ? "study" : base.source_file;
+  tree->base_dir = std::filesystem::path(base.scenario_file).parent_path();
+  tree->root = detail::parse_yaml(to_yaml(tree->base), tree->name);
+  tree_ = std::move(tree);
+}
+
+Config LevelApplier::operator()(
+    const std::vector<std::pair<std::string, std::string>>& levels) const {
+  if (levels.empty()) return tree_->base;
   std::vector<std::string> overrides;
   for (const auto& [key, level] : levels) overrides.push_back(key + "=" + level);
-  Config c = parse_config(to_yaml(plain), base.source_file.empty() ? "study" : base.source_file,
-                          std::filesystem::path(base.scenario_file).parent_path(), overrides);
-  c.source_file = base.source_file;
+  YAML::Node root = YAML::Clone(tree_->root);
+  Config c = detail::read_config(root, tree_->name, tree_->base_dir, overrides);
+  c.source_file = tree_->base.source_file;
+  // Where the keys were written is the base's (a level's place is its factor's):
+  // one table for every cell, not one per cell.
+  if (tree_->base.locations) c.locations = tree_->base.locations;
   return c;
+}
+
+Config with_levels(const Config& base,
+                   const std::vector<std::pair<std::string, std::string>>& levels) {
+  return LevelApplier(base)(levels);
 }
 
 double study_runs(const Config& config) {

@@ -29,6 +29,11 @@ struct Context {
   std::string location_prefix;       ///< "scenario." for a scenario file read for a config
 };
 
+/// parse_config after the text is parsed: `root` (a mapping) with `overrides`
+/// applied, read strictly (the tree is changed: overrides in, study out).
+Config read_config(YAML::Node& root, const std::string& name, const std::filesystem::path& base_dir,
+                   const std::vector<std::string>& overrides);
+
 /// Text of a node as it appeared, for "got ..." in messages.
 std::string describe(const YAML::Node& node);
 /// `value` made absolute against `base` (lexically normal).

@@ -12,6 +12,7 @@
 #include "dcabot/common/hash.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/config/locations.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -49,8 +50,10 @@ int median_of(const std::string& level) {
   return static_cast<int>(v);
 }
 
-/// The key of what a RunModel is built from (theory, vision, scene, the
-/// classifier's files, the localisation map, the p3dx check).
+/// The key of what a RunModel is built from (vision, scene, the localisation
+/// map, the p3dx check, the scenario and antigen grid of the theory); cells
+/// that differ only in the analysis or classifier keys share one model,
+/// which holds a theory per analysis setting and the files per classifier.
 std::string model_text(const config::Config& c) {
   config::Config k;
   k.scenario_file = c.scenario_file;
@@ -59,8 +62,6 @@ std::string model_text(const config::Config& c) {
   k.robot.vision = c.robot.vision;
   k.robot.localisation = c.robot.localisation;
   k.sensors.laser = c.sensors.laser;  // the localisation map is cut at the laser's height
-  k.classifier = c.classifier;
-  k.analysis = c.analysis;
   k.device = c.device;
   k.p3dx = c.p3dx;
   return config::to_yaml(k);
@@ -74,7 +75,36 @@ std::string physical_text(const config::Config& c) {
   return config::replay_text(c, schema::Replay::sensors);
 }
 
-Cell make_cell(const config::Config& base, const std::vector<config::Factor>& factors,
+/// Each factor's levels must give distinct folder names that fit a file
+/// name (kMaxFolderNameBytes), checked before anything is built or run:
+/// `a/b` and `a_b` would share one folder.
+void check_folders(const config::Config& base, const std::vector<config::Factor>& factors) {
+  for (const config::Factor& factor : factors) {
+    std::map<std::string, std::size_t> seen;
+    for (std::size_t i = 0; i < factor.levels.size(); ++i) {
+      const std::string& level = factor.levels[i];
+      const std::string name = factor.key == config::kMedianKey
+                                   ? analysis::median_folder(median_of(level))
+                                   : factor.key + "=" + file_text(level);
+      const std::string item = fmt::format("study.factors.{}[{}]", factor.key, i);
+      if (name.size() > kMaxFolderNameBytes)
+        throw config::located_error(
+            base, item,
+            fmt::format("the level's folder name would be {} bytes (at most {}); use a "
+                        "shorter level",
+                        name.size(), kMaxFolderNameBytes));
+      const auto [it, added] = seen.emplace(name, i);
+      if (!added)
+        throw config::located_error(
+            base, item,
+            fmt::format("levels {} and {} would share the folder {} (characters other than "
+                        "letters, digits and . - + become _): make them differ in those",
+                        factor.levels[it->second], level, name));
+    }
+  }
+}
+
+Cell make_cell(const config::LevelApplier& apply, const std::vector<config::Factor>& factors,
                const std::vector<std::size_t>& index) {
   Cell cell;
   cell.index = index;
@@ -94,9 +124,39 @@ Cell make_cell(const config::Config& base, const std::vector<config::Factor>& fa
     }
   }
   cell.folder = folder;
-  cell.config = run_config(config::with_levels(base, others), cell.median);
-  cell.world = config::replay_text(cell.config, schema::Replay::stream);
+  cell.config = run_config(apply(others), cell.median);
   return cell;
+}
+
+/// Which factors a text may depend on: `keep(level)` of each factor's key.
+template <class Keep>
+std::vector<bool> factors_where(const std::vector<config::Factor>& factors, Keep keep) {
+  std::vector<bool> out;
+  for (const config::Factor& f : factors) {
+    const schema::KeyInfo* info = config::find_config_key(f.key);
+    out.push_back(!info || keep(*info));
+  }
+  return out;
+}
+
+/// A text of each cell's configuration that depends only on the factors
+/// `depends` marks, computed once per combination of their levels (a design
+/// of many cells emitted the same world text for every one).
+template <class Text>
+std::vector<std::string> cell_texts(const std::vector<Cell>& cells,
+                                    const std::vector<bool>& depends, Text text) {
+  std::map<std::string, std::string> memo;
+  std::vector<std::string> out;
+  out.reserve(cells.size());
+  for (const Cell& cell : cells) {
+    std::string levels;
+    for (std::size_t f = 0; f < depends.size(); ++f)
+      if (depends[f]) levels += cell.levels[f] + '\x1f';
+    auto it = memo.find(levels);
+    if (it == memo.end()) it = memo.emplace(levels, text(cell.config)).first;
+    out.push_back(it->second);
+  }
+  return out;
 }
 
 /// Seeds (see design.hpp): experiment.seed per world (shared) or per cell (independent).
@@ -104,8 +164,9 @@ void assign_seeds(const config::Config& base, const std::vector<config::Factor>&
                   std::vector<Cell>& cells) {
   const std::uint64_t seed = base.experiment.seed;
   if (base.sweep.pairing == config::Pairing::independent) {
-    if (factors.size() == 1 && factors[0].key == config::kMedianKey) return;
+    const bool medians_only = factors.size() == 1 && factors[0].key == config::kMedianKey;
     for (Cell& cell : cells) {
+      if (medians_only) break;
       std::string others;
       for (std::size_t f = 0; f < factors.size(); ++f)
         if (factors[f].key != config::kMedianKey)
@@ -113,14 +174,23 @@ void assign_seeds(const config::Config& base, const std::vector<config::Factor>&
       cell.config.experiment.seed = derive_seed(seed, "cell", {fnv1a64(others)});
     }
   } else {
-    std::vector<std::string> worlds;
-    for (const Cell& cell : cells) worlds.push_back(physical_text(cell.config));
-    if (std::all_of(worlds.begin(), worlds.end(), [&](const auto& w) { return w == worlds[0]; }))
-      return;  // one world: the base seed
-    for (std::size_t c = 0; c < cells.size(); ++c)
-      cells[c].config.experiment.seed = derive_seed(seed, "world", {fnv1a64(worlds[c])});
+    const std::vector<std::string> worlds = cell_texts(
+        cells,
+        factors_where(factors, [](const auto& k) { return k.level == schema::Replay::world; }),
+        physical_text);
+    if (!std::all_of(worlds.begin(), worlds.end(), [&](const auto& w) { return w == worlds[0]; }))
+      for (std::size_t c = 0; c < cells.size(); ++c)
+        cells[c].config.experiment.seed = derive_seed(seed, "world", {fnv1a64(worlds[c])});
   }
-  for (Cell& cell : cells) cell.world = config::replay_text(cell.config, schema::Replay::stream);
+  // What a stream replay cannot vary: the factors of other levels, and under
+  // independent pairing every factor (each cell has a seed of its own).
+  const bool independent = base.sweep.pairing == config::Pairing::independent;
+  std::vector<std::string> texts = cell_texts(
+      cells,
+      factors_where(
+          factors, [&](const auto& k) { return independent || k.level != schema::Replay::stream; }),
+      [](const config::Config& c) { return config::replay_text(c, schema::Replay::stream); });
+  for (std::size_t c = 0; c < cells.size(); ++c) cells[c].world = std::move(texts[c]);
 }
 
 }  // namespace
@@ -147,22 +217,36 @@ Design make_design(const config::Config& base, bool vision) {
   d.seed = base.experiment.seed;
   d.config_hash = fnv1a64(config::to_yaml(base));
   d.factors = design_factors(base);
+  check_folders(base, d.factors);
   d.runs = base.study && base.study->runs > 0 ? base.study->runs : base.experiment.runs_per_median;
+  const config::LevelApplier apply(base);
   std::vector<std::size_t> index(d.factors.size(), 0);
   for (;;) {
-    d.cells.push_back(make_cell(base, d.factors, index));
+    d.cells.push_back(make_cell(apply, d.factors, index));
     std::size_t f = d.factors.size();
     while (f > 0 && ++index[f - 1] == d.factors[f - 1].levels.size()) index[--f] = 0;
     if (f == 0) break;
   }
   assign_seeds(base, d.factors, d.cells);
   std::map<std::string, std::size_t> models;
+  std::vector<std::vector<const config::Config*>> variants;  // per model: its cells' configs
+  // The model's text depends on no dca.*, analysis.* or classifier.* factor.
+  const std::vector<std::string> model_texts = cell_texts(
+      d.cells,
+      factors_where(d.factors,
+                    [](const auto& k) {
+                      return k.path.rfind("dca.", 0) != 0 && k.path.rfind("analysis.", 0) != 0 &&
+                             k.path.rfind("classifier.", 0) != 0;
+                    }),
+      model_text);
   for (Cell& cell : d.cells) {
-    const std::string key = model_text(cell.config);
-    const auto [it, added] = models.emplace(key, d.models.size());
-    if (added) d.models.push_back(std::make_unique<RunModel>(cell.config, ModelOptions{vision}));
+    const auto [it, added] = models.emplace(model_texts[&cell - d.cells.data()], variants.size());
+    if (added) variants.emplace_back();
+    variants[it->second].push_back(&cell.config);
     cell.model = it->second;
   }
+  for (const auto& configs : variants)
+    d.models.push_back(std::make_unique<RunModel>(*configs[0], ModelOptions{vision}, configs));
   return d;
 }
 

@@ -2,22 +2,73 @@
 
 #include <stdexcept>
 
+#include "dcabot/common/files.hpp"
 #include "dcabot/p3dx/p3dx_device.hpp"
 #include "dcabot/sim/camera.hpp"
 
 namespace dcabot::experiment {
+namespace {
+
+/// What the theoretical model reads of the analysis settings beside the threshold.
+std::string geometry_key(const config::AnalysisSpec& a) {
+  return format_double(a.truth_fov_half_deg) + ' ' + format_double(a.truth_range_mm) + ' ' +
+         format_double(a.truth_grid_mm) + ' ' + format_double(a.truth_heading_step_deg);
+}
+
+std::string theory_key(const config::AnalysisSpec& a) {
+  return geometry_key(a) + ' ' + format_double(a.mcav_threshold);
+}
+
+/// What ClassifierModels::load reads.
+std::string classifier_key(const config::ClassifierSpec& c) {
+  return std::to_string(static_cast<int>(c.kind)) + '\n' + c.fuzzy.rules + '\n' + c.mlp.model;
+}
+
+}  // namespace
 
 RunModel::RunModel(config::Config config, ModelOptions options)
+    : RunModel(std::move(config), options, {}) {}
+
+RunModel::RunModel(config::Config config, ModelOptions options,
+                   const std::vector<const config::Config*>& variants)
     : config_(std::move(config)),
       vision_(options.vision ? std::optional(robot::Vision::from_file(config_.robot.vision))
                              : std::nullopt),
-      theory_(analysis::compute_theory(config_.scenario, config_.robot.antigen, config_.analysis)),
-      scene_(sim::scene_from_scenario(config_.scenario)),
-      classifier_models_(robot::ClassifierModels::load(config_)) {
+      scene_(sim::scene_from_scenario(config_.scenario)) {
+  std::vector<const config::Config*> all{&config_};
+  all.insert(all.end(), variants.begin(), variants.end());
+  std::map<std::string, const analysis::TheoreticalModel*> by_geometry;
+  for (const config::Config* c : all) {
+    const std::string key = theory_key(c->analysis);
+    if (theories_.count(key)) continue;
+    const auto same = by_geometry.find(geometry_key(c->analysis));
+    analysis::TheoreticalModel theory =
+        same == by_geometry.end()
+            ? analysis::compute_theory(config_.scenario, config_.robot.antigen, c->analysis)
+            : *same->second;
+    for (auto& e : theory.entries) e.anomalous = e.mcav > c->analysis.mcav_threshold ? 1 : 0;
+    const auto it = theories_.emplace(key, std::move(theory)).first;
+    by_geometry.emplace(geometry_key(c->analysis), &it->second);
+  }
+  for (const config::Config* c : all)
+    if (const std::string key = classifier_key(c->classifier); !classifier_models_.count(key))
+      classifier_models_.emplace(key, robot::ClassifierModels::load(*c));
   // The real robot's settings fail here, before any run folder exists.
   if (config_.device == config::DeviceKind::p3dx) p3dx::check_p3dx_config(config_);
   if (options.localisation && config_.robot.localisation.method == config::LocalisationMethod::mcl)
     localisation_map_ = std::make_unique<const robot::LocalisationMap>(config_);
+}
+
+const analysis::TheoreticalModel& RunModel::theory(const config::Config& c) const {
+  const auto it = theories_.find(theory_key(c.analysis));
+  if (it == theories_.end())
+    throw std::logic_error("this RunModel has no theoretical model of these analysis settings");
+  return it->second;
+}
+
+const robot::ClassifierModels* RunModel::classifier_models(const config::Config& c) const {
+  const auto it = classifier_models_.find(classifier_key(c.classifier));
+  return it == classifier_models_.end() ? nullptr : &it->second;
 }
 
 const robot::Vision& RunModel::vision() const {

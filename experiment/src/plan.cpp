@@ -9,6 +9,8 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
+#include <string_view>
 #include <thread>
 
 #include "dcabot/analysis/fpfn.hpp"
@@ -37,6 +39,13 @@ std::vector<Task> plan_tasks(const Design& design, const std::vector<Job>& todo,
   const bool share = design.cells[0].config.sweep.pairing != config::Pairing::independent;
   std::vector<Task> sims, replays;
   std::map<std::pair<std::string, int>, fs::path> stream_of;  // (world, run) -> folder
+  // Looked up once, not per job: a design of many cells must not cost cells x jobs.
+  std::map<std::string_view, std::vector<std::size_t>> cells_of_world;
+  if (share)
+    for (std::size_t c = 0; c < design.cells.size(); ++c)
+      cells_of_world[design.cells[c].world].push_back(c);
+  std::set<std::pair<std::size_t, int>> to_do;
+  for (const Job& job : todo) to_do.emplace(job.cell, job.run);
   for (const Job& job : todo) {
     if (!share) {
       sims.push_back({job, true, {}});
@@ -47,11 +56,9 @@ std::vector<Task> plan_tasks(const Design& design, const std::vector<Job>& todo,
       replays.push_back({job, false, it->second});
       continue;
     }
-    for (std::size_t c = 0; c < design.cells.size(); ++c) {  // a complete folder to reuse?
+    for (const std::size_t c : cells_of_world.at(key.first)) {  // a complete folder to reuse?
       const Job other{c, job.run};
-      if (design.cells[c].world != key.first ||
-          std::find(todo.begin(), todo.end(), other) != todo.end())
-        continue;
+      if (to_do.count({c, job.run})) continue;
       const fs::path folder = dir / job_folder(design, other);
       if (run_complete(folder, config::to_yaml(design.cells[c].config))) {
         stream_of[key] = folder;

@@ -128,10 +128,7 @@ StreamHeader output_header(const config::Config& config, const StreamHeader& rec
 /// The model's classifier files when `config` names the same ones, else null
 /// (the classifier loads its own: a replay with another classifier.kind).
 const robot::ClassifierModels* models_for(const RunModel& model, const config::Config& config) {
-  const config::ClassifierSpec &a = config.classifier, &b = model.config().classifier;
-  const bool same =
-      a.kind == b.kind && a.fuzzy.rules == b.fuzzy.rules && a.mlp.model == b.mlp.model;
-  return same ? &model.classifier_models() : nullptr;
+  return model.classifier_models(config);
 }
 
 /// An empty output folder holding the replay's config.yaml.
@@ -200,7 +197,7 @@ RunSummary replay_stream(const RunModel& model, const config::Config& config,
   recorder.final_presentations(
       classifier.finish(partial ? info.last_t_s : config.experiment.duration_s));
   const Recording recording = recorder.finish(info.header.collisions);
-  return score_and_mark(out, model.theory(), config, recording, info.header.collisions, seeds,
+  return score_and_mark(out, model.theory(config), config, recording, info.header.collisions, seeds,
                         info.header.ground_truth, false,
                         partial ? std::optional(PartialRun{run_cycles(config)}) : std::nullopt);
 }
@@ -227,7 +224,7 @@ RunSummary replay_sensors(const RunModel& model, const config::Config& config,
            });
   recorder.final_presentations(controller.finish(config.experiment.duration_s));
   const Recording recording = recorder.finish(info.header.collisions);
-  return score_and_mark(out, model.theory(), config, recording, info.header.collisions, seeds,
+  return score_and_mark(out, model.theory(config), config, recording, info.header.collisions, seeds,
                         info.header.ground_truth, false);
 }
 

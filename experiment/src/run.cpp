@@ -58,12 +58,13 @@ namespace {
 RunSummary record_and_score(const RunModel& model, const config::Config& c, const RunKey& key,
                             const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
   const RunSeeds seeds = options.seeds ? *options.seeds : run_seeds(c, key);
-  check_not_trained_on(c, model.classifier_models().mlp ? &*model.classifier_models().mlp : nullptr,
-                       seeds);
+  std::optional<robot::ClassifierModels> own;  // c's classifier files, unless the model has them
+  const robot::ClassifierModels* models = model.classifier_models(c);
+  if (!models) models = &own.emplace(robot::ClassifierModels::load(c));
+  check_not_trained_on(c, models->mlp ? &*models->mlp : nullptr, seeds);
   DeviceHandle handle = make_device(c, seeds.world, &model.scene());
-  robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca,
-                               &model.classifier_models(), model.localisation_map(),
-                               seeds.localisation);
+  robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca, models,
+                               model.localisation_map(), seeds.localisation);
   StreamHeader header = stream_header(c, key, seeds, handle.sim != nullptr);
   std::optional<SensorRecorder> sensors;
   if (options.record_sensors) {
@@ -91,7 +92,7 @@ RunSummary record_and_score(const RunModel& model, const config::Config& c, cons
   Recording recording = recorder.finish(collisions);
   recording.device = device_lines(handle);
   if (sensors) sensors->finish();
-  return score_and_mark(dir, model.theory(), c, recording, collisions, seeds, header.ground_truth,
+  return score_and_mark(dir, model.theory(c), c, recording, collisions, seeds, header.ground_truth,
                         options.record_sensors);
 }
 

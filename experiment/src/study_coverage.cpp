@@ -37,7 +37,7 @@ class FromFiles {
         area(cell, run_dir),
         analysis::antigen_coverage(analysis::read_presentations(run_dir / "presentations.csv"),
                                    analysis::AntigenSource::robot,
-                                   design_.models[cell.model]->theory())};
+                                   design_.models[cell.model]->theory(cell.config))};
   }
 
  private:

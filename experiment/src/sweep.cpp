@@ -126,6 +126,12 @@ config::Config sweep_base(const config::Config& config) {
 
 SweepResult sweep(const config::Config& input, const SweepOptions& options) {
   const config::Config base = sweep_base(input);
+  if (const double runs = config::study_runs(base); runs > options.max_runs)
+    throw InputError(fmt::format(
+        "{}: the design has {} runs (cells x runs per cell), more than the bound of {}: "
+        "fewer levels or runs, or raise the bound (sweep --max-runs N)",
+        base.source_file.empty() ? std::string("the study") : base.source_file, format_double(runs),
+        format_double(options.max_runs)));
   const Design design = make_design(base);  // models first: a bad input leaves no folder
   SweepResult result;
   result.dir = options.out.empty() ? fs::path(base.experiment.output) : options.out;

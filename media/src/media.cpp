@@ -52,7 +52,20 @@ const Plugin& plugin() {
 
 }  // namespace
 
+std::string image_size_problem(const std::filesystem::path& path) {
+  const auto size = png_size(path);
+  if (!size) return {};
+  const auto [width, height] = *size;
+  if (width <= kMaxImageSidePx && height <= kMaxImageSidePx &&
+      static_cast<double>(width) * static_cast<double>(height) <= kMaxImagePixels)
+    return {};
+  return "the PNG is " + std::to_string(width) + " x " + std::to_string(height) +
+         " pixels: at most " + std::to_string(kMaxImageSidePx) + " a side and " +
+         std::to_string(static_cast<long>(kMaxImagePixels)) + " pixels are decoded";
+}
+
 cv::Mat read_image_bgr(const std::filesystem::path& path) {
+  if (!image_size_problem(path).empty()) return {};  // never decoded
   if (auto png = read_plain_png_bgr(path)) return std::move(*png);
   cv::Mat image;
   plugin().read_image(path.c_str(), image);

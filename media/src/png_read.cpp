@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <utility>
 
 namespace dcabot::media {
 namespace {
@@ -19,6 +20,27 @@ struct PngReader {
 };
 
 }  // namespace
+
+std::optional<std::pair<long, long>> png_size(const std::filesystem::path& path) {
+  const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+  if (!file) return std::nullopt;
+  png_byte signature[8];
+  if (std::fread(signature, 1, sizeof signature, file.get()) != sizeof signature ||
+      png_sig_cmp(signature, 0, sizeof signature) != 0)
+    return std::nullopt;
+  PngReader r;
+  r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!r.png) return std::nullopt;
+  r.info = png_create_info_struct(r.png);
+  if (!r.info) return std::nullopt;
+  if (setjmp(png_jmpbuf(r.png))) return std::nullopt;  // corrupt: the decoder says what it can
+  png_set_user_limits(r.png, 0x7fffffff, 0x7fffffff);  // read any size: the caller judges it
+  png_init_io(r.png, file.get());
+  png_set_sig_bytes(r.png, sizeof signature);
+  png_read_info(r.png, r.info);  // the chunks before the pixels: nothing is decoded
+  return std::pair<long, long>(png_get_image_width(r.png, r.info),
+                               png_get_image_height(r.png, r.info));
+}
 
 std::optional<cv::Mat> read_plain_png_bgr(const std::filesystem::path& path) {
   const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));

@@ -48,6 +48,8 @@ VisionModel::VisionModel(const config::VisionSpec& spec, const cv::Mat& training
 }
 
 VisionModel VisionModel::from_file(const config::VisionSpec& spec) {
+  if (const std::string problem = media::image_size_problem(spec.training_image); !problem.empty())
+    throw InputError(spec.training_image + ": " + problem);
   const cv::Mat image = media::read_image_bgr(spec.training_image);
   if (image.empty()) throw InputError(spec.training_image + ": cannot read training image");
   return VisionModel(spec, image);

@@ -264,5 +264,27 @@ TEST(AnalysisTruth, ReaderRejectsBadRows) {
   }
 }
 
+// The loader's bound on the model's work holds in compute_theory itself, so
+// a scenario read on its own (truth --scenario) cannot skip it: a 100 m pen
+// at the default 30 mm grid is 334^2 squares x 10^2 positions.
+TEST(AnalysisTruth, TheBoundOnSampledPositionsHoldsInTheModelBuilder) {
+  const auto big = testing::pen(100, 100);
+  try {
+    compute_theory(big, kAntigen, kAnalysis);
+    ADD_FAILURE() << "built";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "analysis.truth_grid_mm: the theoretical model would sample 11155600 positions "
+                 "(at most 1000000): choose a coarser grid");
+  }
+  // At a 300 mm grid (one position a square) the same pen is within the bound ...
+  config::AnalysisSpec coarse;
+  coarse.truth_grid_mm = 300;
+  EXPECT_FALSE(config::theory_problem(big, kAntigen, coarse));
+  // ... and just over the bound in positions is refused: 101 x 101 squares x 10^2.
+  EXPECT_THROW(compute_theory(testing::pen(30.3, 30.3), kAntigen, kAnalysis), InputError);
+  EXPECT_FALSE(config::theory_problem(testing::pen(30.0, 30.0), kAntigen, kAnalysis));
+}
+
 }  // namespace
 }  // namespace dcabot::analysis

@@ -3,7 +3,7 @@ dcabot_add_test(dcabot_experiment_tests
   LIBS dcabot::experiment dcabot_sim dcabot_robot dcabot_render)
 target_sources(dcabot_experiment_tests PRIVATE replay_test.cpp plan_test.cpp process_pool_test.cpp
                                                train_test.cpp compare_test.cpp study_results_test.cpp
-                                               run_coverage_test.cpp)
+                                               run_coverage_test.cpp design_test.cpp)
 target_include_directories(dcabot_experiment_tests PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
 # The localisation runs (two of 600 s) in their own binary, so they run beside the others.
 dcabot_add_test(dcabot_localisation_tests

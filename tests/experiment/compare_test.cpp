@@ -44,6 +44,18 @@ TEST(Compare, IsAStudyOfTheKindAtTheConfiguredMedian) {
   EXPECT_THROW(compare_study(study, o), InputError);  // a study of its own: run the sweep
 }
 
+TEST(Compare, StudyRunsOfTheFileOrSetIsTheRunsPerKind) {
+  // --set study.runs=2 made 3 runs per kind (experiment.runs_per_median).
+  const config::Config two = config::load_config(kRoot / "experiments.yaml", {"study.runs=2"});
+  EXPECT_EQ(compare_study(two, {}).study->runs, 2);
+  EXPECT_EQ(config::study_run_count(compare_study(two, {})), 4 * 2);
+  CompareOptions o;
+  o.runs = 5;  // --runs wins where no study.runs was set (the CLI refuses both)
+  EXPECT_EQ(compare_study(two, o).study->runs, 5);
+  const config::Config none = config::load_config(kRoot / "experiments.yaml");
+  EXPECT_EQ(config::study_run_count(compare_study(none, {})), 4 * 3);  // runs_per_median
+}
+
 TEST(Compare, EveryKindOnTheSameSimulation) {
   const config::Config c =
       config::load_config(kRoot / "experiments.yaml", {"experiment.duration_s=8"});

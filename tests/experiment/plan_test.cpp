@@ -143,14 +143,20 @@ TEST(Plan, ASensorLevelFactorKeepsTheSeedsSoTheMethodsDriveTheSamePaths) {
 }
 
 TEST(Plan, AClassifierFactorLoadsEachKindsFilesAndEqualsSeparateRuns) {
-  // Each kind's model loads its own files (the fuzzy rule base), and the
-  // replayed kinds equal runs of their own.
+  // The kinds share one model, which loads each kind's files (the fuzzy rule
+  // base) once, and the replayed kinds equal runs of their own.
   const Design design =
       make_design(base({"experiment.medians=[30]", "experiment.runs_per_median=1",
                         "sweep.pairing=auto", "study.factors.classifier.kind=[dca, fuzzy]"}));
   ASSERT_EQ(design.cells.size(), 2u);
   EXPECT_EQ(design.cells[0].world, design.cells[1].world);
-  EXPECT_NE(design.cells[0].model, design.cells[1].model);
+  EXPECT_EQ(design.cells[0].model, design.cells[1].model);
+  ASSERT_EQ(design.models.size(), 1u);
+  const robot::ClassifierModels* fuzzy =
+      design.models[0]->classifier_models(design.cells[1].config);
+  ASSERT_NE(fuzzy, nullptr);
+  EXPECT_TRUE(fuzzy->fuzzy.has_value());
+  EXPECT_FALSE(design.models[0]->classifier_models(design.cells[0].config)->fuzzy.has_value());
   const fs::path planned = temp_dir("kinds"), separate = temp_dir("kinds_separate");
   const PlanResult result = plan(design, job_list(design), planned, 2, Workers::threads);
   EXPECT_TRUE(result.failures.empty()) << result.failures.front().error;

@@ -97,5 +97,57 @@ TEST(Media, AnFfv1VideoGivesBackTheFramesItWasGiven) {
   fs::remove(file);
 }
 
+/// CRC-32 of PNG chunks (ISO 3309, as the PNG specification gives it).
+std::uint32_t png_crc(const std::vector<std::uint8_t>& bytes, std::size_t from) {
+  std::uint32_t crc = 0xffffffffu;
+  for (std::size_t i = from; i < bytes.size(); ++i) {
+    crc ^= bytes[i];
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return crc ^ 0xffffffffu;
+}
+
+void put32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
+}
+
+/// A PNG of `width` x `height` RGB pixels as far as its header goes: the
+/// signature, IHDR and the start of an empty IDAT (no pixels follow).
+fs::path header_only_png(const std::string& name, std::uint32_t width, std::uint32_t height) {
+  std::vector<std::uint8_t> png{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  put32(png, 13);
+  const std::size_t type_at = png.size();
+  for (char c : std::string("IHDR")) png.push_back(static_cast<std::uint8_t>(c));
+  put32(png, width);
+  put32(png, height);
+  for (std::uint8_t b : {8, 2, 0, 0, 0}) png.push_back(b);  // 8-bit RGB, no interlace
+  std::vector<std::uint8_t> chunk(png.begin() + static_cast<std::ptrdiff_t>(type_at), png.end());
+  put32(png, png_crc(chunk, 0));
+  put32(png, 0);
+  for (char c : std::string("IDAT")) png.push_back(static_cast<std::uint8_t>(c));
+  const fs::path file = temp_file(name);
+  FILE* f = std::fopen(file.c_str(), "wb");
+  std::fwrite(png.data(), 1, png.size(), f);
+  std::fclose(f);
+  return file;
+}
+
+TEST(Media, APngTooLargeIsRefusedByItsHeaderBeforeDecoding) {
+  const fs::path huge = header_only_png("huge.png", 20000, 20000);
+  EXPECT_EQ(image_size_problem(huge),
+            "the PNG is 20000 x 20000 pixels: at most 16384 a side and 16777216 pixels are "
+            "decoded");
+  EXPECT_TRUE(read_image_bgr(huge).empty());
+  // Of our own: one side too long, and each side within but the area not.
+  EXPECT_NE(image_size_problem(header_only_png("wide.png", 16385, 1)), "");
+  EXPECT_NE(image_size_problem(header_only_png("square.png", 4097, 4097)), "");
+  // At the bounds: nothing to say (the file is then decoded, and this one has no pixels).
+  EXPECT_EQ(image_size_problem(header_only_png("edge.png", 16384, 1024)), "");
+  EXPECT_EQ(image_size_problem(fs::path(DCABOT_SOURCE_DIR) / "scenarios/pink_training.png"), "");
+  EXPECT_EQ(image_size_problem(temp_file("absent.png")), "");  // not a PNG: the decoder says
+  for (const char* name : {"huge.png", "wide.png", "square.png", "edge.png"})
+    fs::remove(temp_file(name));
+}
+
 }  // namespace
 }  // namespace dcabot::media

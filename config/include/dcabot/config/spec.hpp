@@ -185,6 +185,14 @@ inline std::optional<int> physics_steps_per_cycle(double physics_rate_hz, double
 /// The first broken rule between sections (config/src/config_rules.cpp).
 std::optional<schema::Problem> config_problem(const Config& c);
 
+/// Why the theoretical model of this arena, grid and analysis would be too
+/// big to build (at most 1e6 sampled positions and 2e6 antigen types, square
+/// indices within +-999), or nothing. Checked by the loader and by
+/// analysis::compute_theory itself, so no caller skips it.
+std::optional<schema::Problem> theory_problem(const ScenarioSpec& scenario,
+                                              const AntigenSpec& antigen,
+                                              const AnalysisSpec& analysis);
+
 template <class Archive>
 void visit(Archive& a, Config& c) {
   a(c.experiment, "experiment", {.help = "what is run"});

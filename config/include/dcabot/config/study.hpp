@@ -15,6 +15,7 @@
 // Without `factors`, experiment.medians is the one factor; a study whose
 // factors do not name dca.migration.median still crosses experiment.medians
 // as its first factor (set experiment.medians=[30] for one median).
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +41,19 @@ struct StudySpec {
 /// through the strict reader (as --set), the study section left out.
 Config with_levels(const Config& base,
                    const std::vector<std::pair<std::string, std::string>>& levels);
+
+/// with_levels for many cells of one base: the base is emitted and parsed
+/// once, each call reads a copy of the tree (a design of 10,000 cells spent
+/// most of its time parsing the same text again).
+class LevelApplier {
+ public:
+  explicit LevelApplier(const Config& base);
+  Config operator()(const std::vector<std::pair<std::string, std::string>>& levels) const;
+
+ private:
+  struct Tree;
+  std::shared_ptr<const Tree> tree_;
+};
 
 /// Cells x runs of the design (experiment.medians crossed in unless a factor
 /// names the median), counted from the levels without expanding the design.

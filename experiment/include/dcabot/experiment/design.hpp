@@ -37,7 +37,8 @@ struct Design {
   int runs{0};                   ///< runs per cell
   std::uint64_t seed{0};         ///< the base experiment.seed (cells may derive their own)
   std::uint64_t config_hash{0};  ///< FNV-1a 64 of the sweep's config.yaml (report.md)
-  /// One per distinct scenario, antigen grid, vision and analysis of the cells.
+  /// One per distinct world of the cells (scenario, vision, map); cells differing only in
+  /// analysis or classifier keys share one.
   std::vector<std::unique_ptr<RunModel>> models;
   /// Only the median varies: folders M030/runN, sweep-level CSVs by median.
   bool medians_only() const { return factors.size() == 1 && factors[0].key == config::kMedianKey; }
@@ -50,6 +51,10 @@ struct Job {
   bool operator==(const Job&) const = default;
 };
 
+/// The longest folder name of one level (`key=level`), in bytes: a file
+/// name's limit on Linux file systems (NAME_MAX).
+inline constexpr std::size_t kMaxFolderNameBytes = 255;
+
 /// "M030/dca.cells=50/run2".
 /// A level as a folder or file name: letters, digits and . _ - + kept, the rest '_'.
 std::string file_text(const std::string& level);
@@ -59,7 +64,8 @@ RunKey job_key(const Design& design, const Job& job);
 
 /// Expands the base's study (or its medians) into cells; builds the models
 /// (vision only when `vision`). InputError for a median level that is not a
-/// whole number (folders M###).
+/// whole number (folders M###), and for levels of one factor whose folder
+/// names collide or exceed kMaxFolderNameBytes, before anything is built.
 Design make_design(const config::Config& base, bool vision = true);
 
 /// Cells in order, runs ascending within each cell.

@@ -6,8 +6,11 @@
 // builds one before it creates any output folder (a bad training image leaves nothing behind) and
 // hands it to its runs by const reference; devices, controllers and
 // recorders refer to its parts and never copy them, so it must outlive them.
+#include <map>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
@@ -32,30 +35,43 @@ class RunModel {
   /// (InputError naming it) and computes the theoretical model of the
   /// scenario, the antigen grid and the analysis settings. Writes nothing.
   explicit RunModel(config::Config config, ModelOptions options = {});
+  /// One model shared by `config` and `variants`, configurations that differ
+  /// from it only in keys a stream replay varies (dca.*, analysis.*,
+  /// classifier.*): the vision, scene and map are built once, the theoretical
+  /// model once per analysis geometry (each threshold applied to it), the
+  /// classifier's files once per distinct set.
+  RunModel(config::Config config, ModelOptions options,
+           const std::vector<const config::Config*>& variants);
   RunModel(const RunModel&) = delete;
   RunModel& operator=(const RunModel&) = delete;
 
   /// The configuration every run derives its own from (run_config).
   const config::Config& config() const { return config_; }
   /// The scenario's theoretical MCAV and class per antigen type (truth.csv).
-  const analysis::TheoreticalModel& theory() const { return theory_; }
+  const analysis::TheoreticalModel& theory() const { return theory(config_); }
+  /// The theoretical model of `c`'s analysis settings: config()'s or a
+  /// variant's (std::logic_error for another).
+  const analysis::TheoreticalModel& theory(const config::Config& c) const;
   /// The vision pipeline trained on robot.vision.training_image; std::logic_error
   /// for a model built without it.
   const robot::Vision& vision() const;
   /// The camera's scene of the scenario (walls, boxes, cylinders, floor, light).
   const render::Scene& scene() const { return scene_; }
   /// What config().classifier.kind reads, loaded once (InputError at the key if bad).
-  const robot::ClassifierModels& classifier_models() const { return classifier_models_; }
+  const robot::ClassifierModels& classifier_models() const { return *classifier_models(config_); }
+  /// The files `c`'s classifier reads when the model loaded them (config()'s
+  /// or a variant's), else null (the classifier then loads its own).
+  const robot::ClassifierModels* classifier_models(const config::Config& c) const;
   /// The map and likelihood field of robot.localisation.method mcl, built once
   /// for every run; null with dead reckoning (or a model built without it).
   const robot::LocalisationMap* localisation_map() const { return localisation_map_.get(); }
 
  private:
   config::Config config_;
-  std::optional<robot::Vision> vision_;  ///< before theory_: a bad image fails at once
-  analysis::TheoreticalModel theory_;
+  std::optional<robot::Vision> vision_;  ///< before the theories: a bad image fails at once
+  std::map<std::string, analysis::TheoreticalModel> theories_;  ///< by theory_key
   render::Scene scene_;
-  robot::ClassifierModels classifier_models_;
+  std::map<std::string, robot::ClassifierModels> classifier_models_;  ///< by classifier_key
   std::unique_ptr<const robot::LocalisationMap> localisation_map_;
 };
 

@@ -35,9 +35,14 @@ enum class ProgressStyle { automatic, bar, lines, quiet };
 /// llvmpipe renders the GL contexts of one process one at a time.
 enum class Workers { processes, threads };
 
+/// The default bound on a study's cells x runs (SweepOptions::max_runs,
+/// sweep --max-runs): beyond it a design is refused before it is expanded.
+inline constexpr double kDefaultMaxRuns = 10000;
+
 struct SweepOptions {
-  std::filesystem::path out;  ///< sweep folder; empty: experiment.output
-  int jobs{0};                ///< runs at a time; 0: the number of cores
+  std::filesystem::path out;         ///< sweep folder; empty: experiment.output
+  double max_runs{kDefaultMaxRuns};  ///< cells x runs allowed
+  int jobs{0};                       ///< runs at a time; 0: the number of cores
   Workers workers{Workers::processes};
   bool force{false};  ///< allow a folder made with a different configuration
   std::optional<Shard> shard;

@@ -18,7 +18,18 @@ namespace dcabot::media {
 /// an empty Mat if it cannot be read. 8-bit RGB and grey PNGs without
 /// transparency are decoded by libpng (lossless, so the same pixels); any
 /// other file goes to OpenCV in the plugin.
+/// A PNG larger than kMaxImageSidePx a side or kMaxImagePixels in all is
+/// refused by its header before anything is decoded (an empty Mat).
 cv::Mat read_image_bgr(const std::filesystem::path& path);
+
+/// The largest PNG read_image_bgr decodes: 16384 pixels a side, 2^24 pixels
+/// (48 MiB as BGR; a 1.1 MB file of 20000 x 20000 would decode to 1.2 GB).
+inline constexpr long kMaxImageSidePx = 16384;
+inline constexpr double kMaxImagePixels = 16777216;
+
+/// Why read_image_bgr refuses `path` by its size ("the PNG is W x H pixels:
+/// ..."), or "" (a PNG within the bounds, or not a PNG).
+std::string image_size_problem(const std::filesystem::path& path);
 
 /// cv::imencode(extension, image): ".png", ".jpg"...; std::runtime_error if it fails.
 std::vector<std::uint8_t> encode_image(const std::string& extension, const cv::Mat& image);
