@@ -21,4 +21,10 @@ if(TARGET dcabot)
   add_test(NAME partial_run_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/partial_run_e2e.sh
                                         $<TARGET_FILE:dcabot>)
   set_tests_properties(partial_run_e2e PROPERTIES LABELS e2e TIMEOUT 300)
+  # Settings that were accepted and ignored now take effect: sense --config's
+  # sensors.noise, run's dca.migration.median without --median, a file's study
+  # left out of a run's config.yaml; about 5 s.
+  add_test(NAME settings_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/settings_e2e.sh
+                                     $<TARGET_FILE:dcabot>)
+  set_tests_properties(settings_e2e PROPERTIES LABELS e2e TIMEOUT 120)
 endif()
