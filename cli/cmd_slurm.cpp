@@ -13,6 +13,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/experiment/sweep.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {
@@ -42,8 +43,18 @@ cluster::SlurmJobSpec make_spec(const SlurmOptions& options) {
     spec.overrides.push_back(
         "experiment.duration_s=" +
         format_double(checked(options.duration_s, "--duration", "experiment.duration_s")));
+  // The array runs `sweep`: its rules for settings hold before any job is queued.
+  std::vector<config::GivenSetting> given = config::settings_of(options.overrides);
+  if (options.duration_given) given.push_back({"--duration", "experiment.duration_s"});
+  config::check_settings("sweep", given);
   // Loading checks the file, its scenario and the overrides before any job is queued.
   const config::Config config = config::load_config(options.config_file, spec.overrides);
+  config::check_not_varied(config, given);
+  if (const double runs = config::study_runs(config); runs > experiment::kDefaultMaxRuns)
+    throw InputError(fmt::format(
+        "{}: the design has {} runs, more than the sweep's bound of {} (its array tasks would "
+        "refuse it): fewer levels or runs",
+        options.config_file, format_double(runs), format_double(experiment::kDefaultMaxRuns)));
   spec.config_file = fs::absolute(options.config_file).lexically_normal();
   spec.out_dir = fs::absolute(options.out_dir.empty() ? config.experiment.output : options.out_dir)
                      .lexically_normal();
