@@ -4,7 +4,7 @@ dcabot_add_test(dcabot_experiment_tests
 target_sources(dcabot_experiment_tests PRIVATE replay_test.cpp plan_test.cpp process_pool_test.cpp
                                                train_test.cpp compare_test.cpp study_results_test.cpp
                                                run_coverage_test.cpp run_identity_test.cpp
-                                               own_files_test.cpp)
+                                               own_files_test.cpp design_test.cpp)
 target_include_directories(dcabot_experiment_tests PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
 # vision_render_test measures the rendered cylinder with OpenCV (robot's headers do not include it).
 target_link_libraries(dcabot_experiment_tests PRIVATE opencv_core opencv_imgproc)
