@@ -20,7 +20,7 @@ include(cmake/Testing.cmake)
 
 # One library per folder; the arrows point one way (the README draws the graph,
 # and the module_graph test fails on an include outside a module's dependencies).
-set(DCABOT_MODULES common media dca classify config robot/io robot robot/devices/p3dx render sim serve
+set(DCABOT_MODULES common media dca classify config robot/motion robot/io robot robot/devices/p3dx render sim serve
                    analysis experiment cluster cli)
 # tests/<name>/ folders for modules whose folder name differs, and end-to-end tests
 set(DCABOT_TEST_FOLDERS p3dx e2e hostile)

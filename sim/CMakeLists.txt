@@ -6,7 +6,7 @@ add_library(dcabot::sim ALIAS dcabot_sim)
 target_include_directories(dcabot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # robot_io for the Device interface; OpenCV draws the top-down map.
-target_link_libraries(dcabot_sim PUBLIC dcabot::config dcabot::common dcabot::robot_io dcabot_render
+target_link_libraries(dcabot_sim PUBLIC dcabot::config dcabot::common dcabot::motion dcabot::robot_io dcabot_render
                                         Eigen3::Eigen
                                  PRIVATE PkgConfig::BULLET opencv_core opencv_imgproc dcabot_media)
 dcabot_set_warnings(dcabot_sim)

@@ -138,9 +138,9 @@ std::optional<std::string> record_problem(const StreamRecord& r, double previous
     return fmt::format("t_s = {} is before the previous record's {}", r.t_s, previous_t_s);
   if (r.copies < 2 || r.copies > 102)
     return fmt::format("copies = {}: equation 2 gives 2..102", r.copies);
-  if (r.behaviour < 0 || r.behaviour > static_cast<int>(robot::BehaviourId::wander))
+  if (r.behaviour < 0 || r.behaviour > static_cast<int>(robot::BehaviourId::bumpers))
     return fmt::format("behaviour = {}: not a known behaviour (0..{})", r.behaviour,
-                       static_cast<int>(robot::BehaviourId::wander));
+                       static_cast<int>(robot::BehaviourId::bumpers));
   if (r.reserved != 0) return std::string("reserved field is not zero");
   return std::nullopt;
 }

@@ -64,6 +64,8 @@ std::string_view behaviour_name(BehaviourId id) {
       return "avoid";
     case BehaviourId::wander:
       return "wander";
+    case BehaviourId::bumpers:
+      return "bumpers";
     case BehaviourId::none:
       break;
   }

@@ -21,7 +21,10 @@ Controller::Controller(const config::Config& config, Vision vision, std::uint64_
       odometry_(config.robot.body, config.scenario.start),
       localiser_(config, map, localisation_seed),
       behaviours_(config.robot.controller, behaviour_seed),
-      classifier_(config, dca_seed, models) {}
+      classifier_(config, dca_seed, models) {
+  if (config.robot.controller.behaviour == config::Behaviour::aria_wander)
+    aria_.emplace(config.robot.controller, config.robot.body.radius_m);
+}
 
 Perception Controller::perception(const SensorFrame& frame) const {
   const auto points = obstacle_points(signals_.laser(), sensors_.laser.mount_x_m,
@@ -32,6 +35,20 @@ Perception Controller::perception(const SensorFrame& frame) const {
   p.stalled = frame.stalled;
   p.previous = previous_;
   return p;
+}
+
+Decision Controller::decide(const SensorFrame& frame) {
+  if (!aria_) return behaviours_.decide(perception(frame));
+  AriaInputs in;
+  in.t_s = frame.stamp_s;
+  in.points = obstacle_points(signals_.laser(), sensors_.laser.mount_x_m, signals_.sonar_ranges_m(),
+                              sensors_.sonar);
+  in.heading_deg = odometry_.heading_deg();
+  in.vel_mmps = odometry_.v_mps() * 1000.0;
+  in.left_stalled = in.right_stalled = frame.stalled;
+  in.front_bumpers = frame.front_bumpers;
+  in.rear_bumpers = frame.rear_bumpers;
+  return aria_->decide(in);
 }
 
 CycleRecord Controller::step(const SensorFrame& frame) {
@@ -64,7 +81,7 @@ CycleRecord Controller::step(const SensorFrame& frame) {
   // Classify (never steers), then decide.
   r.presentations =
       classifier_.cycle(frame.stamp_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, cycle_);
-  const Decision decision = behaviours_.decide(perception(frame));
+  const Decision decision = decide(frame);
   r.command = decision.command;
   r.behaviour = decision.winner;
   previous_ = decision.command;

@@ -57,7 +57,6 @@ p3dx::ServerStats serve(const config::Config& config, const ServeOptions& option
   sim::SimDevice sim(config, options.seed, sim::SimOptions{options.camera_port >= 0});
   robot::WheelOdometry odometer(config.robot.body, sim.true_pose());
   p3dx::ServedState pending;
-  robot::DriveCommand command;
   p3dx::ServerCallbacks server_callbacks;
   server_callbacks.state = [&pending] {
     p3dx::ServedState out = pending;
@@ -65,9 +64,8 @@ p3dx::ServerStats serve(const config::Config& config, const ServeOptions& option
     pending.laser_mm.clear();  // and each scan is sent once
     return out;
   };
-  server_callbacks.command = [&command](const p3dx::ServedCommand& c) {
-    command = {c.v_mps, c.omega_radps};
-  };
+  // Every motion command goes to the simulated firmware (HEAD, MOVE, SETA, ...).
+  server_callbacks.motion = [&sim](const motion::Command& c) { sim.arcos(c); };
   server_callbacks.processed = callbacks.on_command;
   server_callbacks.session_ended = callbacks.on_session_end;
   p3dx::ServerOptions server_options;
@@ -91,13 +89,14 @@ p3dx::ServerStats serve(const config::Config& config, const ServeOptions& option
     if (Clock::now() < next_step) continue;
     next_step += period;
     if (Clock::now() > next_step + period * 5) next_step = Clock::now();  // never race to catch up
-    sim.write(command);
     const robot::SensorFrame frame = sim.read();
     absorb(frame, odometer, pending);
     if (camera && frame.camera) camera->publish(*frame.camera);
     if (camera) camera->accept();
     if (callbacks.on_status && sim.time_s() + 1e-9 >= next_status_s) {
-      callbacks.on_status(status_of(sim, command, pending, server, wheel_base_m));
+      const motion::Drive drive = sim.firmware().drive();
+      callbacks.on_status(
+          status_of(sim, {drive.v_mps, drive.omega_radps}, pending, server, wheel_base_m));
       next_status_s += options.status_period_s;
     }
   }

@@ -2,6 +2,8 @@
 #include "dcabot/sim/sim_device.hpp"
 
 #include <cmath>
+#include <numbers>
+
 #include "dcabot/common/error.hpp"
 
 #include "dcabot/sim/camera.hpp"
@@ -27,7 +29,9 @@ SimDevice::SimDevice(const config::Config& config, std::uint64_t world_seed, Sim
       encoders_(config.robot.body, config.sensors.encoders,
                 noise_stream(config.sensors, world_seed, "encoders")),
       laser_noise_(noise_stream(config.sensors, world_seed, "laser")),
-      sonar_noise_(noise_stream(config.sensors, world_seed, "sonar")) {
+      sonar_noise_(noise_stream(config.sensors, world_seed, "sonar")),
+      firmware_(config.robot.body.wheel_base_m),
+      firmware_odometry_(config.robot.body, config.scenario.start) {
   // The schema refuses such a config with its location; this guards a Config built in code.
   const auto steps =
       config::physics_steps_per_cycle(config.sim.physics_rate_hz, config.robot.controller.rate_hz);
@@ -45,8 +49,33 @@ SimDevice::SimDevice(const config::Config& config, std::uint64_t world_seed, Sim
 
 SimDevice::~SimDevice() = default;
 
-void SimDevice::write(const robot::DriveCommand& command) { command_ = command; }
-void SimDevice::deactivate() noexcept { command_ = {}; }
+motion::Measured SimDevice::measured() const {
+  return {firmware_odometry_.heading_rad(), firmware_odometry_.travel_m()};
+}
+
+void SimDevice::write(const robot::DriveCommand& command) {
+  command_ = command;
+  if (!command.firmware) return;
+  // What an Aria client sends for it: VEL, then HEAD or RVEL (whole mm/s and deg).
+  arcos({motion::Op::vel, static_cast<int>(std::lround(command.v_mps * 1000.0))});
+  if (command.heading_change_deg)
+    arcos({motion::Op::head, motion::heading_setpoint_deg(firmware_odometry_.heading_rad(),
+                                                          *command.heading_change_deg)});
+  else
+    arcos({motion::Op::rvel,
+           static_cast<int>(std::lround(command.omega_radps * 180.0 / std::numbers::pi))});
+}
+
+void SimDevice::arcos(const motion::Command& command) {
+  if (!firmware_on_) firmware_odometry_.update(encoders_.reading(world_.time_s()));
+  firmware_on_ = true;
+  firmware_.apply(command, measured());
+}
+
+void SimDevice::deactivate() noexcept {
+  command_ = {};
+  if (firmware_on_) firmware_.apply({motion::Op::estop}, measured());
+}
 
 robot::SensorFrame SimDevice::read() {
   robot::SensorFrame frame;
@@ -59,11 +88,18 @@ robot::SensorFrame SimDevice::read() {
 
 void SimDevice::physics_step(robot::SensorFrame& frame) {
   const double half_base_m = body_.wheel_base_m / 2;
-  const double left_mps = command_.v_mps - command_.omega_radps * half_base_m;
-  const double right_mps = command_.v_mps + command_.omega_radps * half_base_m;
+  robot::DriveCommand drive = command_;
+  if (firmware_on_) {
+    const motion::Drive d = firmware_.step(world_.step_s(), measured());
+    drive.v_mps = d.v_mps;
+    drive.omega_radps = d.omega_radps;
+  }
+  const double left_mps = drive.v_mps - drive.omega_radps * half_base_m;
+  const double right_mps = drive.v_mps + drive.omega_radps * half_base_m;
   world_.set_wheel_speeds(left_mps, right_mps);
   world_.step();
   encoders_.advance(left_mps * world_.step_s(), right_mps * world_.step_s());
+  if (firmware_on_) firmware_odometry_.update(encoders_.reading(world_.time_s()));
   const bool driving = left_mps != 0.0 || right_mps != 0.0;
   frame.stalled = frame.stalled || (driving && world_.in_contact());
   sample_due_sensors(frame);

@@ -10,3 +10,6 @@ dcabot_add_test(dcabot_localisation_tests
   SOURCES localisation_test.cpp localisation_log_test.cpp
   LIBS dcabot::experiment dcabot_sim dcabot_robot)
 target_include_directories(dcabot_localisation_tests PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
+# Behaviour aria_wander closing the loop with the simulated robot and its firmware (600 s, no camera).
+dcabot_add_test(dcabot_aria_wander_tests SOURCES aria_wander_loop_test.cpp
+                LIBS dcabot_sim dcabot_robot dcabot::config)

@@ -34,6 +34,7 @@ void WheelOdometry::update(const EncoderReading& reading) {
   x_m_ += distance_m * std::cos(mid);
   y_m_ += distance_m * std::sin(mid);
   heading_rad_ += dtheta_rad;
+  travel_m_ += distance_m;
   if (dt_s > 0) {
     v_mps_ = distance_m / dt_s;
     omega_radps_ = dtheta_rad / dt_s;

@@ -7,6 +7,7 @@
 
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/schema.hpp"
+#include "dcabot/config/aria_wander_spec.hpp"
 #include "dcabot/config/localisation_spec.hpp"
 
 namespace dcabot::config {
@@ -45,15 +46,17 @@ void visit(Archive& a, BodySpec& b) {
 
 /// Subsumption controller: stop > avoid > wander (tele-operation optional on top).
 struct ControllerSpec {
-  double rate_hz{10.0};           ///< control (and DCA) cycle rate
-  double cruise_speed_mps{0.3};   ///< wander's forward speed
-  double v_max_mps{0.3};          ///< equation 2's full speed
-  double omega_max_dps{45.0};     ///< equation 2's full turn rate; avoid's turn rate
-  double stop_distance_m{0.12};   ///< obstacle this close (from the body): stop and turn
-  double avoid_distance_m{0.45};  ///< obstacle this close (from the body): steer away
-  double wander_turn_dps{15.0};   ///< magnitude of wander's random heading changes
-  double wander_change_s{3.0};    ///< mean time between wander's turn changes
-  bool teleop{false};             ///< accept tele-operation commands on top
+  double rate_hz{10.0};                    ///< control (and DCA) cycle rate
+  double cruise_speed_mps{0.3};            ///< wander's forward speed
+  double v_max_mps{0.3};                   ///< equation 2's full speed
+  double omega_max_dps{45.0};              ///< equation 2's full turn rate; avoid's turn rate
+  double stop_distance_m{0.12};            ///< obstacle this close (from the body): stop and turn
+  double avoid_distance_m{0.45};           ///< obstacle this close (from the body): steer away
+  double wander_turn_dps{15.0};            ///< magnitude of wander's random heading changes
+  double wander_change_s{3.0};             ///< mean time between wander's turn changes
+  bool teleop{false};                      ///< accept tele-operation commands on top
+  Behaviour behaviour{Behaviour::dcabot};  ///< whose wander drives the robot
+  AriaWanderSpec aria_wander{};            ///< behaviour aria_wander's parameters
 };
 
 /// A P3-DX's absolute limits (ARCOS): no configured speed may exceed them.
@@ -80,6 +83,12 @@ void visit(Archive& a, ControllerSpec& c) {
   a(c.wander_change_s, "wander_change_s",
     {.unit = "s", .range = {0.01, 3600}, .help = "mean time between wander's turn changes"});
   a(c.teleop, "teleop", {.help = "accept tele-operation commands on top of the behaviours"});
+  a.choice(c.behaviour, "behaviour", kBehaviours,
+           {.since = 2,
+            .help = "dcabot (stop > avoid > random wander, the default) or aria_wander (Aria's "
+                    "wander example, steered through the firmware's heading control)"});
+  a(c.aria_wander, "aria_wander",
+    {.since = 2, .help = "behaviour aria_wander: its actions' parameters (Aria's names)"});
 }
 
 /// PAMP from the camera: HSV back-projection of one training image.

@@ -124,13 +124,15 @@ void ArcosClient::service(double wait_s) {
                       options_.link_timeout_s);
         throw LinkError(what);
       }
-      const bool changed =
-          !motion_sent_ || want_v_mmps_ != sent_v_mmps_ || want_omega_degps_ != sent_omega_degps_;
+      const bool changed = !motion_sent_ || want_v_mmps_ != sent_v_mmps_ ||
+                           want_omega_degps_ != sent_omega_degps_ || want_heading_ != sent_heading_;
       if (changed || seconds(now - last_motion_tx_) >= options_.motion_refresh_s) {
         send(build::vel(want_v_mmps_));
-        send(build::rvel(want_omega_degps_));
+        send(want_heading_ ? encode_int_command(cmd::head, want_omega_degps_)
+                           : build::rvel(want_omega_degps_));
         sent_v_mmps_ = want_v_mmps_;
         sent_omega_degps_ = want_omega_degps_;
+        sent_heading_ = want_heading_;
         motion_sent_ = true;
         last_motion_tx_ = now;
       } else if (seconds(now - last_tx_) >= options_.pulse_idle_s) {
@@ -149,10 +151,22 @@ void ArcosClient::service(double wait_s) {
 void ArcosClient::set_motion(int v_mmps, int omega_degps) {
   want_v_mmps_ = v_mmps;
   want_omega_degps_ = omega_degps;
+  want_heading_ = false;
+}
+
+void ArcosClient::set_motion_heading(int v_mmps, int heading_deg) {
+  want_v_mmps_ = v_mmps;
+  want_omega_degps_ = heading_deg;
+  want_heading_ = true;
+}
+
+void ArcosClient::send_command(std::uint8_t id, int argument) {
+  send(encode_int_command(id, argument));
 }
 
 void ArcosClient::estop() {
   want_v_mmps_ = want_omega_degps_ = 0;
+  want_heading_ = false;
   send(build::estop());
 }
 

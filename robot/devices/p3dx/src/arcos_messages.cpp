@@ -101,7 +101,12 @@ Packet encode_config_reply(const ConfigReply& c) {
   put_zero_u16(w, 4);  // stall value/count, joystick velocities
   w.u16(static_cast<unsigned>(c.rot_vel_max_degps));
   w.u16(static_cast<unsigned>(c.trans_vel_max_mmps));
-  put_zero_u16(w, 10);                  // rot accel/decel/kp/kv/ki, trans accel/decel/kp/kv/ki
+  w.u16(static_cast<unsigned>(c.rot_accel_degps2));
+  w.u16(static_cast<unsigned>(c.rot_decel_degps2));
+  put_zero_u16(w, 3);  // rot kp/kv/ki
+  w.u16(static_cast<unsigned>(c.trans_accel_mmps2));
+  w.u16(static_cast<unsigned>(c.trans_decel_mmps2));
+  put_zero_u16(w, 3);                   // trans kp/kv/ki
   for (int i = 0; i < 6; ++i) w.u8(0);  // bumps, charger, sonar cycle, reset baud, gyro
   w.i16(0);                             // drift factor
   w.u8(0);                              // aux2 baud
@@ -141,7 +146,12 @@ std::optional<ConfigReply> decode_config_reply(const Packet& packet) {
   for (int i = 0; i < 4; ++i) r.u16();
   const int rot_vel_max = static_cast<int>(r.u16());
   const int trans_vel_max = static_cast<int>(r.u16());
-  for (int i = 0; i < 10; ++i) r.u16();
+  int accels[4]{};  // rot accel, rot decel, trans accel, trans decel
+  for (int i = 0; i < 10; ++i) {
+    const int v = static_cast<int>(r.u16());
+    if (i == 0 || i == 1) accels[i] = v;
+    if (i == 5 || i == 6) accels[i - 3] = v;
+  }
   for (int i = 0; i < 6; ++i) r.u8();
   r.u16();
   r.u8();
@@ -153,6 +163,10 @@ std::optional<ConfigReply> decode_config_reply(const Packet& packet) {
     c.watchdog_ms = watchdog_ms;
     c.rot_vel_max_degps = rot_vel_max;
     c.trans_vel_max_mmps = trans_vel_max;
+    c.rot_accel_degps2 = accels[0];
+    c.rot_decel_degps2 = accels[1];
+    c.trans_accel_mmps2 = accels[2];
+    c.trans_decel_mmps2 = accels[3];
     c.ticks_mm = ticks_mm;
     c.firmware = std::move(firmware);
   }

@@ -76,6 +76,7 @@ void ArcosServer::drop_client(const std::string& why) {
   laser_mode_ = 0;
   estop_ = false;
   set_command({});  // a client that vanishes stops the robot
+  motion(motion::Op::estop);
   for (const auto& [name, n] : session_.commands) stats_.commands[name] += n;
   session_.duration_s = seconds(Clock::now() - session_start_);
   session_.ended = why;
@@ -213,7 +214,59 @@ void ArcosServer::handle_command(const Packet& packet) {
   if (!next.motors_enabled || (estop_ && packet.id != cmd::enable))
     next.v_mps = next.omega_radps = 0;
   if (packet.id == cmd::enable && next.motors_enabled) estop_ = false;
+  forward_motion(packet, arg);
   set_command(next);
+}
+
+void ArcosServer::motion(motion::Op op, int arg, int arg2) {
+  if (op != motion::Op::stop && op != motion::Op::estop) watchdog_tripped_ = false;
+  if (callbacks_.motion) callbacks_.motion({op, arg, arg2});
+}
+
+void ArcosServer::forward_motion(const Packet& packet, int arg) {
+  using motion::Op;
+  switch (packet.id) {  // the limits are settings: taken whatever the motors do
+    case cmd::setv:
+      return motion(Op::setv, arg);
+    case cmd::setrv:
+      return motion(Op::setrv, arg);
+    case cmd::seta:
+      return motion(Op::seta, arg);
+    case cmd::setra:
+      return motion(Op::setra, arg);
+    case cmd::close:
+      return motion(Op::estop);
+    case cmd::enable:
+      if (arg == 0) motion(Op::estop);
+      return;
+    case cmd::estop:
+      return motion(Op::estop);
+    default:
+      break;
+  }
+  if (!command_.motors_enabled || estop_) return;
+  switch (packet.id) {
+    case cmd::vel:
+      return motion(Op::vel, arg);
+    case cmd::rvel:
+      return motion(Op::rvel, arg);
+    case cmd::rotate:
+      return motion(Op::rotate, arg);
+    case cmd::head:
+      return motion(Op::head, arg);
+    case cmd::dhead:
+      return motion(Op::dhead, arg);
+    case cmd::move:
+      return motion(Op::move, arg);
+    case cmd::stop:
+      return motion(Op::stop);
+    case cmd::vel2: {
+      const auto [left, right] = vel2_wheels_mmps(arg, options_.model.vel2_divisor_mmps);
+      return motion(Op::vel2, left, right);
+    }
+    default:
+      return;
+  }
 }
 
 void ArcosServer::set_command(const ServedCommand& command) {
@@ -227,6 +280,7 @@ void ArcosServer::check_watchdog(Clock::time_point now) {
   const double silent_s = seconds(now - last_packet_);
   if (silent_s < options_.watchdog_s || watchdog_tripped_) return;
   watchdog_tripped_ = true;
+  motion(motion::Op::stop);  // the firmware stops whatever it was doing (MOVE, HEAD, ...)
   if (command_.v_mps != 0 || command_.omega_radps != 0) {
     ++stats_.watchdog_stops;
     ServedCommand stopped = command_;

@@ -8,6 +8,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/units.hpp"
 #include "dcabot/config/locations.hpp"
+#include "dcabot/motion/arcos_motion.hpp"
 #include "lms200_reader.hpp"
 #include "sensor_watch.hpp"
 #include "stop_signals.hpp"
@@ -289,6 +290,8 @@ void P3dxDevice::fill_from_sips(robot::SensorFrame& frame) {
     odo.omega_radps = (right_mps - left_mps) / wheel_base_m;
     frame.odometry = odo;
     frame.stalled = (sip.stall_bumpers & (kStallLeft | kStallRight)) != 0;
+    frame.front_bumpers = (sip.stall_bumpers >> 9) & 0x7FU;  // bits 9-15
+    frame.rear_bumpers = (sip.stall_bumpers >> 1) & 0x7FU;   // bits 1-7
     for (const SonarReading& r : sip.sonar) {
       const double range_m = m.range_mm(r.range_raw) / 1000.0;
       const bool no_echo = r.range_raw == 0 || range_m >= sonar_max_m;
@@ -323,6 +326,14 @@ void P3dxDevice::write(const robot::DriveCommand& command) {
   if (stopped_ || !active_) return;
   const int v = static_cast<int>(std::lround(command.v_mps * 1000.0));
   const int w = static_cast<int>(std::lround(rad_to_deg(command.omega_radps)));
+  const auto& sip = client_->latest_sip();
+  if (command.firmware && command.heading_change_deg && sip) {
+    // The firmware holds the heading: HEAD in the robot's own odometry frame (the SIP's).
+    const double now_rad = model_->heading_rad(sip->th_raw);
+    client_->set_motion_heading(std::clamp(v, -kMaxVelMmps, kMaxVelMmps),
+                                motion::heading_setpoint_deg(now_rad, *command.heading_change_deg));
+    return;
+  }
   client_->set_motion(std::clamp(v, -kMaxVelMmps, kMaxVelMmps),
                       std::clamp(w, -kMaxRotDegps, kMaxRotDegps));
 }

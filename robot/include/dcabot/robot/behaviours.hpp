@@ -56,7 +56,8 @@ struct RecoveryTuning {
   double moving_fraction{0.1};  ///< measured speed below this x cruise counts as still
 };
 
-enum class BehaviourId { none, teleop, recovery, stop, avoid, wander };
+/// Stored in stream.bin as its number: append new ids last (bumpers is the last).
+enum class BehaviourId { none, teleop, recovery, stop, avoid, wander, bumpers };
 std::string_view behaviour_name(BehaviourId id);
 
 /// Turn direction shared by stop and avoid, latched until clear to avoid

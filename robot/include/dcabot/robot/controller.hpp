@@ -3,9 +3,11 @@
 // CycleRecord out (the command and everything sensed and classified on the
 // way). Time comes from the frame; the frame's ground truth is never read.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
+#include "dcabot/robot/aria_wander.hpp"
 #include "dcabot/robot/behaviours.hpp"
 #include "dcabot/robot/classifier.hpp"
 #include "dcabot/robot/localiser.hpp"
@@ -75,6 +77,7 @@ class Controller {
 
  private:
   Perception perception(const SensorFrame& frame) const;
+  Decision decide(const SensorFrame& frame);
 
   const config::RobotSpec& robot_;
   const config::SensorsSpec& sensors_;
@@ -83,6 +86,7 @@ class Controller {
   DeadReckoning odometry_;
   Localiser localiser_;
   Behaviours behaviours_;
+  std::optional<AriaWander> aria_;  ///< robot.controller.behaviour aria_wander
   Classifier classifier_;
   VisionResult seen_{};      ///< the latest image's, held between camera frames
   DriveCommand previous_{};  ///< last cycle's command (recovery compares with it)

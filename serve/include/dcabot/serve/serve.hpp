@@ -26,7 +26,7 @@ struct ServeOptions {
 struct ServeStatus {
   double t_s{0};                  ///< simulated time since the server started
   config::Pose2 true_pose{};      ///< ground truth in the pen frame
-  robot::DriveCommand command{};  ///< the command applied to the simulated robot
+  robot::DriveCommand command{};  ///< the firmware's ramped drive (v, omega) now
   double v_mps{0};                ///< measured by the simulated encoders
   double omega_radps{0};          ///< measured by the simulated encoders
   bool client{false};             ///< an ARCOS client is connected

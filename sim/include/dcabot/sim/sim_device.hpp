@@ -7,6 +7,10 @@
 // Encoders come every frame; laser and camera when due at their rates (scan k
 // at t = k / rate); sonar echoes fired since the previous frame, each stamped.
 // Collisions and time are outside Device.
+// A command with DriveCommand::firmware, or any ARCOS motion command given to
+// arcos(), runs through the firmware's motion control (motion::MotionControl)
+// from then on, fed by the device's own encoder odometry; otherwise the wheels
+// take the commanded velocities at once.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -14,8 +18,10 @@
 
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/spec.hpp"
+#include "dcabot/motion/arcos_motion.hpp"
 #include "dcabot/render/scene.hpp"
 #include "dcabot/robot_io/device.hpp"
+#include "dcabot/robot_io/wheel_odometry.hpp"
 #include "dcabot/sim/sensors.hpp"
 #include "dcabot/sim/world.hpp"
 
@@ -40,6 +46,11 @@ class SimDevice : public robot::Device {
   robot::SensorFrame read() override;
   void write(const robot::DriveCommand& command) override;
   void deactivate() noexcept override;
+  /// One ARCOS motion command (serve's client); switches on firmware motion control.
+  void arcos(const motion::Command& command);
+  const motion::MotionControl& firmware() const { return firmware_; }
+  /// The firmware's odometry (encoders integrated; the pen frame at the start pose).
+  const robot::WheelOdometry& firmware_odometry() const { return firmware_odometry_; }
 
   config::Pose2 true_pose() const { return world_.pose(); }
   double time_s() const { return world_.time_s(); }
@@ -59,6 +70,10 @@ class SimDevice : public robot::Device {
   std::optional<Rng> laser_noise_, sonar_noise_;
   std::unique_ptr<SimCamera> camera_;
   robot::DriveCommand command_{};
+  motion::MotionControl firmware_;
+  robot::WheelOdometry firmware_odometry_;
+  bool firmware_on_{false};
+  motion::Measured measured() const;
   std::int64_t laser_count_{0}, camera_count_{0}, sonar_count_{0};
 };
 

@@ -63,6 +63,10 @@ struct SensorFrame {
   std::vector<SonarEcho> sonar;  ///< echoes new since the last frame
   std::optional<CameraImage> camera;
   bool stalled{false};  ///< a wheel is pushing against something
+  /// Bumper segments pressed (bit i: segment i; the P3-DX's SIP carries them). The
+  /// simulated robot has no bumper ring: always 0 there.
+  unsigned front_bumpers{0};
+  unsigned rear_bumpers{0};
   /// Ground truth of a simulator at stamp_s (pen frame), for the recorder and
   /// the analysis only: the controller never reads it. Empty on a real robot.
   std::optional<config::Pose2> true_pose;
@@ -71,6 +75,13 @@ struct SensorFrame {
 struct DriveCommand {
   double v_mps{0};        ///< translational velocity, forward positive
   double omega_radps{0};  ///< rotational velocity, counter-clockwise positive
+  /// Steering as Aria's clients steer (the aria_wander behaviour): the robot's
+  /// own firmware executes the command (VEL v_mps; HEAD to the robot's heading
+  /// now plus heading_change_deg if set, else RVEL omega_radps), with its
+  /// acceleration ramps and heading controller. False (dcabot's behaviour):
+  /// the wheels take v_mps and omega_radps at once.
+  bool firmware{false};
+  std::optional<double> heading_change_deg{};  ///< with firmware: turn to (heading now + this)
   bool operator==(const DriveCommand&) const = default;
 };
 

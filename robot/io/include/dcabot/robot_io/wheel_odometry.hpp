@@ -21,6 +21,8 @@ class WheelOdometry {
   double x_m() const { return x_m_; }
   double y_m() const { return y_m_; }
   double heading_rad() const { return heading_rad_; }  ///< unwrapped
+  /// Distance the centre has travelled since the start, forward positive.
+  double travel_m() const { return travel_m_; }
   /// Measured over the last update (0 before two readings).
   double v_mps() const { return v_mps_; }
   double omega_radps() const { return omega_radps_; }
@@ -31,6 +33,7 @@ class WheelOdometry {
   double metres_per_tick_;
   double wheel_base_m_;
   double x_m_, y_m_, heading_rad_;
+  double travel_m_{0};
   double v_mps_{0}, omega_radps_{0}, left_mps_{0}, right_mps_{0};
   std::optional<EncoderReading> last_;
 };

@@ -59,6 +59,11 @@ class ArcosClient {
   void service(double wait_s);
   /// Desired motion; sent on change and refreshed by service().
   void set_motion(int v_mmps, int omega_degps);
+  /// Desired motion as Aria's action clients steer: VEL and HEAD (an absolute
+  /// heading in the robot's own odometry frame, held by its firmware).
+  void set_motion_heading(int v_mmps, int heading_deg);
+  /// Any command with an integer argument, sent now (MOVE, DHEAD, SETA, ...).
+  void send_command(std::uint8_t id, int argument);
   void estop();
   /// The stop sequence: STOP, VEL 0, RVEL 0, ENABLE 0, a wait for a SIP that
   /// says motors off (Aria pauses 100 ms here), CLOSE, then
@@ -94,6 +99,7 @@ class ArcosClient {
   int partial_filled_{0};
   int want_v_mmps_{0}, want_omega_degps_{0};
   int sent_v_mmps_{0}, sent_omega_degps_{0};
+  bool want_heading_{false}, sent_heading_{false};  ///< omega fields hold HEAD's degrees
   bool motion_sent_{false};
   Clock::time_point last_rx_{}, last_tx_{}, last_motion_tx_{};
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dcabot/motion/arcos_motion.hpp"
 #include "dcabot/p3dx/arcos_codec.hpp"
 
 namespace dcabot::p3dx {
@@ -70,8 +71,13 @@ struct ConfigReply {
   int host_baud_code{2};  ///< 0=9600 .. 2=38400 .. 4=115200
   int aux_baud_code{0};
   int watchdog_ms{2000};
-  int rot_vel_max_degps{300};
-  int trans_vel_max_mmps{1500};
+  // The current limits: the motion control's defaults (SETV, SETRV, SETA, SETRA change them).
+  int rot_vel_max_degps{static_cast<int>(motion::Limits{}.rot_vel_max_dps)};
+  int trans_vel_max_mmps{static_cast<int>(motion::Limits{}.trans_vel_max_mmps)};
+  int rot_accel_degps2{static_cast<int>(motion::Limits{}.rot_accel_dps2)};
+  int rot_decel_degps2{static_cast<int>(motion::Limits{}.rot_decel_dps2)};
+  int trans_accel_mmps2{static_cast<int>(motion::Limits{}.trans_accel_mmps2)};
+  int trans_decel_mmps2{static_cast<int>(motion::Limits{}.trans_decel_mmps2)};
   int ticks_mm{128};
   std::string firmware{"dcabot-sim"};
   bool operator==(const ConfigReply&) const = default;

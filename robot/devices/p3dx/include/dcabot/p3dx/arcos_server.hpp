@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "dcabot/motion/arcos_motion.hpp"
 #include "dcabot/p3dx/arcos_messages.hpp"
 #include "dcabot/p3dx/robot_model.hpp"
 #include "dcabot/p3dx/transport.hpp"
@@ -36,7 +37,8 @@ struct ServedState {
   std::vector<int> laser_mm;       ///< latest full scan (-90..90 deg, 1 deg), empty if none new
 };
 
-/// What the client asked the robot to do.
+/// What the client asked the robot to do, as velocities (VEL, RVEL, VEL2,
+/// STOP, ESTOP, ENABLE; the motion callback below carries every command).
 struct ServedCommand {
   double v_mps{0};
   double omega_radps{0};
@@ -73,6 +75,10 @@ struct SessionReport {
 struct ServerCallbacks {
   std::function<ServedState()> state;
   std::function<void(const ServedCommand&)> command;
+  /// Each motion command for the firmware's motion control (motion::MotionControl),
+  /// only while the motors are on and no e-stop holds (the limits always); a
+  /// STOP when the watchdog trips, and an ESTOP on ENABLE 0, CLOSE or a lost client.
+  std::function<void(const motion::Command&)> motion;
   /// Each command as it is processed: session number, name, integer argument (0 if none).
   std::function<void(std::uint64_t session, const std::string& name, int argument)> processed;
   std::function<void(const SessionReport&)> session_ended;
@@ -133,6 +139,8 @@ class ArcosServer {
   void send(const Bytes& bytes);
   void send_sip();
   void set_command(const ServedCommand& command);
+  void forward_motion(const Packet& packet, int arg);
+  void motion(motion::Op op, int arg = 0, int arg2 = 0);
   void check_watchdog(Clock::time_point now);
 };
 
