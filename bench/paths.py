@@ -6,8 +6,8 @@ file (pose and speed only; a served robot has no DCA).
 
   bench/paths.py RUN_DIR_OR_SERVE_CSV ... [--pen-m 3 --cell-m 0.1]
 
-A turn is a stretch of at least 0.3 s turning faster than 10 deg/s (sampled
-every 0.1 s); coverage is the share of the pen's cell_m squares that the
+A turn is a stretch of at least 0.3 s turning faster than 10 deg/s (a serve
+log samples once a second, so there each turning sample is a turn's second); coverage is the share of the pen's cell_m squares that the
 robot's centre entered (true pose); "still" is |v| < 10 mm/s.
 """
 import argparse
@@ -49,9 +49,15 @@ def turns(t, omega):
 
 
 def coverage(xs, ys, pen_m, cell_m):
+    """Cells entered, the path between samples walked in steps of a quarter cell."""
     n = int(round(pen_m / cell_m))
-    cells = {(min(n - 1, max(0, int(x / cell_m))), min(n - 1, max(0, int(y / cell_m))))
-             for x, y in zip(xs, ys)}
+    cells = set()
+    for i in range(len(xs)):
+        x0, y0 = (xs[i - 1], ys[i - 1]) if i else (xs[0], ys[0])
+        steps = max(1, int(math.hypot(xs[i] - x0, ys[i] - y0) / (cell_m / 4)))
+        for k in range(1, steps + 1):
+            x, y = x0 + (xs[i] - x0) * k / steps, y0 + (ys[i] - y0) * k / steps
+            cells.add((min(n - 1, max(0, int(x / cell_m))), min(n - 1, max(0, int(y / cell_m)))))
     return len(cells) / (n * n)
 
 
