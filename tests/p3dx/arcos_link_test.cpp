@@ -3,7 +3,10 @@
 // stop sequence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <mutex>
 #include <numbers>
 #include <thread>
 
@@ -337,6 +340,47 @@ TEST(ArcosLink, ServerCountsAndSkipsMalformedPackets) {
   EXPECT_EQ(stats.decode.bad_checksum, 1U);
   EXPECT_EQ(stats.decode.bad_length, 1U);
   EXPECT_EQ(stats.decode.unknown_id, 1U);
+}
+
+}  // namespace
+}  // namespace dcabot::p3dx
+
+namespace dcabot::p3dx {
+namespace {
+
+// Aria-style steering (behaviour aria_wander on a real robot): VEL and HEAD
+// go out together, on change and refreshed, and the server hands both to the
+// firmware's motion control as they arrived; RVEL replaces HEAD again.
+TEST(ArcosLinkHeading, SetMotionHeadingSendsVelAndHeadToTheFirmware) {
+  std::mutex mutex;
+  std::vector<motion::Command> got;
+  ServerOptions options;
+  options.port = 0;
+  ServerCallbacks callbacks;
+  callbacks.motion = [&](const motion::Command& c) {
+    std::lock_guard lock(mutex);
+    got.push_back(c);
+  };
+  ArcosServer server(options, callbacks);
+  std::atomic<bool> stop{false};
+  std::thread thread([&] { server.run(stop); });
+  {
+    ArcosClient client(connect_tcp("127.0.0.1", server.port(), 1.0), ClientOptions{});
+    client.connect();
+    client.enable_motors();
+    client.set_motion_heading(200, -30);
+    client.service(0.7);  // once on change, once refreshed after 0.5 s
+    client.set_motion(0, 0);
+    client.service(0.1);
+    client.disconnect();
+  }
+  stop = true;
+  thread.join();
+  std::lock_guard lock(mutex);
+  const auto count = [&](motion::Command c) { return std::count(got.begin(), got.end(), c); };
+  EXPECT_GE(count({motion::Op::vel, 200}), 2);
+  EXPECT_GE(count({motion::Op::head, -30}), 2);
+  EXPECT_GE(count({motion::Op::rvel, 0}), 1);
 }
 
 }  // namespace
