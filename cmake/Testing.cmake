@@ -4,8 +4,10 @@ include(GoogleTest)
 # can read shipped files (scenarios/, dca/examples/).
 function(dcabot_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  # tests/support/process_defaults.cpp: main's process-wide settings (fork-safe rendering).
+  add_executable(${name} ${T_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/process_defaults.cpp)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
+                                        opencv_core)
   target_compile_definitions(${name} PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   dcabot_set_warnings(${name})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
