@@ -13,6 +13,9 @@ option(DCABOT_WERROR "Treat warnings as errors" OFF)
 option(DCABOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DCABOT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DCABOT_BUILD_BENCH "Build the Google Benchmark targets" ON)
+# Each library's sources compiled in unity batches (CMAKE_UNITY_BUILD): the
+# headers are parsed once per batch, not once per file (README, How it is built).
+option(DCABOT_UNITY "Compile the libraries in unity batches" OFF)
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
@@ -37,6 +40,9 @@ endforeach()
 
 include(cmake/ModuleGraph.cmake)
 dcabot_check_module_links()
+if(DCABOT_UNITY)
+  include(cmake/Unity.cmake)
+endif()
 
 if(DCABOT_BUILD_TESTS)
   enable_testing()
