@@ -7,6 +7,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
-"$root/scripts/build.sh" "$root/build" -DDCABOT_BUILD_TESTS=OFF -DDCABOT_BUILD_BENCH=OFF
+# Unity batches: about half the compile's CPU time, the sweep's bytes unchanged (README).
+"$root/scripts/build.sh" "$root/build" -DDCABOT_BUILD_TESTS=OFF -DDCABOT_BUILD_BENCH=OFF \
+  -DDCABOT_UNITY=ON
 cd "$root"
 exec "$root/build/cli/dcabot" sweep experiments.yaml "$@"
