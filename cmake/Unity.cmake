@@ -15,6 +15,7 @@ foreach(entry IN LISTS DCABOT_MODULE_GRAPH)
   endif()
 endforeach()
 set(dcabot_unity_alone
+  "dca|dca/src/dca.cpp"                             # -Wsubobject-linkage once #included
   "robot|robot/src/mcl.cpp"                         # kPi, as behaviours.cpp
   "robot|robot/src/behaviours.cpp"                  # its deg_to_rad/rad_to_deg shadow units.hpp's
   "p3dx|robot/devices/p3dx/src/arcos_server.cpp"    # seconds(), as arcos_client.cpp
