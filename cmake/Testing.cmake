@@ -1,13 +1,15 @@
 include(GoogleTest)
 # dcabot_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2): one GoogleTest
 # executable whose tests ctest discovers; run from the source tree so tests
-# can read shipped files (scenarios/, dca/examples/).
+# can read shipped files (scenarios/, dca/examples/). Its tests carry the
+# labels `unit` and the module's, its folder's name (`ctest -L record`).
 function(dcabot_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   dcabot_set_warnings(${name})
+  get_filename_component(module ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+                       DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "unit;${module}")
 endfunction()
