@@ -1,7 +1,7 @@
 // What classifying a recorded run costs, per classifier kind (issue 17: a
 // replay of one classifier over one recorded 600 s run <= 0.2 s of CPU), and
 // what training the MLP on 10 runs' cycles costs once the runs are recorded.
-//   BM_ClassifierOnly/<kind>  robot::Classifier over the run's 6000 cycles alone
+//   BM_ClassifierOnly/<kind>  the kind's classify::Classifier over the run's 6000 cycles alone
 //   BM_ReplayStream/<kind>    dcabot's stream replay: classifier, run files, FP/FN score
 //   BM_TrainMlp               add_training_stream x 10 (60 000 cycles) + RPROP training
 // The recorded run is DCABOT_BENCH_RUN (a run folder of 600 s of the paper's
@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "dcabot/config/load.hpp"
 #include "dcabot/experiment/cycle_stream.hpp"
@@ -73,23 +74,28 @@ config::Config kind_config(ClassifierKind kind) {
 
 void BM_ClassifierOnly(benchmark::State& state) {
   const config::Config c = kind_config(static_cast<ClassifierKind>(state.range(0)));
-  const robot::ClassifierModels models = robot::ClassifierModels::load(c);
+  const classify::ClassifierModels models = classify::ClassifierModels::load(c);
   const CycleStream stream = read_cycle_stream(run_dir() / kStreamFile);
   std::uint64_t presented = 0;
+  std::vector<dca::Presentation> out;
   for (auto _ : state) {
-    robot::Classifier classifier(c, 7, &models);
+    const auto classifier = classify::make_classifier(c, 7, models);
     std::uint64_t k = 0;
-    for (const StreamRecord& r : stream.records)
-      presented +=
-          classifier.cycle(r.t_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, k++).size();
-    presented += classifier.finish(600).size();
+    for (const StreamRecord& r : stream.records) {
+      out.clear();
+      classifier->cycle({r.t_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, k++}, out);
+      presented += out.size();
+    }
+    out.clear();
+    classifier->finish(600, out);
+    presented += out.size();
   }
   benchmark::DoNotOptimize(presented);
 }
 
 void BM_ReplayStream(benchmark::State& state) {
   const config::Config c = kind_config(static_cast<ClassifierKind>(state.range(0)));
-  const robot::ClassifierModels models = robot::ClassifierModels::load(c);
+  const classify::ClassifierModels models = classify::ClassifierModels::load(c);
   const fs::path stream = run_dir() / kStreamFile;
   const RunSeeds seeds = replay_seeds(c, CycleStreamReader(stream).header(), std::nullopt);
   for (auto _ : state)

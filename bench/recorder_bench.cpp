@@ -1,8 +1,8 @@
 // What recording a run's files costs (issue 14: presentations.csv and
 // mcav.csv were 9 of a run's 11 MB). 600 s of control cycles (6000) are made
-// once by a Classifier on a random walk of signals, the antigen jumping among
+// once by the DCA on a random walk of signals, the antigen jumping among
 // 300 types (about 150 000 presentations of 300 types, as a real run), then timed:
-//   BM_RecordRun              the Recorder writing every per-cycle file of the run
+//   BM_RecordRun              the Recorder writing and scoring every per-cycle file of the run
 //   BM_PresentationRows       formatting presentations.csv alone
 //   BM_McavChangedTypes       mcav.csv as written now: the types presented since the last report
 //   BM_McavEveryType          mcav.csv as it was: every type seen so far at every report
@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "dcabot/analysis/run_files.hpp"
+#include "dcabot/classify/classifier.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/dca/mcav.hpp"
-#include "dcabot/robot/classifier.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "recorder.hpp"
 
@@ -44,7 +44,7 @@ const config::Config& bench_config() {
 const std::vector<Cycle>& cycles() {
   static const std::vector<Cycle> made = [] {
     std::vector<Cycle> out(kCycles);
-    robot::Classifier classifier(bench_config().dca, 7);
+    const auto classifier = classify::make_dca(bench_config().dca, 7);
     Rng rng(2007);
     double pamp = 0, danger = 0, safe = 50;
     int square = 150;
@@ -63,7 +63,8 @@ const std::vector<Cycle>& cycles() {
       r.antigen = 10000000000ULL + static_cast<std::uint64_t>(square);
       r.copies = 2 + static_cast<int>(rng.below(49));  // about a real run's 26 a cycle
       r.behaviour = robot::BehaviourId::wander;
-      r.presentations = classifier.cycle(r.t_s, {pamp, danger, safe}, r.antigen, r.copies, r.cycle);
+      classifier->cycle({r.t_s, {pamp, danger, safe}, r.antigen, r.copies, r.cycle},
+                        r.presentations);
       Cycle& c = out[static_cast<std::size_t>(k)];
       c.frame.stamp_s = r.t_s;
       c.frame.true_pose = config::Pose2{r.x_m + 0.01, r.y_m, r.heading_deg};
@@ -83,8 +84,9 @@ fs::path bench_dir() {
 void BM_RecordRun(benchmark::State& state) {
   const fs::path dir = bench_dir();
   std::size_t presented = 0;
+  const analysis::TheoreticalModel theory;  // every type normal: the scoring's cost is the same
   for (auto _ : state) {
-    Recorder recorder(bench_config(), dir, StreamHeader{});
+    Recorder recorder(bench_config(), dir, StreamHeader{}, theory);
     for (const Cycle& c : cycles()) recorder.cycle(c.frame, c.record);
     presented = recorder.finish(0).presentations;
   }

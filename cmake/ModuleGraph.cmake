@@ -9,7 +9,7 @@ set(DCABOT_MODULE_GRAPH
   "common|common||"
   "media|media|common|opencv,opencv_io,png"
   "dca|dca|common|"
-  "classify|classify|common,dca|fuzzylite,opencv"
+  "classify|classify|common,config,dca|fuzzylite,opencv"
   "config|config|common,dca|yaml-cpp,fmt"
   "robot_io|robot/io|common,config|"
   "robot|robot|classify,common,config,dca,media,robot_io|opencv"

@@ -1,7 +1,7 @@
 #include "dcabot/analysis/fpfn.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -23,35 +23,20 @@ std::string rate_field(const std::optional<double>& v) {
   return v ? format_fixed(*v, 6) : std::string();
 }
 
-/// A CSV written a row at a time to NAME.tmp, renamed to NAME by commit().
-class CsvFile {
- public:
-  CsvFile(std::filesystem::path path, std::string_view header)
-      : path_(std::move(path)), temp_(path_.string() + ".tmp"), out_(temp_, std::ios::binary) {
-    if (!out_) throw std::runtime_error("cannot write " + temp_.string());
-    out_ << header << '\n';
-  }
-  void row(const FpfnRow& r) {
-    line_.clear();
-    append_fpfn_row(line_, r);
-    out_ << line_;
-  }
-  void commit() {
-    out_.close();
-    if (!out_) throw std::runtime_error("write failed: " + temp_.string());
-    std::filesystem::rename(temp_, path_);
-  }
-
- private:
-  std::filesystem::path path_, temp_;
-  std::ofstream out_;
-  std::string line_;
-};
-
 }  // namespace
 
 std::string rate_text(const std::optional<double>& rate, int decimals) {
   return rate ? format_fixed(*rate, decimals) : std::string("undefined");
+}
+
+ReportClock::ReportClock(double period_s) : period_s_(period_s) {
+  if (!(period_s > 0)) throw std::invalid_argument("report period must be positive");
+}
+
+bool ReportClock::passed(double t_s) const { return t_s > next_s() + kTimeTolerance_s; }
+
+long ReportClock::reports_until(double end_s) const {
+  return static_cast<long>(std::floor(end_s / period_s_ + 1e-9));
 }
 
 FpfnTracker::FpfnTracker(const TheoreticalModel& theory, double mcav_threshold)
@@ -64,21 +49,12 @@ std::uint64_t& FpfnTracker::confusion_count(bool theory_anomalous, bool predicte
 
 void FpfnTracker::add(std::uint64_t antigen, int context) {
   ++presentations_;
-  auto [it, inserted] = types_.try_emplace(antigen);
-  TypeState& state = it->second;
-  auto predicted = [&] {
-    return static_cast<double>(state.mature) / static_cast<double>(state.presentations) >
-           threshold_;
-  };
-  if (inserted) {
-    const TheoreticalEntry* entry = theory_->find(antigen);
-    state.theory_anomalous = entry != nullptr && entry->anomalous == 1;
-  } else {
-    --confusion_count(state.theory_anomalous, predicted());
-  }
-  ++state.presentations;
-  if (context == 1) ++state.mature;
-  ++confusion_count(state.theory_anomalous, predicted());
+  const TheoreticalEntry* entry = theory_->find(antigen);
+  const bool theory_anomalous = entry != nullptr && entry->anomalous == 1;
+  // The type moves from the cell of its MCAV before this presentation to the one after.
+  if (const dca::McavEntry* before = mcav_.find(antigen))
+    --confusion_count(theory_anomalous, before->mcav() > threshold_);
+  ++confusion_count(theory_anomalous, mcav_.add(antigen, context).mcav() > threshold_);
 }
 
 FpfnRow FpfnTracker::row(double t_s) const {
@@ -90,7 +66,7 @@ FpfnRow FpfnTracker::row(double t_s) const {
   r.fn = fn_;
   r.fp_rate = rate(fp_, tn_);
   r.fn_rate = rate(fn_, tp_);
-  r.types_seen = types_.size();
+  r.types_seen = mcav_.entries().size();
   r.presentations = presentations_;
   return r;
 }
@@ -98,29 +74,28 @@ FpfnRow FpfnTracker::row(double t_s) const {
 FpfnScorer::FpfnScorer(const TheoreticalModel& theory, double mcav_threshold, double period_s,
                        double duration_s, RowSink on_row)
     : tracker_(theory, mcav_threshold),
-      period_s_(period_s),
-      reports_(period_s > 0 ? static_cast<long>(std::floor(duration_s / period_s + 1e-9)) : 0),
-      on_row_(std::move(on_row)) {
-  if (!(period_s > 0)) throw std::invalid_argument("report period must be positive");
-}
+      clock_(period_s),
+      reports_(clock_.reports_until(duration_s)),
+      on_row_(std::move(on_row)) {}
 
-void FpfnScorer::emit_until(double t_s) {
+void FpfnScorer::advance(double t_s) {
   // Report time k comes before a presentation that is later than it.
-  for (; next_report_ <= reports_; ++next_report_) {
-    const double report_s = static_cast<double>(next_report_) * period_s_;
-    if (t_s <= report_s + kTimeTolerance_s) return;
-    on_row_(tracker_.row(report_s));
-  }
+  for (; clock_.next_index() <= reports_ && clock_.passed(t_s); clock_.advance())
+    on_row_(tracker_.row(clock_.next_s()));
 }
 
 void FpfnScorer::add(double t_s, std::uint64_t antigen, int context) {
   if (t_s < last_t_s_) throw std::invalid_argument("presentations out of time order");
   last_t_s_ = t_s;
-  emit_until(t_s);
-  if (next_report_ <= reports_) tracker_.add(antigen, context);  // else after the last report
+  advance(t_s);
+  tracker_.add(antigen, context);
 }
 
-void FpfnScorer::finish() { emit_until(std::numeric_limits<double>::infinity()); }
+void FpfnScorer::finish(double end_s) {
+  const long last =
+      std::isfinite(end_s) ? std::min(reports_, clock_.reports_until(end_s)) : reports_;
+  for (; clock_.next_index() <= last; clock_.advance()) on_row_(tracker_.row(clock_.next_s()));
+}
 
 std::vector<FpfnRow> compute_fpfn(std::span<const PresentationRecord> presentations,
                                   AntigenSource source, const TheoreticalModel& theory,
@@ -172,35 +147,6 @@ std::vector<FpfnRow> parse_fpfn(std::string_view text, const std::string& name) 
 std::vector<FpfnRow> read_fpfn(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
   return parse_fpfn(read_file(file), file.string());
-}
-
-RunScore score_run(const std::filesystem::path& run_dir, const TheoreticalModel& theory,
-                   const config::AnalysisSpec& analysis, double duration_s, bool true_pose) {
-  RunScore score;
-  CsvFile robot_file(run_dir / "fpfn.csv", kFpfnHeader);
-  std::optional<CsvFile> true_file;
-  if (true_pose) true_file.emplace(run_dir / "fpfn_truepose.csv", kFpfnHeader);
-  FpfnScorer robot_scorer(theory, analysis.mcav_threshold, analysis.report_period_s, duration_s,
-                          [&](const FpfnRow& r) {
-                            robot_file.row(r);
-                            score.robot = r;
-                          });
-  std::optional<FpfnScorer> true_scorer;
-  if (true_pose)
-    true_scorer.emplace(theory, analysis.mcav_threshold, analysis.report_period_s, duration_s,
-                        [&](const FpfnRow& r) {
-                          true_file->row(r);
-                          score.true_pose = r;
-                        });
-  for_each_presentation(run_dir / "presentations.csv", [&](const PresentationRecord& p) {
-    robot_scorer.add(p.t_s, p.antigen, p.context);
-    if (true_scorer) true_scorer->add(p.t_s, p.true_antigen, p.context);
-  });
-  robot_scorer.finish();
-  if (true_scorer) true_scorer->finish();
-  robot_file.commit();
-  if (true_file) true_file->commit();
-  return score;
 }
 
 }  // namespace dcabot::analysis

@@ -1,46 +1,45 @@
-#include "dcabot/robot/classifier.hpp"
+#include "dcabot/classify/make.hpp"
 
+#include <stdexcept>
 #include <utility>
 
 #include "dcabot/classify/threshold.hpp"
+#include "dcabot/common/error.hpp"
 #include "dcabot/config/locations.hpp"
 
-namespace dcabot::robot {
-namespace {
+namespace dcabot::classify {
 
 using config::ClassifierKind;
 
-std::unique_ptr<classify::Classifier> make(const config::Config& c, std::uint64_t seed,
-                                           const ClassifierModels& models) {
+std::unique_ptr<Classifier> make_classifier(const config::Config& c, std::uint64_t seed,
+                                            const ClassifierModels& models) {
   const config::ClassifierSpec& spec = c.classifier;
   switch (spec.kind) {
     case ClassifierKind::dca:
-      return classify::make_dca(c.dca, seed);
+      return make_dca(c.dca, seed);
     case ClassifierKind::ddca: {
       dca::Params params = c.dca;
       params.variant = dca::Variant::deterministic;
-      return classify::make_dca(params, seed);
+      return make_dca(params, seed);
     }
     case ClassifierKind::threshold:
-      return classify::make_deciding(classify::make_threshold(
+      return make_deciding(make_threshold(
           {.pamp_min = spec.threshold.pamp_min, .safe_max = spec.threshold.safe_max}));
     case ClassifierKind::fuzzy:
       if (!models.fuzzy) throw std::logic_error("kind fuzzy without its rule base loaded");
-      return classify::make_deciding(classify::make_fuzzy(*models.fuzzy, spec.fuzzy.decision));
+      return make_deciding(make_fuzzy(*models.fuzzy, spec.fuzzy.decision));
     case ClassifierKind::mlp:
       if (!models.mlp) throw std::logic_error("kind mlp without its model loaded");
-      return classify::make_deciding(classify::make_mlp(*models.mlp));
+      return make_deciding(make_mlp(*models.mlp));
   }
   throw std::logic_error("unknown classifier kind");
 }
-
-}  // namespace
 
 ClassifierModels ClassifierModels::load(const config::Config& c) {
   ClassifierModels m;
   try {
     if (c.classifier.kind == ClassifierKind::fuzzy)
-      m.fuzzy.emplace(classify::FuzzyModel::from_file(c.classifier.fuzzy.rules));
+      m.fuzzy.emplace(FuzzyModel::from_file(c.classifier.fuzzy.rules));
   } catch (const InputError& e) {
     throw config::located_error(c, "classifier.fuzzy.rules", e.what());
   }
@@ -48,7 +47,7 @@ ClassifierModels ClassifierModels::load(const config::Config& c) {
     if (c.classifier.kind == ClassifierKind::mlp) {
       if (c.classifier.mlp.model.empty())
         throw InputError("kind mlp needs a trained model (dcabot train ... --out model.yml)");
-      m.mlp.emplace(classify::MlpModel::load(c.classifier.mlp.model));
+      m.mlp.emplace(MlpModel::load(c.classifier.mlp.model));
     }
   } catch (const InputError& e) {
     throw config::located_error(c, "classifier.mlp.model", e.what());
@@ -56,30 +55,4 @@ ClassifierModels ClassifierModels::load(const config::Config& c) {
   return m;
 }
 
-Classifier::Classifier(const dca::Params& params, std::uint64_t seed)
-    : impl_(classify::make_dca(params, seed)) {}
-
-Classifier::Classifier(const config::Config& config, std::uint64_t seed,
-                       const ClassifierModels* models) {
-  if (!models) {
-    own_ = std::make_shared<const ClassifierModels>(ClassifierModels::load(config));
-    models = own_.get();
-  }
-  impl_ = make(config, seed, *models);
-}
-
-const std::vector<dca::Presentation>& Classifier::cycle(double t_s, const dca::Signals& signals,
-                                                        dca::AntigenType antigen, int copies,
-                                                        std::uint64_t origin) {
-  presented_.clear();
-  impl_->cycle({t_s, signals, antigen, copies, origin}, presented_);
-  return presented_;
-}
-
-const std::vector<dca::Presentation>& Classifier::finish(double t_s) {
-  presented_.clear();
-  impl_->finish(t_s, presented_);
-  return presented_;
-}
-
-}  // namespace dcabot::robot
+}  // namespace dcabot::classify

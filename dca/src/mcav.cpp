@@ -7,15 +7,21 @@ double McavEntry::mcav() const {
                             : static_cast<double>(mature) / static_cast<double>(presentations);
 }
 
-void McavTable::add(AntigenType antigen, int context) {
+const McavEntry& McavTable::add(AntigenType antigen, int context) {
   McavEntry& entry = entries_[antigen];
   ++entry.presentations;
   if (context == 1) ++entry.mature;
+  return entry;
+}
+
+const McavEntry* McavTable::find(AntigenType antigen) const {
+  const auto it = entries_.find(antigen);
+  return it == entries_.end() ? nullptr : &it->second;
 }
 
 bool McavTable::anomalous(AntigenType antigen, double threshold) const {
-  const auto it = entries_.find(antigen);
-  return it != entries_.end() && it->second.mcav() > threshold;
+  const McavEntry* entry = find(antigen);
+  return entry != nullptr && entry->mcav() > threshold;
 }
 
 }  // namespace dcabot::dca

@@ -19,6 +19,45 @@
 
 namespace dcabot::experiment {
 
+StreamRecord stream_record(const robot::CycleRecord& r, const config::Pose2& true_pose) {
+  return {r.t_s,
+          r.pamp,
+          r.danger,
+          r.safe,
+          r.area_px,
+          r.v_mps,
+          r.omega_radps,
+          r.x_m,
+          r.y_m,
+          r.heading_deg,
+          true_pose.x_m,
+          true_pose.y_m,
+          true_pose.heading_deg,
+          r.antigen,
+          r.copies,
+          static_cast<std::int32_t>(r.behaviour),
+          0,
+          r.est_x_m,
+          r.est_y_m,
+          r.est_heading_deg};
+}
+
+robot::CycleRecord stream_cycle(const StreamRecord& s, std::uint64_t cycle,
+                                const config::RobotSpec& robot) {
+  robot::CycleRecord r =
+      robot::cycle_record(robot, {.cycle = cycle,
+                                  .t_s = s.t_s,
+                                  .area_px = s.area_px,
+                                  .danger = s.danger,
+                                  .safe = s.safe,
+                                  .v_mps = s.v_mps,
+                                  .omega_radps = s.omega_radps,
+                                  .dead_reckoned = {s.dr_x_m, s.dr_y_m, s.dr_heading_deg},
+                                  .believed = {s.est_x_m, s.est_y_m, s.est_heading_deg}});
+  r.behaviour = static_cast<robot::BehaviourId>(s.behaviour);
+  return r;
+}
+
 namespace {
 
 constexpr std::string_view kMagic{"DCASTRM\n", 8};

@@ -7,11 +7,10 @@
 
 namespace dcabot::experiment {
 
-DeviceHandle make_device(const config::Config& c, std::uint64_t world_seed,
-                         const render::Scene* scene) {
+DeviceHandle make_device(const config::Config& c, std::uint64_t world_seed) {
   DeviceHandle handle;
   if (c.device == config::DeviceKind::sim) {
-    auto device = std::make_unique<sim::SimDevice>(c, world_seed, sim::SimOptions{.scene = scene});
+    auto device = std::make_unique<sim::SimDevice>(c, world_seed);
     handle.sim = device.get();
     handle.device = std::move(device);
   } else {

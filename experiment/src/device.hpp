@@ -5,7 +5,6 @@
 #include <string>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/render/scene.hpp"
 #include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::sim {
@@ -28,8 +27,6 @@ struct DeviceHandle {
 std::string device_lines(const DeviceHandle& handle);
 
 /// config.device: a SimDevice seeded with world_seed, or a P3dxDevice.
-/// `scene`: the camera's scene built once (RunModel::scene()), or null.
-DeviceHandle make_device(const config::Config& c, std::uint64_t world_seed,
-                         const render::Scene* scene = nullptr);
+DeviceHandle make_device(const config::Config& c, std::uint64_t world_seed);
 
 }  // namespace dcabot::experiment

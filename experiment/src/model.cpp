@@ -3,7 +3,6 @@
 #include <stdexcept>
 
 #include "dcabot/p3dx/p3dx_device.hpp"
-#include "dcabot/sim/camera.hpp"
 
 namespace dcabot::experiment {
 
@@ -12,8 +11,7 @@ RunModel::RunModel(config::Config config, ModelOptions options)
       vision_(options.vision ? std::optional(robot::Vision::from_file(config_.robot.vision))
                              : std::nullopt),
       theory_(analysis::compute_theory(config_.scenario, config_.robot.antigen, config_.analysis)),
-      scene_(sim::scene_from_scenario(config_.scenario)),
-      classifier_models_(robot::ClassifierModels::load(config_)) {
+      classifier_models_(classify::ClassifierModels::load(config_)) {
   // The real robot's settings fail here, before any run folder exists.
   if (config_.device == config::DeviceKind::p3dx) p3dx::check_p3dx_config(config_);
   if (options.localisation && config_.robot.localisation.method == config::LocalisationMethod::mcl)

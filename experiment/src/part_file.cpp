@@ -62,4 +62,12 @@ void PartFile::commit() {
   if (ec) throw std::runtime_error("cannot rename " + part_.string() + ": " + ec.message());
 }
 
+void PartFile::discard() noexcept {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  buffer_.clear();
+  std::error_code ec;
+  fs::remove(part_, ec);
+}
+
 }  // namespace dcabot::experiment

@@ -27,6 +27,8 @@ class PartFile {
   void flush();
   /// flush(), close and rename NAME.part to NAME. Nothing may be appended after it.
   void commit();
+  /// Closes and removes NAME.part (a file that must not outlive a failed run). Never throws.
+  void discard() noexcept;
   /// Bytes appended so far.
   std::uint64_t size() const { return size_; }
   const std::filesystem::path& path() const { return path_; }

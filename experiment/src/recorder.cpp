@@ -15,28 +15,27 @@
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
 
-ReportClock::ReportClock(double period_s) : period_s_(period_s) {
-  if (!(period_s > 0)) throw std::invalid_argument("report period must be > 0");
-}
-
-bool ReportClock::tick(double t_s) {
-  if (!next_s_) next_s_ = t_s + period_s_;
-  const bool due = t_s >= *next_s_;
-  while (t_s >= *next_s_) *next_s_ += period_s_;
-  return due;
-}
-
-Recorder::Recorder(const config::Config& config, const fs::path& dir, const StreamHeader& header)
+Recorder::Recorder(const config::Config& config, const fs::path& dir, const StreamHeader& header,
+                   const analysis::TheoreticalModel& theory)
     : config_(config),
       signals_(dir / "signals.csv"),
       trajectory_(dir / "trajectory.csv"),
       presentations_(dir / "presentations.csv"),
       mcav_(dir / "mcav.csv"),
+      fpfn_(dir / "fpfn.csv"),
       stream_(dir / kStreamFile, header),
       estimate_(header.estimate),
-      report_clock_(config.analysis.report_period_s) {
+      score_(theory, config.analysis.mcav_threshold, config.analysis.report_period_s,
+             config.experiment.duration_s, [this](const analysis::FpfnRow& row) { report(row); }) {
   if (estimate_ && header.ground_truth) localisation_.emplace(dir);
   if (header.ground_truth) {
+    fpfn_true_.emplace(dir / "fpfn_truepose.csv");
+    score_true_.emplace(theory, config.analysis.mcav_threshold, config.analysis.report_period_s,
+                        config.experiment.duration_s, [this](const analysis::FpfnRow& row) {
+                          row_.clear();
+                          analysis::append_fpfn_row(row_, row);
+                          fpfn_true_->append(row_);
+                        });
     analysis::AreaCoverageOptions area;
     area.cell_m = config.analysis.truth_grid_mm / 1000.0;
     area_.emplace(analysis::make_world(config.scenario), config.robot.body, area);
@@ -47,6 +46,8 @@ Recorder::Recorder(const config::Config& config, const fs::path& dir, const Stre
       "\n");
   presentations_.append(std::string(analysis::kPresentationsHeader) + "\n");
   mcav_.append(std::string(kMcavHeader) + "\n");
+  for (PartFile* f : {&fpfn_, fpfn_true_ ? &*fpfn_true_ : nullptr})
+    if (f) f->append(std::string(analysis::kFpfnHeader) + "\n");
 }
 
 Recorder::~Recorder() {
@@ -58,6 +59,9 @@ void Recorder::cycle(const robot::SensorFrame& frame, const robot::CycleRecord& 
       frame.true_pose.value_or(config::Pose2{r.x_m, r.y_m, r.heading_deg});
   const std::uint64_t true_antigen =
       robot::antigen_id(config_.robot.antigen, true_pose.x_m, true_pose.y_m, true_pose.heading_deg);
+  // The report times before this cycle are complete.
+  score_.advance(r.t_s);
+  if (score_true_) score_true_->advance(r.t_s);
   // This cycle's copies enter the tissue before its cells migrate (Dca::cycle).
   if (r.copies > 0) in_tissue_[r.cycle] = {true_antigen, static_cast<std::uint64_t>(r.copies)};
   row_.clear();
@@ -76,29 +80,9 @@ void Recorder::cycle(const robot::SensorFrame& frame, const robot::CycleRecord& 
                               format_fixed(r.omega_radps, 4), r.copies, r.antigen, true_antigen,
                               robot::behaviour_name(r.behaviour)));
   add_presentations(r.presentations);
-  stream_.add({r.t_s,
-               r.pamp,
-               r.danger,
-               r.safe,
-               r.area_px,
-               r.v_mps,
-               r.omega_radps,
-               r.x_m,
-               r.y_m,
-               r.heading_deg,
-               true_pose.x_m,
-               true_pose.y_m,
-               true_pose.heading_deg,
-               r.antigen,
-               r.copies,
-               static_cast<std::int32_t>(r.behaviour),
-               0,
-               r.est_x_m,
-               r.est_y_m,
-               r.est_heading_deg});
+  stream_.add(stream_record(r, true_pose));
   ++recording_.cycles;
   recording_.last_t_s = r.t_s;
-  if (report_clock_.tick(r.t_s)) write_mcav_changes(r.t_s);
   if (r.t_s >= next_flush_s_) {  // at least once a second of the run's time
     flush();
     next_flush_s_ = std::floor(r.t_s) + 1.0;
@@ -114,20 +98,26 @@ void Recorder::add_presentations(const std::vector<dca::Presentation>& presentat
       if (--it->second.copies == 0) in_tissue_.erase(it);  // its cycle's last copy left
     }
     analysis::append_presentation_row(row_, {p.t_s, p.cell, p.antigen, p.context, true_antigen});
-    mcav_table_.add(p);
+    presentations_.append(row_);
+    row_.clear();
+    score_.add(p.t_s, p.antigen, p.context);
+    if (score_true_) score_true_->add(p.t_s, true_antigen, p.context);
     changed_.push_back(p.antigen);
   }
-  presentations_.append(row_);
   recording_.presentations += presentations.size();
 }
 
-void Recorder::write_mcav_changes(double t_s) {
+void Recorder::report(const analysis::FpfnRow& fpfn) {
+  row_.clear();
+  analysis::append_fpfn_row(row_, fpfn);
+  fpfn_.append(row_);
+  recording_.score = fpfn;
   std::sort(changed_.begin(), changed_.end());
   changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
-  const std::string t = format_fixed(t_s, 3);
+  const std::string t = format_fixed(fpfn.t_s, 3);
   row_.clear();
   for (const std::uint64_t antigen : changed_) {
-    const dca::McavEntry& entry = mcav_table_.entries().at(antigen);
+    const dca::McavEntry& entry = score_.mcav().entries().at(antigen);
     row_ += t;
     row_ += ',';
     row_ += std::to_string(antigen);
@@ -146,23 +136,28 @@ void Recorder::final_presentations(const std::vector<dca::Presentation>& present
 }
 
 void Recorder::flush() {
-  for (PartFile* f : {&signals_, &trajectory_, &presentations_, &mcav_}) f->flush();
+  for (PartFile* f : {&signals_, &trajectory_, &presentations_, &mcav_, &fpfn_}) f->flush();
+  if (fpfn_true_) fpfn_true_->flush();
   if (localisation_) localisation_->flush();
   stream_.flush();
 }
 
-Recording Recorder::finish(int collisions) {
+Recording Recorder::finish(int collisions, bool partial) {
   closed_ = true;
-  for (PartFile* f : {&signals_, &trajectory_, &presentations_, &mcav_}) f->commit();
+  const double end_s = partial ? recording_.last_t_s : config_.experiment.duration_s;
+  score_.finish(end_s);
+  if (score_true_) score_true_->finish(end_s);
+  for (PartFile* f : {&signals_, &trajectory_, &presentations_, &mcav_, &fpfn_}) f->commit();
+  if (fpfn_true_) fpfn_true_->commit();
   if (localisation_) {
     localisation_->commit();
     recording_.localisation = localisation_->errors();
   }
   stream_.finish(collisions);
-  recording_.antigen_types = mcav_table_.entries().size();
+  recording_.antigen_types = score_.mcav().entries().size();
   if (area_) recording_.area = area_->result();
   recording_.presented_types.clear();
-  for (const auto& [antigen, entry] : mcav_table_.entries())
+  for (const auto& [antigen, entry] : score_.mcav().entries())
     recording_.presented_types.push_back(antigen);
   return recording_;
 }
@@ -175,6 +170,8 @@ void Recorder::abandon() noexcept {
     } catch (...) {  // best effort: the run is failing already
     }
   }
+  fpfn_.discard();
+  if (fpfn_true_) fpfn_true_->discard();
   try {
     if (localisation_) localisation_->commit();
     stream_.abandon();

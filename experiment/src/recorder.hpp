@@ -1,14 +1,16 @@
 #pragma once
-// Records a run as it goes: each cycle's (frame, record) from the run loop
-// becomes a row of signals.csv and trajectory.csv, a record of stream.bin,
-// its presentations rows of presentations.csv, and, at each report time, the
-// MCAVs that changed in mcav.csv. Files are NAME.part until finish() (or
-// abandon()) renames them, and are flushed at least once a second of run time.
-// Memory is O(antigen types + antigen in the tissue), whatever the duration,
-// plus the coverage raster of the pen (two bytes per truth-grid cell). The
-// recorder scores nothing (the analysis does that from presentations.csv); it
-// does keep what the run covered: the cells the true body passed over and
-// the distinct antigen presented (the MCAV table's types).
+// Records and scores a run as it goes: each cycle's (frame, record) from the
+// run loop becomes a row of signals.csv and trajectory.csv, a record of
+// stream.bin, and its presentations rows of presentations.csv; the
+// presentations go straight into the scorer (analysis::FpfnScorer), whose
+// report times (analysis::ReportClock) give the rows of fpfn.csv (and of
+// fpfn_truepose.csv with ground truth) and the MCAVs that changed in mcav.csv,
+// read from the scorer's one MCAV table. Files are NAME.part until finish()
+// (or abandon()) renames them, and are flushed at least once a second of run
+// time. Memory is O(antigen types + antigen in the tissue), whatever the
+// duration, plus the coverage raster of the pen (two bytes per truth-grid
+// cell). It also keeps what the run covered: the cells the true body passed
+// over and the distinct antigen presented (the MCAV table's types).
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -18,8 +20,9 @@
 #include <vector>
 
 #include "dcabot/analysis/coverage.hpp"
+#include "dcabot/analysis/fpfn.hpp"
+#include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
-#include "dcabot/dca/mcav.hpp"
 #include "dcabot/experiment/cycle_stream.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/robot_io/device.hpp"
@@ -36,20 +39,6 @@ inline constexpr const char* kMcavHeader = "t_s,antigen,mcav,presentations";
 inline constexpr const char* kRecordedFiles[] = {"signals.csv", "trajectory.csv",
                                                  "presentations.csv", "mcav.csv", kStreamFile};
 
-/// "MCAVs about once a second": a report falls due after the first cycle at or
-/// after (first cycle's time + period), then on that grid; whole periods are
-/// skipped when cycles are sparse, so reports stay on the grid.
-class ReportClock {
- public:
-  explicit ReportClock(double period_s);
-  /// The cycle at t_s happened; true when a report falls due after it.
-  bool tick(double t_s);
-
- private:
-  double period_s_;
-  std::optional<double> next_s_;
-};
-
 /// Counts of what was recorded.
 struct Recording {
   std::uint64_t cycles{0};
@@ -65,15 +54,19 @@ struct Recording {
   /// robot: its trajectory.csv's "true" pose is the dead-reckoned one).
   std::optional<analysis::AreaCoverage> area;
   std::vector<std::uint64_t> presented_types;  ///< distinct robot antigen presented, ascending
+  std::optional<analysis::FpfnRow> score;      ///< fpfn.csv's last row (none: no report time)
 };
 
 class Recorder {
  public:
   /// Opens the files in `dir` (which exists) as NAME.part and writes their
   /// headers; the stream's header is `header` (its ground_truth says whether
-  /// frames carry the simulator's pose). `config` must outlive the recorder.
+  /// frames carry the simulator's pose, and so whether fpfn_truepose.csv is
+  /// written). Scores against `theory` with analysis.mcav_threshold and
+  /// analysis.report_period_s up to experiment.duration_s. `config` and
+  /// `theory` must outlive the recorder.
   Recorder(const config::Config& config, const std::filesystem::path& dir,
-           const StreamHeader& header);
+           const StreamHeader& header, const analysis::TheoreticalModel& theory);
   /// Abandons the files if neither finish() nor abandon() was called.
   ~Recorder();
   Recorder(const Recorder&) = delete;
@@ -85,10 +78,13 @@ class Recorder {
   void cycle(const robot::SensorFrame& frame, const robot::CycleRecord& record);
   /// The DCA's presentations at the end of the run (flush_at_end).
   void final_presentations(const std::vector<dca::Presentation>& presentations);
-  /// Every file flushed and renamed, stream.bin with its end block.
-  Recording finish(int collisions);
+  /// Every file flushed and renamed, stream.bin with its end block, the
+  /// score's rows up to the configured duration (`partial`: up to the last
+  /// recorded cycle, for a replay of a run cut short).
+  Recording finish(int collisions, bool partial = false);
   /// After an error or a stop: what was recorded, flushed and renamed, and
-  /// stream.bin without its end block (so it reads as cut short). Never throws.
+  /// stream.bin without its end block (so it reads as cut short); no fpfn
+  /// file (`dcabot replay --partial` scores the part). Never throws.
   void abandon() noexcept;
   const Recording& recording() const { return recording_; }
 
@@ -99,20 +95,22 @@ class Recorder {
     std::uint64_t copies{0};
   };
   void add_presentations(const std::vector<dca::Presentation>& presentations);
-  void write_mcav_changes(double t_s);
+  /// A report time of the robot's score: its fpfn.csv row and mcav.csv's changes.
+  void report(const analysis::FpfnRow& row);
   void flush();
 
   const config::Config& config_;
-  PartFile signals_, trajectory_, presentations_, mcav_;
+  PartFile signals_, trajectory_, presentations_, mcav_, fpfn_;
+  std::optional<PartFile> fpfn_true_;  ///< with ground truth
   CycleStreamWriter stream_;
-  bool estimate_;                                ///< trajectory.csv and stream.bin carry est_*
-  std::optional<LocalisationLog> localisation_;  ///< with estimate_ and ground truth
-  std::string row_;                              ///< reused row buffer
-  dca::McavTable mcav_table_;
-  std::vector<std::uint64_t> changed_;  ///< antigen presented since the last report
+  bool estimate_;                                   ///< trajectory.csv and stream.bin carry est_*
+  std::optional<LocalisationLog> localisation_;     ///< with estimate_ and ground truth
+  std::string row_;                                 ///< reused row buffer
+  analysis::FpfnScorer score_;                      ///< the robot's antigen: fpfn.csv, mcav.csv
+  std::optional<analysis::FpfnScorer> score_true_;  ///< the true pose's: fpfn_truepose.csv
+  std::vector<std::uint64_t> changed_;              ///< antigen presented since the last report
   std::unordered_map<std::uint64_t, InTissue> in_tissue_;  ///< by cycle (the copies' origin)
   std::optional<analysis::AreaTracker> area_;              ///< with ground truth
-  ReportClock report_clock_;
   double next_flush_s_{1.0};
   Recording recording_;
   bool closed_{false};

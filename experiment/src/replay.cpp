@@ -1,4 +1,4 @@
-// Replays of a recorded run: the stream through a bare Classifier, or the raw
+// Replays of a recorded run: the stream through a bare classifier, or the raw
 // sensors through a Controller; both go through the run loop into the
 // Recorder a run uses.
 #include "dcabot/experiment/replay.hpp"
@@ -8,14 +8,11 @@
 #include <cmath>
 #include <opencv2/core/utility.hpp>
 
+#include "dcabot/classify/make.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/train.hpp"
-#include "dcabot/robot/classifier.hpp"
 #include "dcabot/robot/controller.hpp"
-#include "dcabot/robot/vision.hpp"
-#include "dcabot/robot_io/antigen.hpp"
 #include "part_file.hpp"
 #include "recorder.hpp"
 #include "run_done.hpp"
@@ -71,32 +68,6 @@ RunKey replay_key(const config::Config& config, const StreamHeader& header) {
   return {static_cast<int>(std::lround(config.dca.migration_median)), header.key.run};
 }
 
-/// The cycle a Controller would have recorded, rebuilt from the stream with
-/// this configuration's antigen grid and PAMP scale (the same functions, so
-/// unchanged keys give the very same numbers).
-robot::CycleRecord cycle_record(const StreamRecord& s, std::uint64_t cycle,
-                                const config::Config& c) {
-  robot::CycleRecord r;
-  r.cycle = cycle;
-  r.t_s = s.t_s;
-  r.area_px = s.area_px;
-  r.pamp = robot::pamp_from_area(s.area_px, c.robot.vision.pamp_scale);
-  r.danger = s.danger;
-  r.safe = s.safe;
-  r.v_mps = s.v_mps;
-  r.omega_radps = s.omega_radps;
-  r.copies = s.copies;
-  r.x_m = s.dr_x_m;
-  r.y_m = s.dr_y_m;
-  r.heading_deg = s.dr_heading_deg;
-  r.est_x_m = s.est_x_m;
-  r.est_y_m = s.est_y_m;
-  r.est_heading_deg = s.est_heading_deg;
-  r.antigen = robot::antigen_id(c.robot.antigen, r.est_x_m, r.est_y_m, r.est_heading_deg);
-  r.behaviour = static_cast<robot::BehaviourId>(s.behaviour);
-  return r;
-}
-
 /// The recorded stream as a device: each read() is the next recorded cycle's
 /// frame (its time, and the simulator's pose when there was one); commands
 /// are ignored, since the recorded path is fixed.
@@ -127,7 +98,7 @@ StreamHeader output_header(const config::Config& config, const StreamHeader& rec
 
 /// The model's classifier files when `config` names the same ones, else null
 /// (the classifier loads its own: a replay with another classifier.kind).
-const robot::ClassifierModels* models_for(const RunModel& model, const config::Config& config) {
+const classify::ClassifierModels* models_for(const RunModel& model, const config::Config& config) {
   const config::ClassifierSpec &a = config.classifier, &b = model.config().classifier;
   const bool same =
       a.kind == b.kind && a.fuzzy.rules == b.fuzzy.rules && a.mlp.model == b.mlp.model;
@@ -172,37 +143,39 @@ RunSeeds replay_seeds(const config::Config& config, const StreamHeader& header,
 
 RunSummary replay_stream(const RunModel& model, const config::Config& config,
                          const fs::path& stream_file, const RunSeeds& seeds, const fs::path& out,
-                         bool partial, const robot::ClassifierModels* models) {
+                         bool partial, const classify::ClassifierModels* models) {
   const StreamInfo info = scan_stream(stream_file, partial);
   check_hash(info.header.config_hash, config, ReplayLevel::stream, "stream");
   check_length(stream_file, info, config, partial);
-  std::optional<robot::ClassifierModels> own;  // before any output: a bad file leaves nothing
+  std::optional<classify::ClassifierModels> own;  // before any output: a bad file leaves nothing
   if (!models) models = models_for(model, config);
-  if (!models) models = &own.emplace(robot::ClassifierModels::load(config));
+  if (!models) models = &own.emplace(classify::ClassifierModels::load(config));
   check_not_trained_on(config, models->mlp ? &*models->mlp : nullptr, seeds);
   prepare_output(out, config);
   CycleStreamReader reader(stream_file, partial);
   StreamDevice device(reader);
-  robot::Classifier classifier(config, seeds.dca, models);
-  Recorder recorder(config, out, output_header(config, info.header, seeds));
+  const std::unique_ptr<classify::Classifier> classifier =
+      classify::make_classifier(config, seeds.dca, *models);
+  Recorder recorder(config, out, output_header(config, info.header, seeds), model.theory());
   std::uint64_t cycle = 0;
   const CycleStep step = [&](const robot::SensorFrame&) {
-    robot::CycleRecord r = cycle_record(device.current(), cycle++, config);
+    robot::CycleRecord r = stream_cycle(device.current(), cycle++, config.robot);
     // As Controller::step: this cycle's signals and antigen, tagged with the cycle index.
-    r.presentations =
-        classifier.cycle(r.t_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, r.cycle);
+    classifier->cycle({r.t_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, r.cycle},
+                      r.presentations);
     return r;
   };
   run_loop(device, step, info.records,
            [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
              recorder.cycle(frame, record);
            });
-  recorder.final_presentations(
-      classifier.finish(partial ? info.last_t_s : config.experiment.duration_s));
-  const Recording recording = recorder.finish(info.header.collisions);
-  return score_and_mark(out, model.theory(), config, recording, info.header.collisions, seeds,
-                        info.header.ground_truth, false,
-                        partial ? std::optional(PartialRun{run_cycles(config)}) : std::nullopt);
+  std::vector<dca::Presentation> last;
+  classifier->finish(partial ? info.last_t_s : config.experiment.duration_s, last);
+  recorder.final_presentations(last);
+  const Recording recording = recorder.finish(info.header.collisions, partial);
+  return mark_run(out, model.theory(), config, recording, info.header.collisions, seeds,
+                  info.header.ground_truth, false,
+                  partial ? std::optional(PartialRun{run_cycles(config)}) : std::nullopt);
 }
 
 RunSummary replay_sensors(const RunModel& model, const config::Config& config,
@@ -220,15 +193,15 @@ RunSummary replay_sensors(const RunModel& model, const config::Config& config,
   robot::Controller controller(config, model.vision(), seeds.behaviour, seeds.dca,
                                models_for(model, config), model.localisation_map(),
                                seeds.localisation);
-  Recorder recorder(config, out, output_header(config, info.header, seeds));
+  Recorder recorder(config, out, output_header(config, info.header, seeds), model.theory());
   run_loop(device, controller_step(controller), info.records,
            [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
              recorder.cycle(frame, record);
            });
   recorder.final_presentations(controller.finish(config.experiment.duration_s));
   const Recording recording = recorder.finish(info.header.collisions);
-  return score_and_mark(out, model.theory(), config, recording, info.header.collisions, seeds,
-                        info.header.ground_truth, false);
+  return mark_run(out, model.theory(), config, recording, info.header.collisions, seeds,
+                  info.header.ground_truth, false);
 }
 
 RunSummary replay_run(const fs::path& run_dir, const fs::path& out, const ReplayOptions& options) {

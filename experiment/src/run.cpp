@@ -1,4 +1,4 @@
-// One run: device -> controller -> recorder, cycle by cycle, then the score.
+// One run: device -> controller -> recorder (which scores as it records), cycle by cycle.
 #include "dcabot/experiment/run.hpp"
 
 #include <fmt/format.h>
@@ -9,11 +9,12 @@
 #include <opencv2/core/utility.hpp>
 #include <optional>
 
+#include "dcabot/classify/mlp.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/config/locations.hpp"
 #include "dcabot/experiment/model.hpp"
-#include "dcabot/experiment/train.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/sim/sim_device.hpp"
 #include "device.hpp"
@@ -42,6 +43,17 @@ RunSeeds run_seeds(const config::Config& config, const RunKey& key) {
   return seeds;
 }
 
+void check_not_trained_on(const config::Config& config, const classify::MlpModel* model,
+                          const RunSeeds& seeds) {
+  if (!model) return;
+  const auto& trained = model->training_seeds();
+  if (std::find(trained.begin(), trained.end(), seeds.world) != trained.end())
+    throw config::located_error(
+        config, "classifier.mlp.model",
+        fmt::format("the network was trained on this run's world (seed {}): not an evaluation",
+                    seeds.world));
+}
+
 config::Config run_config(const config::Config& base, int median) {
   config::Config c = base;
   c.dca.migration_median = median;
@@ -55,12 +67,12 @@ fs::path run_folder(const RunKey& key) {
 namespace {
 
 /// The recording of a run that is going or was cut short: the files and the stop.
-RunSummary record_and_score(const RunModel& model, const config::Config& c, const RunKey& key,
-                            const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
+RunSummary record(const RunModel& model, const config::Config& c, const RunKey& key,
+                  const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
   const RunSeeds seeds = options.seeds ? *options.seeds : run_seeds(c, key);
   check_not_trained_on(c, model.classifier_models().mlp ? &*model.classifier_models().mlp : nullptr,
                        seeds);
-  DeviceHandle handle = make_device(c, seeds.world, &model.scene());
+  DeviceHandle handle = make_device(c, seeds.world);
   robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca,
                                &model.classifier_models(), model.localisation_map(),
                                seeds.localisation);
@@ -70,7 +82,7 @@ RunSummary record_and_score(const RunModel& model, const config::Config& c, cons
     header.sensors_hash = stream_config_hash(c, ReplayLevel::sensors);
     sensors.emplace(dir, header.sensors_hash);
   }
-  Recorder recorder(c, dir, header);
+  Recorder recorder(c, dir, header, model.theory());
   const std::uint64_t cycles = run_cycles(c);
   try {
     run_loop(
@@ -91,8 +103,8 @@ RunSummary record_and_score(const RunModel& model, const config::Config& c, cons
   Recording recording = recorder.finish(collisions);
   recording.device = device_lines(handle);
   if (sensors) sensors->finish();
-  return score_and_mark(dir, model.theory(), c, recording, collisions, seeds, header.ground_truth,
-                        options.record_sensors);
+  return mark_run(dir, model.theory(), c, recording, collisions, seeds, header.ground_truth,
+                  options.record_sensors);
 }
 
 }  // namespace
@@ -115,7 +127,7 @@ RunSummary run_one(const RunModel& model, const config::Config& c, const RunKey&
   clear_run_folder(dir);
   write_file_atomic(dir / "config.yaml", config::to_yaml(c));  // first: a cut run keeps it
   try {
-    return record_and_score(model, c, key, dir, options, hooks);
+    return record(model, c, key, dir, options, hooks);
   } catch (const std::exception& e) {
     if (!fs::exists(dir / kErrorFile)) write_error(dir, e.what(), {}, run_cycles(c));
     throw;

@@ -146,21 +146,18 @@ void write_error(const fs::path& dir, const std::string& what, const Recording& 
   }
 }
 
-RunSummary score_and_mark(const fs::path& dir, const analysis::TheoreticalModel& theory,
-                          const config::Config& config, const Recording& recording, int collisions,
-                          const RunSeeds& seeds, bool ground_truth, bool sensors,
-                          const std::optional<PartialRun>& partial) {
-  const double duration_s = partial ? recording.last_t_s : config.experiment.duration_s;
-  const analysis::RunScore score =
-      analysis::score_run(dir, theory, config.analysis, duration_s, ground_truth);
+RunSummary mark_run(const fs::path& dir, const analysis::TheoreticalModel& theory,
+                    const config::Config& config, const Recording& recording, int collisions,
+                    const RunSeeds& seeds, bool ground_truth, bool sensors,
+                    const std::optional<PartialRun>& partial) {
   RunSummary summary;
   summary.cycles = recording.cycles;
   summary.presentations = recording.presentations;
   summary.antigen_types = recording.antigen_types;
   summary.collisions = collisions;
-  if (score.robot) {
-    summary.final_fp_rate = score.robot->fp_rate;
-    summary.final_fn_rate = score.robot->fn_rate;
+  if (recording.score) {
+    summary.final_fp_rate = recording.score->fp_rate;
+    summary.final_fn_rate = recording.score->fn_rate;
   }
   std::vector<std::string> files{"config.yaml"};
   for (const char* f : kRecordedFiles) files.emplace_back(f);

@@ -39,16 +39,13 @@ struct PartialRun {
   std::uint64_t planned_cycles{0};  ///< cycles of the configured duration
 };
 
-/// The end a run and a replay share, after the recorder finished: scores
-/// presentations.csv into fpfn.csv (and fpfn_truepose.csv with ground truth)
-/// up to the configured duration (a partial run: up to its last cycle), then
+/// The end a run and a replay share, after the recorder finished (and scored):
 /// writes run.done (a partial run: run.partial, `partial: true`) with the
 /// recording's coverage (run_coverage.hpp; its area only with ground truth)
 /// and the manifest of every file. Returns the run's summary.
-RunSummary score_and_mark(const std::filesystem::path& dir,
-                          const analysis::TheoreticalModel& theory, const config::Config& config,
-                          const Recording& recording, int collisions, const RunSeeds& seeds,
-                          bool ground_truth, bool sensors,
-                          const std::optional<PartialRun>& partial = std::nullopt);
+RunSummary mark_run(const std::filesystem::path& dir, const analysis::TheoreticalModel& theory,
+                    const config::Config& config, const Recording& recording, int collisions,
+                    const RunSeeds& seeds, bool ground_truth, bool sensors,
+                    const std::optional<PartialRun>& partial = std::nullopt);
 
 }  // namespace dcabot::experiment

@@ -11,10 +11,8 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/config/locations.hpp"
 #include "dcabot/experiment/cycle_stream.hpp"
 #include "dcabot/experiment/model.hpp"
-#include "dcabot/robot/vision.hpp"
 #include "dcabot/robot_io/antigen.hpp"
 #include "process_pool.hpp"
 
@@ -35,10 +33,9 @@ void add_training_stream(const fs::path& stream_file, const config::Config& c,
     throw InputError(stream_file.string() + ": no true pose (a real robot's run) to label from");
   classify::FeatureWindow window(set.history);
   StreamRecord r;
-  while (reader.next(r)) {
-    const dca::Signals s{robot::pamp_from_area(r.area_px, c.robot.vision.pamp_scale), r.danger,
-                         r.safe};
-    const auto& row = window.push(s);
+  for (std::uint64_t cycle = 0; reader.next(r); ++cycle) {
+    const robot::CycleRecord recorded = stream_cycle(r, cycle, c.robot);  // as a replay sees it
+    const auto& row = window.push({recorded.pamp, recorded.danger, recorded.safe});
     set.rows.insert(set.rows.end(), row.begin(), row.end());
     const auto* entry =
         theory.find(robot::antigen_id(c.robot.antigen, r.true_x_m, r.true_y_m, r.true_heading_deg));
@@ -122,17 +119,6 @@ TrainResult train_mlp(const config::Config& config, const TrainOptions& options)
   classify::MlpModel::train(set, options.params).save(options.out);
   result.seeds = set.run_seeds;
   return result;
-}
-
-void check_not_trained_on(const config::Config& config, const classify::MlpModel* model,
-                          const RunSeeds& seeds) {
-  if (!model) return;
-  const auto& trained = model->training_seeds();
-  if (std::find(trained.begin(), trained.end(), seeds.world) != trained.end())
-    throw config::located_error(
-        config, "classifier.mlp.model",
-        fmt::format("the network was trained on this run's world (seed {}): not an evaluation",
-                    seeds.world));
 }
 
 }  // namespace dcabot::experiment

@@ -2,9 +2,6 @@
 
 #include <utility>
 
-#include "dcabot/common/units.hpp"
-#include "dcabot/robot_io/antigen.hpp"
-
 namespace dcabot::robot {
 
 Controller::Controller(const config::Config& config, std::uint64_t behaviour_seed,
@@ -12,7 +9,7 @@ Controller::Controller(const config::Config& config, std::uint64_t behaviour_see
     : Controller(config, Vision::from_file(config.robot.vision), behaviour_seed, dca_seed) {}
 
 Controller::Controller(const config::Config& config, Vision vision, std::uint64_t behaviour_seed,
-                       std::uint64_t dca_seed, const ClassifierModels* models,
+                       std::uint64_t dca_seed, const classify::ClassifierModels* models,
                        const LocalisationMap* map, std::uint64_t localisation_seed)
     : robot_(config.robot),
       sensors_(config.sensors),
@@ -20,8 +17,14 @@ Controller::Controller(const config::Config& config, Vision vision, std::uint64_
       signals_(config.robot.signals, static_cast<int>(config.sensors.sonar.transducers.size())),
       odometry_(config.robot.body, config.scenario.start),
       localiser_(config, map, localisation_seed),
-      behaviours_(config.robot.controller, behaviour_seed),
-      classifier_(config, dca_seed, models) {}
+      behaviours_(config.robot.controller, behaviour_seed) {
+  if (!models) {
+    own_models_ = std::make_shared<const classify::ClassifierModels>(
+        classify::ClassifierModels::load(config));
+    models = own_models_.get();
+  }
+  classifier_ = classify::make_classifier(config, dca_seed, *models);
+}
 
 Perception Controller::perception(const SensorFrame& frame) const {
   const auto points = obstacle_points(signals_.laser(), sensors_.laser.mount_x_m,
@@ -41,35 +44,33 @@ CycleRecord Controller::step(const SensorFrame& frame) {
   odometry_.update(frame);
   localiser_.update(odometry_, frame);
 
-  CycleRecord r;
-  r.cycle = cycle_;
-  r.t_s = frame.stamp_s;
-  r.area_px = seen_.area_px;
-  r.pamp = seen_.pamp;
-  r.danger = signals_.danger();
-  r.safe = signals_.safe();
-  r.v_mps = odometry_.v_mps();
-  r.omega_radps = odometry_.omega_radps();
-  r.x_m = odometry_.x_m();
-  r.y_m = odometry_.y_m();
-  r.heading_deg = odometry_.heading_deg();
   const Estimate believed = localiser_.estimate(odometry_);
-  r.est_x_m = believed.x_m;
-  r.est_y_m = believed.y_m;
-  r.est_heading_deg = believed.heading_deg;
-  r.antigen = antigen_id(robot_.antigen, r.est_x_m, r.est_y_m, r.est_heading_deg);
-  const config::ControllerSpec& c = robot_.controller;
-  r.copies = antigen_copies(r.v_mps, rad_to_deg(r.omega_radps), c.v_max_mps, c.omega_max_dps);
+  CycleRecord r = cycle_record(
+      robot_, {.cycle = cycle_,
+               .t_s = frame.stamp_s,
+               .area_px = seen_.area_px,
+               .danger = signals_.danger(),
+               .safe = signals_.safe(),
+               .v_mps = odometry_.v_mps(),
+               .omega_radps = odometry_.omega_radps(),
+               .dead_reckoned = {odometry_.x_m(), odometry_.y_m(), odometry_.heading_deg()},
+               .believed = {believed.x_m, believed.y_m, believed.heading_deg}});
 
   // Classify (never steers), then decide.
-  r.presentations =
-      classifier_.cycle(frame.stamp_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, cycle_);
+  classifier_->cycle({r.t_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, r.cycle},
+                     r.presentations);
   const Decision decision = behaviours_.decide(perception(frame));
   r.command = decision.command;
   r.behaviour = decision.winner;
   previous_ = decision.command;
   ++cycle_;
   return r;
+}
+
+std::vector<dca::Presentation> Controller::finish(double t_s) {
+  std::vector<dca::Presentation> presented;
+  classifier_->finish(t_s, presented);
+  return presented;
 }
 
 }  // namespace dcabot::robot

@@ -36,10 +36,8 @@ SimDevice::SimDevice(const config::Config& config, std::uint64_t world_seed, Sim
   }
   steps_per_control_ = *steps;
   if (options.camera) {
-    camera_ = options.scene ? std::make_unique<SimCamera>(*options.scene, config.sensors.camera,
-                                                          config.sim.render_threads)
-                            : std::make_unique<SimCamera>(config.scenario, config.sensors.camera,
-                                                          config.sim.render_threads);
+    camera_ = std::make_unique<SimCamera>(config.scenario, config.sensors.camera,
+                                          config.sim.render_threads);
   }
 }
 

@@ -142,30 +142,53 @@ TEST(AnalysisFpfn, ScorerEmitsEachRowAsSoonAsItIsKnown) {
   EXPECT_THROW(FpfnScorer(theory, 0.6, 0.0, 4.0, [](const FpfnRow&) {}), std::invalid_argument);
 }
 
-TEST(AnalysisFpfn, ScoreRunReadsPresentationsAndWritesBothFiles) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("dcabot_fpfn_score_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  write_file_atomic(dir / "presentations.csv", presentation_records_csv(small_stream()));
-  config::AnalysisSpec analysis;
-  analysis.mcav_threshold = 0.6;
-  analysis.report_period_s = 1.0;
-  const RunScore score = score_run(dir, small_theory(), analysis, 4.0, true);
-  const auto expected =
-      compute_fpfn(small_stream(), AntigenSource::robot, small_theory(), 0.6, 1.0, 4.0);
-  EXPECT_EQ(read_file(dir / "fpfn.csv"), fpfn_csv(expected));
-  EXPECT_EQ(read_file(dir / "fpfn_truepose.csv"),
-            fpfn_csv(compute_fpfn(small_stream(), AntigenSource::true_pose, small_theory(), 0.6,
-                                  1.0, 4.0)));
-  ASSERT_TRUE(score.robot && score.true_pose);
-  EXPECT_EQ(score.robot->presentations, 14u);
-  EXPECT_DOUBLE_EQ(*score.robot->fp_rate, 1.0 / 3.0);
-  std::filesystem::remove(dir / "fpfn_truepose.csv");
-  EXPECT_FALSE(score_run(dir, small_theory(), analysis, 0.5, false).robot);  // no report time
-  EXPECT_FALSE(std::filesystem::exists(dir / "fpfn_truepose.csv"));
-  EXPECT_EQ(read_file(dir / "fpfn.csv"), std::string(kFpfnHeader) + "\n");
-  std::filesystem::remove_all(dir);
+TEST(AnalysisFpfn, FinishStopsAtTheEndGiven) {
+  // A run cut short at 2.5 s: its rows are those of t = 1 and 2 only (a replay --partial).
+  const TheoreticalModel theory = small_theory();
+  std::vector<FpfnRow> rows;
+  FpfnScorer scorer(theory, 0.6, 1.0, 4.0, [&](const FpfnRow& r) { rows.push_back(r); });
+  for (const auto& p : small_stream())
+    if (p.t_s <= 2.5) scorer.add(p.t_s, p.antigen, p.context);
+  scorer.finish(2.5);
+  const auto whole = compute_fpfn(small_stream(), AntigenSource::robot, theory, 0.6, 1.0, 4.0);
+  ASSERT_EQ(rows.size(), 2U);
+  EXPECT_EQ(fpfn_csv(rows), fpfn_csv(std::span(whole).first(2)));
+  scorer.finish();  // then the rest up to the duration, as if nothing more came
+  EXPECT_EQ(rows.size(), 4U);
+  EXPECT_EQ(rows[3].presentations, 9U);
+}
+
+TEST(AnalysisFpfn, TheScorersMcavTableIsTheDcasTable) {
+  // The table the score classifies by is dca::McavTable, with every presentation added.
+  const TheoreticalModel theory = small_theory();
+  FpfnScorer scorer(theory, 0.6, 1.0, 4.0, [](const FpfnRow&) {});
+  dca::McavTable expected;
+  for (const auto& p : small_stream()) {
+    scorer.add(p.t_s, p.antigen, p.context);
+    expected.add(p.antigen, p.context);
+  }
+  ASSERT_EQ(scorer.mcav().entries().size(), 4U);
+  for (const auto& [antigen, entry] : expected.entries()) {
+    EXPECT_EQ(scorer.mcav().find(antigen)->presentations, entry.presentations);
+    EXPECT_EQ(scorer.mcav().find(antigen)->mature, entry.mature);
+  }
+  EXPECT_EQ(scorer.mcav().find(kA)->mcav(), 2.0 / 4.0);  // 0.5 (1), 2.5 (0, 0), 4.5 (1)
+}
+
+TEST(ReportClock, KTimesThePeriodWithPresentationsOnATimeCountingForIt) {
+  ReportClock clock(0.5);
+  EXPECT_EQ(clock.next_s(), 0.5);
+  EXPECT_FALSE(clock.passed(0.5));          // a presentation at the report time counts for it
+  EXPECT_FALSE(clock.passed(0.5 + 1e-10));  // within rounding
+  EXPECT_TRUE(clock.passed(0.5 + 1e-6));
+  clock.advance();
+  EXPECT_EQ(clock.next_s(), 1.0);
+  EXPECT_EQ(clock.next_index(), 2);
+  EXPECT_EQ(clock.reports_until(600.0), 1200);
+  EXPECT_EQ(clock.reports_until(0.49), 0);
+  EXPECT_EQ(ReportClock(0.1).reports_until(0.3), 3);  // 0.3 / 0.1 = 2.9999999999999996
+  EXPECT_THROW(ReportClock(0.0), std::invalid_argument);
+  EXPECT_THROW(ReportClock(-1.0), std::invalid_argument);
 }
 
 TEST(AnalysisFpfn, UndefinedRateHasOneText) {

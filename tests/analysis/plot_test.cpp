@@ -52,7 +52,12 @@ void write_run(const fs::path& dir, const TheoreticalModel& theory, std::uint64_
   }
   write_file_atomic(dir / "trajectory.csv", trajectory_csv(path));
   write_file_atomic(dir / "presentations.csv", presentation_records_csv(presented));
-  score_run(dir, theory, config::AnalysisSpec{}, 60.0, true);  // threshold 0.6, a report a second
+  for (const AntigenSource source : {AntigenSource::robot, AntigenSource::true_pose}) {
+    const config::AnalysisSpec a;  // threshold 0.6, a report a second
+    write_file_atomic(
+        dir / (source == AntigenSource::robot ? "fpfn.csv" : "fpfn_truepose.csv"),
+        fpfn_csv(compute_fpfn(presented, source, theory, a.mcav_threshold, a.report_period_s, 60)));
+  }
 }
 
 TEST(AnalysisPlot, MapAndTruthFiguresAndScripts) {

@@ -1,7 +1,7 @@
-// robot::Classifier runs the kind config.classifier.kind names: kind dca is
-// the DCA of before, ddca the dDCA whatever dca.variant says, and the
-// deciding kinds present each cycle's copies with their verdict (cell -1).
-#include "dcabot/robot/classifier.hpp"
+// make_classifier runs the kind config.classifier.kind names: kind dca is
+// the DCA of the dca section, ddca the dDCA whatever dca.variant says, and
+// the deciding kinds present each cycle's copies with their verdict (cell -1).
+#include "dcabot/classify/make.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/dca/mcav.hpp"
 
-namespace dcabot::robot {
+namespace dcabot::classify {
 namespace {
 
 const std::filesystem::path kRoot = DCABOT_SOURCE_DIR;
@@ -40,14 +40,20 @@ std::vector<Cycle> known_stream() {
 std::vector<dca::Presentation> run(Classifier& c) {
   std::vector<dca::Presentation> all;
   std::uint64_t origin = 0;
-  for (const Cycle& x : known_stream()) {
-    const auto& p = c.cycle(x.t_s, x.s, x.antigen, x.copies, origin++);
-    all.insert(all.end(), p.begin(), p.end());
-  }
-  const auto& p = c.finish(30);
-  all.insert(all.end(), p.begin(), p.end());
+  for (const Cycle& x : known_stream()) c.cycle({x.t_s, x.s, x.antigen, x.copies, origin++}, all);
+  c.finish(30, all);
   return all;
 }
+
+/// config.classifier.kind with its files loaded.
+struct ByKind {
+  ByKind(const config::Config& c, std::uint64_t seed)
+      : models(ClassifierModels::load(c)), classifier(make_classifier(c, seed, models)) {}
+  ClassifierModels models;
+  std::unique_ptr<Classifier> classifier;
+};
+std::vector<dca::Presentation> run(ByKind& c) { return run(*c.classifier); }
+std::vector<dca::Presentation> run(std::unique_ptr<Classifier> c) { return run(*c); }
 
 bool same(const std::vector<dca::Presentation>& a, const std::vector<dca::Presentation>& b) {
   if (a.size() != b.size()) return false;
@@ -66,31 +72,31 @@ std::map<dca::AntigenType, double> mcavs(const std::vector<dca::Presentation>& p
   return out;
 }
 
-TEST(RobotClassifier, KindDcaIsTheDcaOfTheDcaSection) {
+TEST(MakeClassifier, KindDcaIsTheDcaOfTheDcaSection) {
   for (const char* variant : {"classic", "deterministic"}) {
     const config::Config c =
         config_with(std::string("dca: {cells: 30, variant: ") + variant + "}\n");
-    Classifier by_kind(c, 11), direct(c.dca, 11);
-    const auto a = run(by_kind), b = run(direct);
+    ByKind by_kind(c, 11);
+    const auto a = run(by_kind), b = run(make_dca(c.dca, 11));
     EXPECT_GT(a.size(), 100U);
     EXPECT_TRUE(same(a, b)) << variant;
   }
 }
 
-TEST(RobotClassifier, KindDdcaIsTheDeterministicDcaWhateverTheVariant) {
+TEST(MakeClassifier, KindDdcaIsTheDeterministicDcaWhateverTheVariant) {
   const config::Config c = config_with("classifier: {kind: ddca}\ndca: {variant: classic}\n");
   dca::Params params = c.dca;
   params.variant = dca::Variant::deterministic;
-  Classifier by_kind(c, 5), ddca(params, 5), classic(c.dca, 5);
+  ByKind by_kind(c, 5);
   const auto a = run(by_kind);
-  EXPECT_TRUE(same(a, run(ddca)));
-  EXPECT_FALSE(same(a, run(classic)));
+  EXPECT_TRUE(same(a, run(make_dca(params, 5))));
+  EXPECT_FALSE(same(a, run(make_dca(c.dca, 5))));
 }
 
-TEST(RobotClassifier, KindThresholdPresentsEveryCopyWithItsVerdict) {
+TEST(MakeClassifier, KindThresholdPresentsEveryCopyWithItsVerdict) {
   const config::Config c =
       config_with("classifier: {kind: threshold, threshold: {pamp_min: 50, safe_max: 10}}\n");
-  Classifier classifier(c, 1);
+  ByKind classifier(c, 1);
   const auto ps = run(classifier);
   std::size_t copies = 0;
   for (const Cycle& x : known_stream()) copies += static_cast<std::size_t>(x.copies);
@@ -105,19 +111,18 @@ TEST(RobotClassifier, KindThresholdPresentsEveryCopyWithItsVerdict) {
   EXPECT_EQ(m.at(3), 0.0);
 }
 
-TEST(RobotClassifier, KindFuzzyReadsTheRuleBaseItNames) {
+TEST(MakeClassifier, KindFuzzyReadsTheRuleBaseItNames) {
   const config::Config c = config_with("classifier: {kind: fuzzy}\n");
   const ClassifierModels models = ClassifierModels::load(c);
   ASSERT_TRUE(models.fuzzy.has_value());
   EXPECT_FALSE(models.mlp.has_value());
-  Classifier classifier(c, 1, &models);
-  const auto m = mcavs(run(classifier));
+  const auto m = mcavs(run(make_classifier(c, 1, models)));
   EXPECT_EQ(m.at(1), 1.0);
   EXPECT_EQ(m.at(2), 0.0);
   EXPECT_EQ(m.at(3), 0.0);
 }
 
-TEST(RobotClassifier, MissingFilesAreNamedAtTheirKey) {
+TEST(MakeClassifier, MissingFilesAreNamedAtTheirKey) {
   const auto message = [](const std::string& yaml) {
     try {
       ClassifierModels::load(config_with(yaml));
@@ -136,4 +141,4 @@ TEST(RobotClassifier, MissingFilesAreNamedAtTheirKey) {
 }
 
 }  // namespace
-}  // namespace dcabot::robot
+}  // namespace dcabot::classify

@@ -1,37 +1,128 @@
-// The recorder's report clock: MCAV snapshots about once a second of cycle time.
+// The recorder scores as it records: fpfn.csv and fpfn_truepose.csv come from
+// the presentations as they arrive, on the one report clock that mcav.csv
+// shares, and equal what the analysis computes from presentations.csv.
 #include "recorder.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
 #include <vector>
+
+#include "../analysis/scenarios.hpp"
+#include "dcabot/analysis/run_files.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/robot_io/antigen.hpp"
+#include "folders.hpp"
 
 namespace dcabot::experiment {
 namespace {
 
-std::vector<double> due_times(ReportClock clock, const std::vector<double>& times) {
-  std::vector<double> due;
-  for (double t : times)
-    if (clock.tick(t)) due.push_back(t);
-  return due;
+namespace fs = std::filesystem;
+const fs::path kRoot = DCABOT_SOURCE_DIR;
+
+std::uint64_t type(int segment) { return robot::encode_antigen({1, 0, segment}); }
+
+// Square 1's segments 0 (anomalous) and 3 (normal).
+analysis::TheoreticalModel two_types() {
+  analysis::TheoreticalModel t;
+  for (int s : {0, 3}) {
+    analysis::TheoreticalEntry e;
+    e.antigen = type(s);
+    e.square_x = 1;
+    e.segment = s;
+    e.anomalous = s == 0 ? 1 : 0;
+    t.entries.push_back(e);
+  }
+  std::sort(t.entries.begin(), t.entries.end(),
+            [](const auto& a, const auto& b) { return a.antigen < b.antigen; });
+  return t;
 }
 
-TEST(ReportClock, FirstReportOnePeriodAfterTheFirstCycleThenOnTheGrid) {
-  std::vector<double> times;
-  for (int k = 0; k < 60; ++k) times.push_back(0.1 * k);  // 0.0 .. 5.9 s at 10 Hz
-  const auto due = due_times(ReportClock(1.0), times);
-  ASSERT_EQ(due.size(), 5U);  // 1.0, 2.0, ..., 5.0 (0.1 * k is not exact: >= the grid point)
-  for (std::size_t i = 0; i < due.size(); ++i) EXPECT_NEAR(due[i], 1.0 + i, 0.1 + 1e-9);
+config::Config three_seconds() {
+  config::Config c = config::load_config(kRoot / "experiments.yaml", {"experiment.duration_s=3"});
+  c.scenario = analysis::testing::pen(3.0, 3.0);
+  return c;
 }
 
-TEST(ReportClock, SparseCyclesSkipWholePeriodsAndStayOnTheGrid) {
-  // Grid 1.5, 2.5, 3.5, 4.5: due at 3.2 (1.5 and 2.5 skipped), 3.6 (3.5) and 4.5 (4.5 itself).
-  const auto due = due_times(ReportClock(1.0), {0.5, 3.2, 3.6, 4.5});
-  EXPECT_EQ(due, (std::vector<double>{3.2, 3.6, 4.5}));
+/// 30 cycles at 10 Hz (t = 0.1 .. 3.0): A = type(0) presents mature at 0.5 and
+/// semi-mature at 1.5, B = type(3) mature at 1.5 and semi-mature at the end (3.0).
+Recorder& record(Recorder& recorder, bool stop_early = false) {
+  for (int k = 1; k <= 30; ++k) {
+    robot::SensorFrame frame;
+    frame.stamp_s = 0.1 * k;
+    robot::CycleRecord r;
+    r.cycle = static_cast<std::uint64_t>(k - 1);
+    r.t_s = frame.stamp_s;
+    r.x_m = 1.5, r.y_m = 1.5;
+    frame.true_pose = config::Pose2{r.x_m, r.y_m, 0};
+    if (k == 5) r.presentations.push_back({r.t_s, 0, type(0), 0, 1});
+    if (k == 15) {
+      r.presentations.push_back({r.t_s, 1, type(3), 0, 1});
+      r.presentations.push_back({r.t_s, 2, type(0), 0, 0});
+    }
+    recorder.cycle(frame, r);
+    if (stop_early && k == 25) return recorder;
+  }
+  recorder.final_presentations({{3.0, 3, type(3), 0, 0}});
+  return recorder;
 }
 
-TEST(ReportClock, RejectsANonPositivePeriod) {
-  EXPECT_THROW(ReportClock(0.0), std::invalid_argument);
-  EXPECT_THROW(ReportClock(-1.0), std::invalid_argument);
+TEST(Recorder, ScoresAsItRecordsOnTheReportClockMcavCsvShares) {
+  const fs::path dir = testing::temp_dir("recorder", "scores");
+  fs::create_directories(dir);
+  const config::Config c = three_seconds();
+  const analysis::TheoreticalModel theory = two_types();
+  Recorder recorder(c, dir, stream_header(c, {30, 0}, {1, 2, 3, 4}, true), theory);
+  const Recording recording = record(recorder).finish(0);
+  // Hand-computed: t = 1 A 1/1 TP; t = 2 A 1/2 FN, B 1/1 FP; t = 3 B 1/2 TN.
+  EXPECT_EQ(read_file(dir / "fpfn.csv"),
+            "t_s,fp_rate,fn_rate,tp,fp,tn,fn,types_seen,presentations\n"
+            "1.000,,0.000000,1,0,0,0,1,1\n"
+            "2.000,1.000000,1.000000,0,1,0,1,2,3\n"
+            "3.000,0.000000,1.000000,0,0,1,1,2,4\n");
+  const std::string a = std::to_string(type(0)), b = std::to_string(type(3));
+  EXPECT_EQ(read_file(dir / "mcav.csv"), "t_s,antigen,mcav,presentations\n1.000," + a +
+                                             ",1.000000,1\n2.000," + a + ",0.500000,2\n2.000," + b +
+                                             ",1.000000,1\n3.000," + b + ",0.500000,2\n");
+  // The same as the analysis computes from the file the recorder wrote.
+  const auto presented = analysis::read_presentations(dir / "presentations.csv");
+  for (const auto source : {analysis::AntigenSource::robot, analysis::AntigenSource::true_pose})
+    EXPECT_EQ(read_file(dir / (source == analysis::AntigenSource::robot ? "fpfn.csv"
+                                                                        : "fpfn_truepose.csv")),
+              analysis::fpfn_csv(analysis::compute_fpfn(presented, source, theory, 0.6, 1.0, 3.0)));
+  ASSERT_TRUE(recording.score.has_value());
+  EXPECT_EQ(recording.score->t_s, 3.0);
+  EXPECT_EQ(recording.score->presentations, 4U);
+  EXPECT_EQ(recording.presented_types, (std::vector<std::uint64_t>{type(0), type(3)}));
+  fs::remove_all(dir);
+}
+
+TEST(Recorder, APartialFinishScoresUpToTheLastCycleAndAnAbandonLeavesNoScore) {
+  const fs::path dir = testing::temp_dir("recorder", "partial");
+  fs::create_directories(dir);
+  const config::Config c = three_seconds();
+  const analysis::TheoreticalModel theory = two_types();
+  {
+    Recorder recorder(c, dir, stream_header(c, {30, 0}, {1, 2, 3, 4}, false), theory);
+    const Recording recording = record(recorder, true).finish(0, true);  // last cycle 2.5 s
+    EXPECT_EQ(read_file(dir / "fpfn.csv"),
+              "t_s,fp_rate,fn_rate,tp,fp,tn,fn,types_seen,presentations\n"
+              "1.000,,0.000000,1,0,0,0,1,1\n"
+              "2.000,1.000000,1.000000,0,1,0,1,2,3\n");
+    EXPECT_FALSE(fs::exists(dir / "fpfn_truepose.csv"));  // no ground truth
+    EXPECT_EQ(recording.score->t_s, 2.0);
+  }
+  {
+    Recorder recorder(c, dir, stream_header(c, {30, 0}, {1, 2, 3, 4}, true), theory);
+    fs::remove(dir / "fpfn.csv");
+    record(recorder, true).abandon();
+  }
+  EXPECT_TRUE(fs::exists(dir / "presentations.csv"));
+  for (const char* name : {"fpfn.csv", "fpfn.csv.part", "fpfn_truepose.csv.part"})
+    EXPECT_FALSE(fs::exists(dir / name)) << name;
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // A run's coverage in its run.done: kept by the recorder as the run goes,
-// written by score_and_mark, read back by merge (run_coverage.hpp).
+// written by mark_run, read back by merge (run_coverage.hpp).
 #include "run_coverage.hpp"
 
 #include <gtest/gtest.h>
@@ -65,7 +65,7 @@ RunDoneCoverage recorded_coverage(const fs::path& dir, bool ground_truth) {
   const analysis::TheoreticalModel theory = five_types();
   Recording recording;
   {
-    Recorder recorder(c, dir, stream_header(c, {30, 0}, seeds, ground_truth));
+    Recorder recorder(c, dir, stream_header(c, {30, 0}, seeds, ground_truth), theory);
     const std::vector<std::uint64_t> presented{type(1, 0), type(1, 1), type(1, 1), type(1, 3),
                                                type(-1, 0)};
     for (int k = 0; k <= 10; ++k) {
@@ -84,7 +84,7 @@ RunDoneCoverage recorded_coverage(const fs::path& dir, bool ground_truth) {
   }
   EXPECT_EQ(recording.presented_types.size(), 4U);
   EXPECT_TRUE(std::is_sorted(recording.presented_types.begin(), recording.presented_types.end()));
-  score_and_mark(dir, theory, c, recording, 0, seeds, ground_truth, false);
+  mark_run(dir, theory, c, recording, 0, seeds, ground_truth, false);
   EXPECT_TRUE(verify_run(dir)) << verify_run(dir).problem;
   const auto read = read_run_coverage(dir);
   EXPECT_TRUE(read.has_value());

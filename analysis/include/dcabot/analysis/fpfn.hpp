@@ -10,16 +10,16 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "dcabot/analysis/run_files.hpp"
 #include "dcabot/analysis/theory.hpp"
-#include "dcabot/config/spec.hpp"
+#include "dcabot/dca/mcav.hpp"
 
 namespace dcabot::analysis {
 
@@ -38,51 +38,70 @@ struct FpfnRow {
 /// A rate for people: `decimals` fixed decimals, or "undefined".
 std::string rate_text(const std::optional<double>& rate, int decimals);
 
-/// Confusion counts kept up to date one presentation at a time (O(1) amortised).
+/// The report times of analysis.report_period_s, k * period_s for k = 1, 2, ...:
+/// the one clock of fpfn.csv and mcav.csv. A presentation at t_s counts for
+/// report time t when t_s <= t (+1e-9 s for rounding).
+class ReportClock {
+ public:
+  /// std::invalid_argument unless period_s > 0.
+  explicit ReportClock(double period_s);
+  /// The next report time.
+  double next_s() const { return static_cast<double>(next_) * period_s_; }
+  /// 1 for the first report time, and so on.
+  long next_index() const { return next_; }
+  /// True when a presentation at t_s comes after the next report time.
+  bool passed(double t_s) const;
+  void advance() { ++next_; }
+  /// The number of report times at or before end_s.
+  long reports_until(double end_s) const;
+
+ private:
+  double period_s_;
+  long next_{1};
+};
+
+/// Confusion counts kept up to date one presentation at a time, over the one
+/// MCAV table (dca::McavTable) of the presentations counted.
 class FpfnTracker {
  public:
   FpfnTracker(const TheoreticalModel& theory, double mcav_threshold);
   void add(std::uint64_t antigen, int context);
   FpfnRow row(double t_s) const;
+  const dca::McavTable& mcav() const { return mcav_; }
 
  private:
-  struct TypeState {
-    std::uint64_t presentations{0};
-    std::uint64_t mature{0};
-    bool theory_anomalous{false};
-  };
   /// The confusion-matrix count (TP, FN, FP or TN) of a theoretical and a predicted class.
   std::uint64_t& confusion_count(bool theory_anomalous, bool predicted_anomalous);
 
   const TheoreticalModel* theory_;
   double threshold_;
-  std::unordered_map<std::uint64_t, TypeState> types_;
+  dca::McavTable mcav_;
   std::uint64_t tp_{0}, fp_{0}, tn_{0}, fn_{0}, presentations_{0};
 };
 
-/// FP/FN rows of the report times k * period_s for k = 1 .. floor(duration_s /
-/// period_s), from presentations fed in non-decreasing time order; a
-/// presentation at t_s counts for report time t when t_s <= t (+1e-9 s for
-/// rounding). Each row goes to `on_row` as soon as it is known, so memory is
-/// O(antigen types) whatever the duration.
+/// FP/FN rows of the report times (ReportClock) up to duration_s, from
+/// presentations fed in non-decreasing time order. Each row goes to `on_row`
+/// as soon as it is known (before the first presentation later than its
+/// time), so memory is O(antigen types) whatever the duration.
 class FpfnScorer {
  public:
   using RowSink = std::function<void(const FpfnRow&)>;
   /// std::invalid_argument unless period_s > 0.
   FpfnScorer(const TheoreticalModel& theory, double mcav_threshold, double period_s,
              double duration_s, RowSink on_row);
+  /// Emits the rows of the report times before t_s (a cycle at t_s began).
+  void advance(double t_s);
   /// std::invalid_argument when t_s is before the previous presentation's.
   void add(double t_s, std::uint64_t antigen, int context);
-  /// Emits the rows of the report times not emitted yet.
-  void finish();
+  /// Emits the rows of the report times up to end_s (at most duration_s) not emitted yet.
+  void finish(double end_s = std::numeric_limits<double>::infinity());
+  /// The MCAV table of every presentation added.
+  const dca::McavTable& mcav() const { return tracker_.mcav(); }
 
  private:
-  void emit_until(double t_s);
-
   FpfnTracker tracker_;
-  double period_s_;
+  ReportClock clock_;
   long reports_;
-  long next_report_{1};
   double last_t_s_{-1e300};
   RowSink on_row_;
 };
@@ -102,18 +121,5 @@ void append_fpfn_row(std::string& out, const FpfnRow& row);
 std::string fpfn_csv(std::span<const FpfnRow> rows);
 std::vector<FpfnRow> parse_fpfn(std::string_view text, const std::string& name);
 std::vector<FpfnRow> read_fpfn(const std::filesystem::path& file);
-
-/// The last rows of a scored run (none when it is shorter than one report period).
-struct RunScore {
-  std::optional<FpfnRow> robot;      ///< fpfn.csv's last row
-  std::optional<FpfnRow> true_pose;  ///< fpfn_truepose.csv's (when scored)
-};
-
-/// Scores a recorded run after the fact: reads run_dir/presentations.csv
-/// (streamed) and writes run_dir/fpfn.csv and, with `true_pose`,
-/// run_dir/fpfn_truepose.csv (each to a temporary name, then renamed), with
-/// analysis.report_period_s and analysis.mcav_threshold up to duration_s.
-RunScore score_run(const std::filesystem::path& run_dir, const TheoreticalModel& theory,
-                   const config::AnalysisSpec& analysis, double duration_s, bool true_pose);
 
 }  // namespace dcabot::analysis

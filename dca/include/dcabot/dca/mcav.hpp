@@ -16,9 +16,12 @@ struct McavEntry {
 /// Ordered by antigen type, so iteration (and every CSV built from it) is sorted.
 class McavTable {
  public:
-  void add(AntigenType antigen, int context);
-  void add(const Presentation& p) { add(p.antigen, p.context); }
+  /// Counts one presentation; returns its type's entry after it.
+  const McavEntry& add(AntigenType antigen, int context);
+  const McavEntry& add(const Presentation& p) { return add(p.antigen, p.context); }
   const std::map<AntigenType, McavEntry>& entries() const { return entries_; }
+  /// The type's entry, or null when it was never presented.
+  const McavEntry* find(AntigenType antigen) const;
   /// Anomalous when MCAV > threshold (the paper: 0.6; equal counts as normal).
   bool anomalous(AntigenType antigen, double threshold) const;
 

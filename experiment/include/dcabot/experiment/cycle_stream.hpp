@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/experiment/run.hpp"
+#include "dcabot/experiment/run_key.hpp"
+#include "dcabot/robot/cycle_record.hpp"
 
 namespace dcabot::experiment {
 
@@ -46,6 +47,17 @@ struct StreamRecord {
   double est_heading_deg{0};   ///< [0, 360)
   bool operator==(const StreamRecord&) const = default;
 };
+
+/// A cycle as the stream keeps it: the record's numbers and the true pose
+/// (the dead-reckoned one without ground truth).
+StreamRecord stream_record(const robot::CycleRecord& record, const config::Pose2& true_pose);
+
+/// The cycle a Controller recorded, rebuilt from the stream by
+/// robot::cycle_record with `robot`'s antigen grid and PAMP scale (the same
+/// function, so unchanged keys give the very same numbers), its behaviour as
+/// recorded; no command and no presentations.
+robot::CycleRecord stream_cycle(const StreamRecord& record, std::uint64_t cycle,
+                                const config::RobotSpec& robot);
 
 /// The stream's text header: where it came from and how to replay it.
 struct StreamHeader {

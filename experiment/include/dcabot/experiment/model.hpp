@@ -10,9 +10,8 @@
 #include <optional>
 
 #include "dcabot/analysis/theory.hpp"
+#include "dcabot/classify/make.hpp"
 #include "dcabot/config/spec.hpp"
-#include "dcabot/render/scene.hpp"
-#include "dcabot/robot/classifier.hpp"
 #include "dcabot/robot/localiser.hpp"
 #include "dcabot/robot/vision.hpp"
 
@@ -42,10 +41,8 @@ class RunModel {
   /// The vision pipeline trained on robot.vision.training_image; std::logic_error
   /// for a model built without it.
   const robot::Vision& vision() const;
-  /// The camera's scene of the scenario (walls, boxes, cylinders, floor, light).
-  const render::Scene& scene() const { return scene_; }
   /// What config().classifier.kind reads, loaded once (InputError at the key if bad).
-  const robot::ClassifierModels& classifier_models() const { return classifier_models_; }
+  const classify::ClassifierModels& classifier_models() const { return classifier_models_; }
   /// The map and likelihood field of robot.localisation.method mcl, built once
   /// for every run; null with dead reckoning (or a model built without it).
   const robot::LocalisationMap* localisation_map() const { return localisation_map_.get(); }
@@ -54,8 +51,7 @@ class RunModel {
   config::Config config_;
   std::optional<robot::Vision> vision_;  ///< before theory_: a bad image fails at once
   analysis::TheoreticalModel theory_;
-  render::Scene scene_;
-  robot::ClassifierModels classifier_models_;
+  classify::ClassifierModels classifier_models_;
   std::unique_ptr<const robot::LocalisationMap> localisation_map_;
 };
 

@@ -41,7 +41,7 @@ RunSeeds replay_seeds(const config::Config& config, const StreamHeader& header,
                       std::optional<std::uint64_t> dca_seed);
 
 /// The stream replay: the recorded cycles of `stream_file` through the run
-/// loop with a bare robot::Classifier of config.classifier.kind (the same
+/// loop with a bare classify::Classifier of config.classifier.kind (the same
 /// order, inputs and origin tags as the Controller's) and the run's Recorder,
 /// writing the same files as run_one into `out`. `models`: the classifier's
 /// loaded files (null: the model's when they are config's, else loaded here). `config` is the
@@ -51,7 +51,7 @@ RunSeeds replay_seeds(const config::Config& config, const StreamHeader& header,
 RunSummary replay_stream(const RunModel& model, const config::Config& config,
                          const std::filesystem::path& stream_file, const RunSeeds& seeds,
                          const std::filesystem::path& out, bool partial = false,
-                         const robot::ClassifierModels* models = nullptr);
+                         const classify::ClassifierModels* models = nullptr);
 
 /// The sensors replay: the recorded frames of `run_dir` through a Controller
 /// (vision, signals, dead reckoning, DCA), writing the same files into `out`.

@@ -1,7 +1,7 @@
 #pragma once
 // One run of the experiment: a device (simulated or real), the controller, and
-// the recorder that writes the run folder as the run goes (DESIGN.md section
-// 6); the analysis scores it afterwards from what was recorded.
+// the recorder that writes and scores the run folder as the run goes
+// (DESIGN.md section 6).
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -10,28 +10,24 @@
 #include <string>
 
 #include "dcabot/config/spec.hpp"
+#include "dcabot/experiment/run_key.hpp"
+
+namespace dcabot::classify {
+class MlpModel;
+}
 
 namespace dcabot::experiment {
 
 class RunModel;
 
-struct RunKey {
-  int median{30};  ///< migration median (integer CSM units: folder M030)
-  int run{0};      ///< run index within the median
-  bool operator==(const RunKey&) const = default;
-};
-
-/// The seeds of one run, one per purpose, all derived from experiment.seed.
-/// Independent pairing: each depends on (median, run). Paired: the world's
-/// and behaviour's on the run index only, so every median sees the same path.
-struct RunSeeds {
-  std::uint64_t world{0};         ///< sensor noise, encoder errors
-  std::uint64_t behaviour{0};     ///< wander's random turns
-  std::uint64_t dca{0};           ///< thresholds and antigen assignment
-  std::uint64_t localisation{0};  ///< the particle filter's draws (robot.localisation: mcl)
-  bool operator==(const RunSeeds&) const = default;
-};
+/// Independent pairing: each seed depends on (median, run). Paired: the
+/// world's and behaviour's on the run index only.
 RunSeeds run_seeds(const config::Config& config, const RunKey& key);
+
+/// InputError when kind mlp's network was trained on `seeds`' world: its
+/// score would not be an evaluation (a run and a replay check it first).
+void check_not_trained_on(const config::Config& config, const classify::MlpModel* model,
+                          const RunSeeds& seeds);
 
 /// The base configuration with dca.migration.median set to the run's median.
 config::Config run_config(const config::Config& base, int median);
@@ -98,8 +94,8 @@ class RunStopped : public std::runtime_error {
 /// replaced) into `dir`: config.yaml first, then signals.csv,
 /// trajectory.csv, presentations.csv, mcav.csv and stream.bin written as the
 /// run goes (NAME.part until the end, flushed at least once a second of run
-/// time), then fpfn.csv and fpfn_truepose.csv scored from presentations.csv,
-/// then run.done. On an error or a stop the recording so far keeps its final
+/// time), fpfn.csv and fpfn_truepose.csv scored from the presentations as
+/// they come, then run.done. On an error or a stop the recording so far keeps its final
 /// names, error.txt says what happened, there is no run.done, and the
 /// exception goes on.
 RunSummary run_one(const RunModel& model, const RunKey& key, const std::filesystem::path& dir,

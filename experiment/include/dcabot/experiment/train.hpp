@@ -51,9 +51,4 @@ struct TrainResult {
 /// the classifier). InputError when the set holds one class only.
 TrainResult train_mlp(const config::Config& config, const TrainOptions& options);
 
-/// InputError when kind mlp's network was trained on `seeds`' world: its
-/// score would not be an evaluation.
-void check_not_trained_on(const config::Config& config, const classify::MlpModel* model,
-                          const RunSeeds& seeds);
-
 }  // namespace dcabot::experiment

@@ -3,11 +3,13 @@
 // CycleRecord out (the command and everything sensed and classified on the
 // way). Time comes from the frame; the frame's ground truth is never read.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "dcabot/classify/make.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/robot/behaviours.hpp"
-#include "dcabot/robot/classifier.hpp"
+#include "dcabot/robot/cycle_record.hpp"
 #include "dcabot/robot/localiser.hpp"
 #include "dcabot/robot/odometry.hpp"
 #include "dcabot/robot/signals.hpp"
@@ -15,29 +17,6 @@
 #include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::robot {
-
-/// Everything one control cycle sensed, decided and classified.
-struct CycleRecord {
-  std::uint64_t cycle{0};  ///< 0-based index, also the DCA origin tag of its antigen
-  double t_s{0};           ///< frame time
-  double pamp{0};          ///< 0..100, held between camera images
-  double danger{0};        ///< 0..100
-  double safe{0};          ///< 0..100
-  double area_px{0};       ///< largest pink region of the latest image
-  double v_mps{0};         ///< measured (encoders or firmware odometry)
-  double omega_radps{0};   ///< measured
-  int copies{0};           ///< equation 2
-  dca::AntigenType antigen{0};
-  double x_m{0};  ///< dead-reckoned pose, pen frame
-  double y_m{0};
-  double heading_deg{0};  ///< [0, 360)
-  double est_x_m{0};      ///< the believed pose (robot.localisation; the antigen's), pen frame
-  double est_y_m{0};
-  double est_heading_deg{0};                     ///< [0, 360)
-  DriveCommand command{};                        ///< what the robot is to drive
-  BehaviourId behaviour{BehaviourId::none};      ///< the layer that won
-  std::vector<dca::Presentation> presentations;  ///< made in this cycle
-};
 
 class Controller {
  public:
@@ -52,18 +31,18 @@ class Controller {
   /// must outlive the controller). With method mcl, `map` is the scenario's
   /// (shared; null: built here) and `localisation_seed` derive_seed(run seed, "localisation").
   Controller(const config::Config& config, Vision vision, std::uint64_t behaviour_seed,
-             std::uint64_t dca_seed, const ClassifierModels* models = nullptr,
+             std::uint64_t dca_seed, const classify::ClassifierModels* models = nullptr,
              const LocalisationMap* map = nullptr, std::uint64_t localisation_seed = 0);
   Controller(config::Config&&, std::uint64_t, std::uint64_t) = delete;  // would dangle
   Controller(config::Config&&, Vision, std::uint64_t, std::uint64_t,
-             const ClassifierModels* = nullptr, const LocalisationMap* = nullptr,
+             const classify::ClassifierModels* = nullptr, const LocalisationMap* = nullptr,
              std::uint64_t = 0) = delete;
 
   /// One control cycle on the device's latest frame.
   CycleRecord step(const SensorFrame& frame);
 
   /// End of the run: the classifier's final presentations (the DCA's with flush_at_end).
-  std::vector<dca::Presentation> finish(double t_s) { return classifier_.finish(t_s); }
+  std::vector<dca::Presentation> finish(double t_s);
 
   /// Tele-operation (ControllerSpec.teleop): drive `command` until until_s.
   void set_teleop(const DriveCommand& command, double until_s) {
@@ -83,7 +62,8 @@ class Controller {
   DeadReckoning odometry_;
   Localiser localiser_;
   Behaviours behaviours_;
-  Classifier classifier_;
+  std::shared_ptr<const classify::ClassifierModels> own_models_;  ///< when loaded here
+  std::unique_ptr<classify::Classifier> classifier_;              ///< config.classifier.kind
   VisionResult seen_{};      ///< the latest image's, held between camera frames
   DriveCommand previous_{};  ///< last cycle's command (recovery compares with it)
   std::uint64_t cycle_{0};

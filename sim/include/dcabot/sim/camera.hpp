@@ -20,7 +20,7 @@ class SimCamera {
   /// `render_threads` goes to llvmpipe as LP_NUM_THREADS (SimSpec.render_threads).
   SimCamera(const config::ScenarioSpec& scenario, const config::CameraSpec& spec,
             int render_threads);
-  /// The same over a scene built once (experiment::RunModel::scene()).
+  /// The same over a scene built already.
   SimCamera(const render::Scene& scene, const config::CameraSpec& spec, int render_threads);
   robot::CameraImage capture(const config::Pose2& pose, double stamp_s);
   const config::CameraSpec& spec() const { return spec_; }

@@ -25,9 +25,6 @@ class SimCamera;
 
 struct SimOptions {
   bool camera{true};  ///< false: no OpenGL context, frames carry no image
-  /// The scenario's render scene built once (experiment::RunModel); null:
-  /// the camera builds its own. Must outlive the device's construction.
-  const render::Scene* scene{nullptr};
 };
 
 class SimDevice : public robot::Device {

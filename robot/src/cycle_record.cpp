@@ -1,0 +1,31 @@
+#include "dcabot/robot/cycle_record.hpp"
+
+#include "dcabot/common/units.hpp"
+#include "dcabot/robot/vision.hpp"
+#include "dcabot/robot_io/antigen.hpp"
+
+namespace dcabot::robot {
+
+CycleRecord cycle_record(const config::RobotSpec& robot, const Sensed& s) {
+  CycleRecord r;
+  r.cycle = s.cycle;
+  r.t_s = s.t_s;
+  r.area_px = s.area_px;
+  r.pamp = pamp_from_area(s.area_px, robot.vision.pamp_scale);
+  r.danger = s.danger;
+  r.safe = s.safe;
+  r.v_mps = s.v_mps;
+  r.omega_radps = s.omega_radps;
+  r.x_m = s.dead_reckoned.x_m;
+  r.y_m = s.dead_reckoned.y_m;
+  r.heading_deg = s.dead_reckoned.heading_deg;
+  r.est_x_m = s.believed.x_m;
+  r.est_y_m = s.believed.y_m;
+  r.est_heading_deg = s.believed.heading_deg;
+  r.antigen = antigen_id(robot.antigen, r.est_x_m, r.est_y_m, r.est_heading_deg);
+  const config::ControllerSpec& c = robot.controller;
+  r.copies = antigen_copies(r.v_mps, rad_to_deg(r.omega_radps), c.v_max_mps, c.omega_max_dps);
+  return r;
+}
+
+}  // namespace dcabot::robot
