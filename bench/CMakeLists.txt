@@ -6,10 +6,9 @@ target_link_libraries(dcabot_sim_bench PRIVATE dcabot_sim dcabot_robot dcabot_co
 target_compile_definitions(dcabot_sim_bench PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dcabot_set_warnings(dcabot_sim_bench)
 
-# What writing a run's files costs (the recorder is private to dcabot_experiment).
+# What writing a run's files costs.
 add_executable(dcabot_recorder_bench recorder_bench.cpp)
-target_link_libraries(dcabot_recorder_bench PRIVATE dcabot_experiment dcabot_robot benchmark::benchmark)
-target_include_directories(dcabot_recorder_bench PRIVATE ${PROJECT_SOURCE_DIR}/experiment/src)
+target_link_libraries(dcabot_recorder_bench PRIVATE dcabot_record dcabot_robot benchmark::benchmark)
 dcabot_set_warnings(dcabot_recorder_bench)
 
 # Loading, writing and hashing a configuration.
@@ -20,13 +19,13 @@ dcabot_set_warnings(dcabot_config_bench)
 
 # Classifying a recorded run per classifier kind, and training the MLP.
 add_executable(dcabot_classify_bench classify_bench.cpp)
-target_link_libraries(dcabot_classify_bench PRIVATE dcabot_experiment dcabot_render benchmark::benchmark)
+target_link_libraries(dcabot_classify_bench PRIVATE dcabot_replay dcabot_tools benchmark::benchmark)
 target_compile_definitions(dcabot_classify_bench PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dcabot_set_warnings(dcabot_classify_bench)
 
 # A run with and without MCL (robot.localisation.method), in one invocation.
 add_executable(dcabot_localisation_bench localisation_bench.cpp)
-target_link_libraries(dcabot_localisation_bench PRIVATE dcabot_experiment dcabot_robot dcabot_render
+target_link_libraries(dcabot_localisation_bench PRIVATE dcabot_run dcabot_replay dcabot_robot
                                                        benchmark::benchmark)
 target_compile_definitions(dcabot_localisation_bench PRIVATE DCABOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dcabot_set_warnings(dcabot_localisation_bench)

@@ -18,12 +18,12 @@
 #include <vector>
 
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/cycle_stream.hpp"
-#include "dcabot/experiment/model.hpp"
-#include "dcabot/experiment/replay.hpp"
-#include "dcabot/experiment/run.hpp"
-#include "dcabot/experiment/train.hpp"
+#include "dcabot/replay/replay.hpp"
 #include "dcabot/robot/vision.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
+#include "dcabot/tools/train.hpp"
 
 namespace dcabot::experiment {
 namespace {

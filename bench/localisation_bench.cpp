@@ -15,9 +15,9 @@
 #include <string>
 
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/model.hpp"
-#include "dcabot/experiment/run.hpp"
 #include "dcabot/robot/localiser.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run.hpp"
 
 namespace dcabot::experiment {
 namespace {

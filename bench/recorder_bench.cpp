@@ -21,8 +21,8 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/dca/mcav.hpp"
+#include "dcabot/record/recorder.hpp"
 #include "dcabot/robot/controller.hpp"
-#include "recorder.hpp"
 
 namespace dcabot::experiment {
 namespace {

@@ -4,7 +4,7 @@ file(GLOB DCABOT_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_
 add_executable(dcabot main.cpp ${DCABOT_CLI_COMMANDS})
 target_include_directories(dcabot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dcabot PRIVATE CLI11::CLI11 fmt::fmt)
-foreach(lib dca config robot_io robot sim analysis experiment p3dx serve cluster)
+foreach(lib dca config robot_io robot sim analysis run replay study tools p3dx serve cluster)
   if(TARGET dcabot_${lib})
     target_link_libraries(dcabot PRIVATE dcabot_${lib})
   endif()

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "command.hpp"
-#include "dcabot/experiment/calibrate.hpp"
+#include "dcabot/tools/calibrate.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "dcabot/experiment/compare.hpp"
+#include "dcabot/study/compare.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {

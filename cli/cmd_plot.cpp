@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "dcabot/experiment/sweep.hpp"
+#include "dcabot/study/sweep.hpp"
 
 namespace dcabot::cli {
 namespace {

@@ -8,7 +8,7 @@
 #include "command.hpp"
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/error.hpp"
-#include "dcabot/experiment/replay.hpp"
+#include "dcabot/replay/replay.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {

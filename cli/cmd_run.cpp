@@ -10,8 +10,8 @@
 
 #include "command.hpp"
 #include "dcabot/analysis/fpfn.hpp"
-#include "dcabot/experiment/model.hpp"
-#include "dcabot/experiment/run.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "dcabot/experiment/sweep.hpp"
+#include "dcabot/study/sweep.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "dcabot/experiment/train.hpp"
+#include "dcabot/tools/train.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {

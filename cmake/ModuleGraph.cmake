@@ -18,9 +18,15 @@ set(DCABOT_MODULE_GRAPH
   "sim|sim|common,config,media,render,robot_io|bullet,eigen,opencv"
   "serve|serve|common,config,media,p3dx,robot_io,sim|opencv"
   "analysis|analysis|common,config,dca,robot_io|boost,fmt"
-  "experiment|experiment|analysis,classify,common,config,dca,media,p3dx,render,robot,robot_io,sim|fmt,opencv"
+  "stream|experiment/stream|common,config,dca,media,robot,robot_io|fmt,opencv"
+  "record|experiment/record|analysis,common,config,dca,robot,robot_io,stream|fmt"
+  "run|experiment/run|analysis,classify,common,config,dca,media,p3dx,record,robot,robot_io,sim,stream|fmt,opencv"
+  "replay|experiment/replay|analysis,classify,common,config,dca,record,robot,robot_io,run,stream|fmt,opencv"
+  "pool|experiment/pool|common|fmt"
+  "study|experiment/study|analysis,common,config,dca,pool,record,replay,run,stream|fmt"
+  "tools|experiment/tools|analysis,classify,common,config,dca,pool,robot,robot_io,run,stream|fmt"
   "cluster|cluster|common,config|fmt"
-  "cli|cli|analysis,cluster,common,config,dca,experiment,p3dx,robot,robot_io,serve,sim|cli11,fmt"
+  "cli|cli|analysis,cluster,common,config,dca,p3dx,replay,robot,robot_io,run,serve,sim,study,tools|cli11,fmt"
 )
 
 # dcabot_check_module_links(): every dcabot_* library a module's target links

@@ -1,4 +1,4 @@
-#include "process_pool.hpp"
+#include "dcabot/pool/process_pool.hpp"
 
 #include <fmt/format.h>
 #include <poll.h>

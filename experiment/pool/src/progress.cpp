@@ -1,4 +1,4 @@
-#include "progress.hpp"
+#include "dcabot/pool/progress.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "localisation_log.hpp"
+#include "dcabot/record/localisation_log.hpp"
 
 #include <fmt/format.h>
 

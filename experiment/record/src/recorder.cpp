@@ -1,4 +1,4 @@
-#include "recorder.hpp"
+#include "dcabot/record/recorder.hpp"
 
 #include <fmt/format.h>
 

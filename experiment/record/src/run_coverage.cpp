@@ -1,5 +1,5 @@
 // run.done's coverage lines (run_coverage.hpp).
-#include "run_coverage.hpp"
+#include "dcabot/record/run_coverage.hpp"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,7 @@
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
-#include "dcabot/experiment/run.hpp"
+#include "dcabot/record/run_done.hpp"
 
 namespace dcabot::experiment {
 

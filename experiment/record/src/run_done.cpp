@@ -1,6 +1,6 @@
 // The run.done manifest, and verify_run: a folder is trusted only when every
 // file its run.done lists is there with the recorded size and hash.
-#include "run_done.hpp"
+#include "dcabot/record/run_done.hpp"
 
 #include <fmt/format.h>
 
@@ -14,9 +14,9 @@
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/hash.hpp"
-#include "part_file.hpp"
-#include "run_coverage.hpp"
-#include "stream_sensors.hpp"
+#include "dcabot/record/run_coverage.hpp"
+#include "dcabot/stream/part_file.hpp"
+#include "dcabot/stream/stream_sensors.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;

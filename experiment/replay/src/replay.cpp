@@ -1,7 +1,7 @@
 // Replays of a recorded run: the stream through a bare classifier, or the raw
 // sensors through a Controller; both go through the run loop into the
 // Recorder a run uses.
-#include "dcabot/experiment/replay.hpp"
+#include "dcabot/replay/replay.hpp"
 
 #include <fmt/format.h>
 
@@ -12,12 +12,12 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/record/recorder.hpp"
+#include "dcabot/record/run_done.hpp"
 #include "dcabot/robot/controller.hpp"
-#include "part_file.hpp"
-#include "recorder.hpp"
-#include "run_done.hpp"
-#include "run_loop.hpp"
-#include "stream_sensors.hpp"
+#include "dcabot/run/run_loop.hpp"
+#include "dcabot/stream/part_file.hpp"
+#include "dcabot/stream/stream_sensors.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "device.hpp"
+#include "dcabot/run/device.hpp"
 
 #include <fmt/format.h>
 

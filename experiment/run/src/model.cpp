@@ -1,4 +1,4 @@
-#include "dcabot/experiment/model.hpp"
+#include "dcabot/run/model.hpp"
 
 #include <stdexcept>
 

@@ -1,5 +1,5 @@
 // One run: device -> controller -> recorder (which scores as it records), cycle by cycle.
-#include "dcabot/experiment/run.hpp"
+#include "dcabot/run/run.hpp"
 
 #include <fmt/format.h>
 #include <malloc.h>
@@ -14,14 +14,14 @@
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/config/locations.hpp"
-#include "dcabot/experiment/model.hpp"
+#include "dcabot/record/recorder.hpp"
+#include "dcabot/record/run_done.hpp"
 #include "dcabot/robot/controller.hpp"
+#include "dcabot/run/device.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run_loop.hpp"
 #include "dcabot/sim/sim_device.hpp"
-#include "device.hpp"
-#include "recorder.hpp"
-#include "run_done.hpp"
-#include "run_loop.hpp"
-#include "stream_sensors.hpp"
+#include "dcabot/stream/stream_sensors.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;

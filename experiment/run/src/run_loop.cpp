@@ -1,4 +1,4 @@
-#include "run_loop.hpp"
+#include "dcabot/run/run_loop.hpp"
 
 #include <fmt/format.h>
 

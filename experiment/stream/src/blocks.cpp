@@ -1,4 +1,4 @@
-#include "blocks.hpp"
+#include "dcabot/stream/blocks.hpp"
 
 #include <fmt/format.h>
 

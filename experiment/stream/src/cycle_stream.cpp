@@ -1,19 +1,19 @@
 // stream.bin (version 2): a checked text header, then fixed-size
-// little-endian records in checked blocks (experiment/STREAM-FORMAT.md).
-#include "dcabot/experiment/cycle_stream.hpp"
+// little-endian records in checked blocks (experiment/stream/STREAM-FORMAT.md).
+#include "dcabot/stream/cycle_stream.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <optional>
 
-#include "blocks.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/hash.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/robot/behaviours.hpp"
-#include "part_file.hpp"
+#include "dcabot/stream/blocks.hpp"
+#include "dcabot/stream/part_file.hpp"
 #include "stream_binary.hpp"
 #include "stream_header.hpp"
 

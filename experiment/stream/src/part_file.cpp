@@ -1,4 +1,4 @@
-#include "part_file.hpp"
+#include "dcabot/stream/part_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

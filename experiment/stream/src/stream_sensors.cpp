@@ -1,7 +1,7 @@
 // sensors.bin (version 2): a checked text header, then one length-prefixed
-// record per SensorFrame in checked blocks (experiment/STREAM-FORMAT.md);
+// record per SensorFrame in checked blocks (experiment/stream/STREAM-FORMAT.md);
 // images go to camera.avi.
-#include "stream_sensors.hpp"
+#include "dcabot/stream/stream_sensors.hpp"
 
 #include <fmt/format.h>
 
@@ -9,10 +9,10 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "blocks.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
-#include "part_file.hpp"
+#include "dcabot/stream/blocks.hpp"
+#include "dcabot/stream/part_file.hpp"
 #include "stream_binary.hpp"
 #include "stream_header.hpp"
 

@@ -1,5 +1,5 @@
 // dcabot compare: a study of classifier.kind at one median (compare.hpp).
-#include "dcabot/experiment/compare.hpp"
+#include "dcabot/study/compare.hpp"
 
 #include <fmt/format.h>
 

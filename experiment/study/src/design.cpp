@@ -1,5 +1,5 @@
 // Expanding a study into cells, folders, seeds and shared models.
-#include "dcabot/experiment/design.hpp"
+#include "dcabot/study/design.hpp"
 
 #include <fmt/format.h>
 

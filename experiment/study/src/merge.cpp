@@ -10,8 +10,8 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/design.hpp"
-#include "dcabot/experiment/sweep.hpp"
+#include "dcabot/study/design.hpp"
+#include "dcabot/study/sweep.hpp"
 #include "study_results.hpp"
 
 namespace dcabot::experiment {

@@ -14,10 +14,10 @@
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/cycle_stream.hpp"
-#include "dcabot/experiment/replay.hpp"
-#include "process_pool.hpp"
-#include "progress.hpp"
+#include "dcabot/pool/process_pool.hpp"
+#include "dcabot/pool/progress.hpp"
+#include "dcabot/replay/replay.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;

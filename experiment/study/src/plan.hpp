@@ -13,8 +13,8 @@
 #include <ostream>
 #include <vector>
 
-#include "dcabot/experiment/design.hpp"
-#include "dcabot/experiment/sweep.hpp"
+#include "dcabot/study/design.hpp"
+#include "dcabot/study/sweep.hpp"
 
 namespace dcabot::experiment {
 

@@ -9,8 +9,8 @@
 #include "dcabot/analysis/geometry.hpp"
 #include "dcabot/analysis/run_files.hpp"
 #include "dcabot/common/files.hpp"
-#include "dcabot/experiment/run.hpp"
-#include "run_coverage.hpp"
+#include "dcabot/record/run_coverage.hpp"
+#include "dcabot/run/run.hpp"
 #include "study_results.hpp"
 
 namespace dcabot::experiment {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "dcabot/analysis/aggregate.hpp"
-#include "dcabot/experiment/design.hpp"
+#include "dcabot/study/design.hpp"
 
 namespace dcabot::experiment {
 

@@ -1,6 +1,6 @@
 // The sweep: the run list, its shards, a pool of workers, resume and refusal
 // to mix configurations; the sweep-level results come from merge().
-#include "dcabot/experiment/sweep.hpp"
+#include "dcabot/study/sweep.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -17,7 +17,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/model.hpp"
+#include "dcabot/run/model.hpp"
 #include "plan.hpp"
 
 namespace dcabot::experiment {

@@ -1,4 +1,4 @@
-#include "dcabot/experiment/calibrate.hpp"
+#include "dcabot/tools/calibrate.hpp"
 
 #include <fmt/format.h>
 
@@ -10,8 +10,8 @@
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/robot/controller.hpp"
-#include "device.hpp"
-#include "run_loop.hpp"
+#include "dcabot/run/device.hpp"
+#include "dcabot/run/run_loop.hpp"
 
 namespace dcabot::experiment {
 

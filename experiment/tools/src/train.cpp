@@ -1,5 +1,5 @@
 // dcabot train: training runs on seeds of their own, labelled cycles, the MLP.
-#include "dcabot/experiment/train.hpp"
+#include "dcabot/tools/train.hpp"
 
 #include <fmt/format.h>
 
@@ -11,10 +11,10 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/cycle_stream.hpp"
-#include "dcabot/experiment/model.hpp"
+#include "dcabot/pool/process_pool.hpp"
 #include "dcabot/robot_io/antigen.hpp"
-#include "process_pool.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;

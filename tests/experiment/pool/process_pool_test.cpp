@@ -1,6 +1,6 @@
 // The worker processes of a sweep: each index runs once, in a child, with its
 // reports relayed; a task that throws or a worker that dies fails only its task.
-#include "process_pool.hpp"
+#include "dcabot/pool/process_pool.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "folders.hpp"
+#include "../folders.hpp"
 
 namespace dcabot::experiment {
 namespace {

@@ -1,12 +1,12 @@
 // localisation.csv and run.done's error figures, against hand computation.
-#include "localisation_log.hpp"
+#include "dcabot/record/localisation_log.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "../folders.hpp"
 #include "dcabot/common/files.hpp"
-#include "folders.hpp"
 
 namespace dcabot::experiment {
 namespace {

@@ -1,7 +1,7 @@
 // The recorder scores as it records: fpfn.csv and fpfn_truepose.csv come from
 // the presentations as they arrive, on the one report clock that mcav.csv
 // shares, and equal what the analysis computes from presentations.csv.
-#include "recorder.hpp"
+#include "dcabot/record/recorder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "../analysis/scenarios.hpp"
+#include "../../analysis/scenarios.hpp"
+#include "../folders.hpp"
 #include "dcabot/analysis/run_files.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/robot_io/antigen.hpp"
-#include "folders.hpp"
 
 namespace dcabot::experiment {
 namespace {

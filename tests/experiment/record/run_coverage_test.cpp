@@ -1,6 +1,6 @@
 // A run's coverage in its run.done: kept by the recorder as the run goes,
 // written by mark_run, read back by merge (run_coverage.hpp).
-#include "run_coverage.hpp"
+#include "dcabot/record/run_coverage.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "../analysis/scenarios.hpp"
+#include "../../analysis/scenarios.hpp"
+#include "../folders.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/record/recorder.hpp"
+#include "dcabot/record/run_done.hpp"
 #include "dcabot/robot_io/antigen.hpp"
-#include "folders.hpp"
-#include "recorder.hpp"
-#include "run_done.hpp"
 
 namespace dcabot::experiment {
 namespace {

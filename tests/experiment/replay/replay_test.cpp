@@ -13,14 +13,14 @@
 #include <cstring>
 #include <sstream>
 
+#include "../folders.hpp"
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/cycle_stream.hpp"
-#include "dcabot/experiment/model.hpp"
-#include "dcabot/experiment/replay.hpp"
-#include "dcabot/experiment/run.hpp"
-#include "folders.hpp"
+#include "dcabot/replay/replay.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
 
 namespace dcabot::experiment {
 namespace {

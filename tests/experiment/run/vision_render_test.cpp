@@ -6,7 +6,7 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
-#include "../robot/vision_reference.hpp"
+#include "../../robot/vision_reference.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/render/renderer.hpp"

@@ -1,7 +1,7 @@
 // dcabot compare is a study of classifier.kind at one median: one simulation
 // per run index, each other kind replayed on it; a deciding kind's MCAV is
 // the copy-weighted fraction of its anomalous cycles.
-#include "dcabot/experiment/compare.hpp"
+#include "dcabot/study/compare.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,12 +9,12 @@
 #include <sstream>
 #include <utility>
 
+#include "../folders.hpp"
 #include "dcabot/analysis/run_files.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/cycle_stream.hpp"
-#include "folders.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
 
 namespace dcabot::experiment {
 namespace {

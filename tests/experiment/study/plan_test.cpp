@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <sstream>
 
+#include "../folders.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/design.hpp"
-#include "dcabot/experiment/run.hpp"
-#include "folders.hpp"
+#include "dcabot/run/run.hpp"
+#include "dcabot/study/design.hpp"
 
 namespace dcabot::experiment {
 namespace {

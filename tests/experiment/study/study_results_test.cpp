@@ -7,10 +7,10 @@
 
 #include <filesystem>
 
+#include "../folders.hpp"
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "folders.hpp"
 #include "study_compare.hpp"
 
 namespace dcabot::experiment {

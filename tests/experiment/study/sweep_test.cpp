@@ -8,11 +8,11 @@
 #include <map>
 #include <sstream>
 
+#include "../folders.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/sweep.hpp"
-#include "folders.hpp"
-#include "run_coverage.hpp"
+#include "dcabot/record/run_coverage.hpp"
+#include "dcabot/study/sweep.hpp"
 
 namespace dcabot::experiment {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/calibrate.hpp"
+#include "dcabot/tools/calibrate.hpp"
 
 namespace dcabot::experiment {
 namespace {

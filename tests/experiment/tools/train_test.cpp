@@ -1,17 +1,17 @@
 // dcabot train's pieces: training seeds never meet an evaluation run's, each
 // cycle is labelled by the theoretical class of its TRUE pose's antigen, and
 // a network is refused on a run whose world it was trained on.
-#include "dcabot/experiment/train.hpp"
+#include "dcabot/tools/train.hpp"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
+#include "../folders.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/cycle_stream.hpp"
 #include "dcabot/robot_io/antigen.hpp"
-#include "folders.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
 
 namespace dcabot::experiment {
 namespace {

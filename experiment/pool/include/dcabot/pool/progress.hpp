@@ -9,7 +9,7 @@
 #include <string>
 #include <thread>
 
-#include "process_pool.hpp"
+#include "dcabot/pool/process_pool.hpp"
 
 namespace dcabot::experiment {
 

@@ -9,7 +9,7 @@
 
 #include "dcabot/config/scenario.hpp"
 #include "dcabot/robot/controller.hpp"
-#include "part_file.hpp"
+#include "dcabot/stream/part_file.hpp"
 
 namespace dcabot::experiment {
 

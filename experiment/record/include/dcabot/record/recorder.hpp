@@ -23,11 +23,11 @@
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
-#include "dcabot/experiment/cycle_stream.hpp"
+#include "dcabot/record/localisation_log.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/robot_io/device.hpp"
-#include "localisation_log.hpp"
-#include "part_file.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
+#include "dcabot/stream/part_file.hpp"
 
 namespace dcabot::experiment {
 

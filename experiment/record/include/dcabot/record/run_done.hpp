@@ -1,6 +1,7 @@
 #pragma once
 // run.done (and run.partial): a run's counts and seeds, then the manifest of
-// every file of the run, each with its size and FNV-1a 64, written last.
+// every file of the run, each with its size and FNV-1a 64, written last; and
+// verify_run, which trusts a folder only when its files are the ones listed.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -9,10 +10,41 @@
 
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
-#include "dcabot/experiment/run.hpp"
-#include "recorder.hpp"
+#include "dcabot/record/recorder.hpp"
+#include "dcabot/stream/run_key.hpp"
 
 namespace dcabot::experiment {
+
+/// Written last: a run folder holding it (with a matching config.yaml) is
+/// complete. It lists every other file of the run with its size and hash.
+inline constexpr const char* kRunDoneFile = "run.done";
+/// What `dcabot replay --partial` writes instead of run.done: the same
+/// manifest, with `partial: true`; a sweep never takes such a folder for a run.
+inline constexpr const char* kRunPartialFile = "run.partial";
+/// A run that failed or was stopped leaves its error here (and no run.done).
+inline constexpr const char* kErrorFile = "error.txt";
+
+/// Whether a folder's files are the ones its run.done lists.
+struct RunCheck {
+  std::string problem;  ///< empty: whole and finished; else what is wrong, naming the file
+  explicit operator bool() const { return problem.empty(); }
+};
+/// Reads dir/run.done and checks that every file it lists is there with the
+/// recorded size and FNV-1a 64, and that the files a run always writes are
+/// listed. A missing, empty or unreadable run.done is a problem too.
+RunCheck verify_run(const std::filesystem::path& dir);
+
+/// True when dir holds a finished run (verify_run) whose config.yaml equals `config_yaml`.
+bool run_complete(const std::filesystem::path& dir, const std::string& config_yaml);
+
+struct RunSummary {
+  std::uint64_t cycles{0};
+  std::uint64_t presentations{0};
+  std::uint64_t antigen_types{0};
+  int collisions{0};
+  std::optional<double> final_fp_rate;  ///< none when undefined (FP + TN = 0)
+  std::optional<double> final_fn_rate;  ///< none when undefined (FN + TP = 0)
+};
 
 struct FileDigest {
   std::uint64_t bytes{0};

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/experiment/cycle_stream.hpp"
-#include "dcabot/experiment/model.hpp"
-#include "dcabot/experiment/run.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
 
 namespace dcabot::experiment {
 

@@ -10,7 +10,8 @@
 #include <string>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/experiment/run_key.hpp"
+#include "dcabot/record/run_done.hpp"
+#include "dcabot/stream/run_key.hpp"
 
 namespace dcabot::classify {
 class MlpModel;
@@ -35,40 +36,9 @@ config::Config run_config(const config::Config& base, int median);
 /// "M030/run0": a run's folder inside the sweep folder.
 std::filesystem::path run_folder(const RunKey& key);
 
-/// Written last: a run folder holding it (with a matching config.yaml) is
-/// complete. It lists every other file of the run with its size and hash.
-inline constexpr const char* kRunDoneFile = "run.done";
-/// What `dcabot replay --partial` writes instead of run.done: the same
-/// manifest, with `partial: true`; a sweep never takes such a folder for a run.
-inline constexpr const char* kRunPartialFile = "run.partial";
-/// A run that failed or was stopped leaves its error here (and no run.done).
-inline constexpr const char* kErrorFile = "error.txt";
-
-/// Whether a folder's files are the ones its run.done lists.
-struct RunCheck {
-  std::string problem;  ///< empty: whole and finished; else what is wrong, naming the file
-  explicit operator bool() const { return problem.empty(); }
-};
-/// Reads dir/run.done and checks that every file it lists is there with the
-/// recorded size and FNV-1a 64, and that the files a run always writes are
-/// listed. A missing, empty or unreadable run.done is a problem too.
-RunCheck verify_run(const std::filesystem::path& dir);
-
-/// True when dir holds a finished run (verify_run) whose config.yaml equals `config_yaml`.
-bool run_complete(const std::filesystem::path& dir, const std::string& config_yaml);
-
-struct RunSummary {
-  std::uint64_t cycles{0};
-  std::uint64_t presentations{0};
-  std::uint64_t antigen_types{0};
-  int collisions{0};
-  std::optional<double> final_fp_rate;  ///< none when undefined (FP + TN = 0)
-  std::optional<double> final_fn_rate;  ///< none when undefined (FN + TP = 0)
-};
-
 struct RunOptions {
   /// `dcabot run --record-sensors`: also keep the raw sensors (sensors.bin,
-  /// camera.avi) so vision and signals can be replayed (experiment/STREAM-FORMAT.md).
+  /// camera.avi) so vision and signals can be replayed (experiment/stream/STREAM-FORMAT.md).
   bool record_sensors{false};
   /// The run's seeds instead of run_seeds(config, key) (training runs: train.hpp).
   std::optional<RunSeeds> seeds;

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <functional>
 
-#include "dcabot/experiment/run.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/robot_io/device.hpp"
+#include "dcabot/run/run.hpp"
 
 namespace dcabot::experiment {
 

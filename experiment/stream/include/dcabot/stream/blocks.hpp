@@ -1,6 +1,6 @@
 #pragma once
 // The framing shared by the recorded streams (stream.bin, sensors.bin; see
-// experiment/STREAM-FORMAT.md): a checked file header, then the records in
+// experiment/stream/STREAM-FORMAT.md): a checked file header, then the records in
 // blocks, each with its own FNV-1a 64 checksum, then an end block. A run
 // writes a block at least once a second, so a reader can cut a recording that
 // was interrupted at its last whole block, and a damaged block is named by its
@@ -18,7 +18,7 @@
 #include <string>
 #include <string_view>
 
-#include "part_file.hpp"
+#include "dcabot/stream/part_file.hpp"
 
 namespace dcabot::experiment {
 

@@ -2,7 +2,7 @@
 // A run's per-cycle stream (stream.bin): what the classifier and the analysis
 // consume, recorded as the run goes so the DCA can be replayed on it with
 // other parameters, and so an interrupted run keeps what it recorded. Format
-// (version 2: checked blocks) in experiment/STREAM-FORMAT.md.
+// (version 2: checked blocks) in experiment/stream/STREAM-FORMAT.md.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/experiment/run_key.hpp"
 #include "dcabot/robot/cycle_record.hpp"
+#include "dcabot/stream/run_key.hpp"
 
 namespace dcabot::experiment {
 

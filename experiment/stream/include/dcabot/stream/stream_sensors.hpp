@@ -7,9 +7,9 @@
 #include <opencv2/core/mat.hpp>
 #include <string>
 
-#include "blocks.hpp"
 #include "dcabot/media/media.hpp"
 #include "dcabot/robot_io/device.hpp"
+#include "dcabot/stream/blocks.hpp"
 
 namespace dcabot::experiment {
 

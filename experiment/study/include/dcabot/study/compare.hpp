@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/experiment/sweep.hpp"
+#include "dcabot/study/sweep.hpp"
 
 namespace dcabot::experiment {
 

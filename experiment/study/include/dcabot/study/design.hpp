@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/experiment/model.hpp"
-#include "dcabot/experiment/run.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run.hpp"
 
 namespace dcabot::experiment {
 

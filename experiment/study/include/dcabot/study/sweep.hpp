@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
-#include "dcabot/experiment/design.hpp"
-#include "dcabot/experiment/model.hpp"
-#include "dcabot/experiment/run.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run.hpp"
+#include "dcabot/study/design.hpp"
 
 namespace dcabot::experiment {
 

@@ -14,7 +14,7 @@
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/classify/mlp.hpp"
 #include "dcabot/config/spec.hpp"
-#include "dcabot/experiment/run.hpp"
+#include "dcabot/run/run.hpp"
 
 namespace dcabot::experiment {
 

@@ -1,0 +1,2 @@
+file(GLOB DCABOT_POOL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+dcabot_add_test(dcabot_pool_tests SOURCES ${DCABOT_POOL_TEST_SOURCES} LIBS dcabot::pool)
