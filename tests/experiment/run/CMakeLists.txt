@@ -1,2 +1,2 @@
 file(GLOB DCABOT_RUN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-dcabot_add_test(dcabot_run_tests SOURCES ${DCABOT_RUN_TEST_SOURCES} LIBS dcabot::run dcabot_sim dcabot_robot dcabot_render)
+dcabot_add_test(dcabot_run_tests SOURCES ${DCABOT_RUN_TEST_SOURCES} LIBS dcabot::run dcabot::replay dcabot_sim dcabot_robot dcabot_render)
