@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/error.hpp"
+#include "dcabot/config/command_keys.hpp"
 #include "dcabot/replay/replay.hpp"
 #include "options.hpp"
 
@@ -18,9 +19,10 @@ struct ReplayCliOptions {
   std::string run_dir;
   std::string out;
   std::vector<std::string> overrides;
-  std::optional<std::uint64_t> dca_seed;
+  std::string dca_seed;  ///< parse_seed: CLI11 would wrap -5 and 2^64
   std::string source{"auto"};
   bool partial{false};
+  bool force{false};
 };
 
 experiment::ReplaySource parse_source(const std::string& s) {
@@ -40,11 +42,13 @@ void replay_command(const ReplayCliOptions& o) {
                                                   : run_dir.filename().string();
     out = fs::absolute(run_dir).lexically_normal().parent_path() / (name + "-replay");
   }
+  config::check_settings("replay", config::settings_of(o.overrides));
   experiment::ReplayOptions options;
   options.overrides = o.overrides;
-  options.dca_seed = o.dca_seed;
+  if (!o.dca_seed.empty()) options.dca_seed = parse_seed(o.dca_seed, "--dca-seed");
   options.source = parse_source(o.source);
   options.partial = o.partial;
+  options.force = o.force;
   const auto s = experiment::replay_run(run_dir, out, options);
   fmt::print(
       "{}: replayed {} cycles{}: {} presentations of {} antigen types; final FP rate {}, "
@@ -57,33 +61,38 @@ void replay_command(const ReplayCliOptions& o) {
 const Registrar reg{
     25, [](CLI::App& app) {
       auto opts = std::make_shared<ReplayCliOptions>();
-      auto* sub = app.add_subcommand(
-          "replay",
-          "Re-run the DCA and the analysis on a run folder's recorded stream (stream.bin), or, if "
-          "the "
-          "run kept its raw sensors (run --record-sensors), vision, signals and the DCA; writes "
-          "the "
-          "same files as a run into OUT. The DCA seed is the one a run of the replay's median and "
-          "the "
-          "recorded run index has, so --set dca.migration.median=60 gives a paired run at 60");
+      auto* sub =
+          app.add_subcommand("replay", "classify a recorded run again (its stream or raw sensors)");
+      sub->footer(
+          "Re-run the DCA and the analysis on a run folder's recorded stream\n"
+          "(stream.bin), or, if the run kept its raw sensors (run --record-sensors),\n"
+          "vision, signals and the DCA; writes the same files as a run into OUT. The DCA\n"
+          "seed is the one a run of the replay's median and the recorded run index has,\n"
+          "so --set dca.migration.median=60 gives a paired run at 60.");
       sub->add_option("run_dir", opts->run_dir,
                       "a complete run folder (or, with --partial, an "
                       "interrupted one)")
           ->required();
       sub->add_option("--set", opts->overrides,
-                      "override a key of RUN_DIR/config.yaml (repeatable): dca.*, classifier.*, "
-                      "analysis.*, robot.antigen.*, robot.vision.pamp_scale; with raw sensors "
-                      "also robot.vision.*, robot.signals.* and robot.localisation.*")
+                      "override a key of RUN_DIR/config.yaml (repeatable): " +
+                          config::keys_at_level(schema::Replay::stream) +
+                          "; with raw sensors also " +
+                          config::keys_at_level(schema::Replay::sensors))
           ->type_name("KEY=VALUE")
           ->allow_extra_args(false);
       sub->add_option("--out", opts->out, "output folder (default: RUN_DIR-replay beside it)")
+          ->check(kOutFolder);
+      sub->add_option("--dca-seed", opts->dca_seed,
+                      "the DCA's seed instead of the derived one (0..2^64-1)")
           ->check(kNonEmpty);
-      sub->add_option("--dca-seed", opts->dca_seed, "the DCA's seed instead of the derived one");
       sub->add_option("--from", opts->source, "auto (sensors if kept), stream or sensors");
       sub->add_flag("--partial", opts->partial,
                     "RUN_DIR is an interrupted run (error.txt, no run.done): replay the cycles "
                     "its stream holds, up to its last whole block, and mark OUT run.partial "
                     "(partial: true) instead of run.done");
+      sub->add_flag("--force", opts->force,
+                    "replace a complete run of another configuration in OUT and remove what is "
+                    "not a run's file there (each removal is named)");
       sub->callback([opts] { replay_command(*opts); });
     }};
 

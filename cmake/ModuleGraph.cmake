@@ -15,18 +15,27 @@ set(DCABOT_MODULE_GRAPH
   "robot|robot|classify,common,config,dca,media,robot_io|opencv"
   "p3dx|robot/devices/p3dx|common,config,media,robot_io|opencv"
   "render|render|common,media|gl,opencv"
-  "sim|sim|common,config,media,render,robot_io|bullet,eigen,opencv"
+  "sim|sim|common,config,render,robot_io|bullet,eigen"
+  "draw|draw|common,config,media,robot_io,sim|opencv"
   "serve|serve|common,config,media,p3dx,robot_io,sim|opencv"
   "analysis|analysis|common,config,dca,robot_io|boost,fmt"
   "stream|experiment/stream|common,config,dca,media,robot,robot_io|fmt,opencv"
   "record|experiment/record|analysis,common,config,dca,robot,robot_io,stream|fmt"
   "run|experiment/run|analysis,classify,common,config,dca,media,p3dx,record,robot,robot_io,sim,stream|fmt,opencv"
-  "replay|experiment/replay|analysis,classify,common,config,dca,record,robot,robot_io,run,stream|fmt,opencv"
+  "replay|experiment/replay|analysis,classify,common,config,dca,record,robot,robot_io,run,stream,tools|fmt,opencv"
   "pool|experiment/pool|common|fmt"
-  "study|experiment/study|analysis,common,config,dca,pool,record,replay,run,stream|fmt"
-  "tools|experiment/tools|analysis,classify,common,config,dca,pool,robot,robot_io,run,stream|fmt"
+  "study|experiment/study|analysis,common,config,dca,pool,record,replay,run,stream,tools|fmt"
+  "tools|experiment/tools|analysis,classify,common,config,dca,pool,record,robot,robot_io,run,stream|fmt"
   "cluster|cluster|common,config|fmt"
-  "cli|cli|analysis,cluster,common,config,dca,p3dx,replay,robot,robot_io,run,serve,sim,study,tools|cli11,fmt"
+  "cli|cli|analysis,cluster,common,config,dca,draw,p3dx,record,replay,robot,robot_io,run,serve,sim,study,tools|cli11,fmt,opencv"
+)
+
+# External families a module keeps private, NAME|FAMILIES: they may appear in its
+# src/ but not in its include/ folder (the module_graph test), so its users
+# compile without them (tests/robot/opencv_private_test.cpp checks the headers
+# they include in turn).
+set(DCABOT_PRIVATE_EXTERNAL
+  "robot|opencv"
 )
 
 # dcabot_check_module_links(): every dcabot_* library a module's target links

@@ -6,5 +6,5 @@ add_library(dcabot::replay ALIAS dcabot_replay)
 target_include_directories(dcabot_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dcabot_replay PUBLIC dcabot::run dcabot::stream
-                                 PRIVATE dcabot::record fmt::fmt opencv_core)
+                                 PRIVATE dcabot::record dcabot::tools fmt::fmt opencv_core)
 dcabot_set_warnings(dcabot_replay)

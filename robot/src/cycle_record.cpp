@@ -1,10 +1,15 @@
 #include "dcabot/robot/cycle_record.hpp"
 
+#include <algorithm>
+
 #include "dcabot/common/units.hpp"
-#include "dcabot/robot/vision.hpp"
 #include "dcabot/robot_io/antigen.hpp"
 
 namespace dcabot::robot {
+
+double pamp_from_area(double area_px, double pamp_scale) {
+  return std::clamp(area_px * pamp_scale, 0.0, 100.0);
+}
 
 CycleRecord cycle_record(const config::RobotSpec& robot, const Sensed& s) {
   CycleRecord r;

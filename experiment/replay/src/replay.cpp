@@ -6,34 +6,61 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <opencv2/core/utility.hpp>
+#include <iostream>
 
 #include "dcabot/classify/make.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/record/own_files.hpp"
 #include "dcabot/record/recorder.hpp"
 #include "dcabot/record/run_done.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/run/run_loop.hpp"
 #include "dcabot/stream/part_file.hpp"
 #include "dcabot/stream/stream_sensors.hpp"
+#include "dcabot/tools/run_identity.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
 
 namespace {
 
+/// The keys a replay may vary, from their replay levels in the schema.
+std::string may_vary(ReplayLevel level) {
+  std::string keys = config::keys_at_level(schema::Replay::stream);
+  if (level == ReplayLevel::sensors) keys += ", " + config::keys_at_level(schema::Replay::sensors);
+  return "only " + keys + " may change";
+}
+
 void check_hash(const std::string& recorded, const config::Config& config, ReplayLevel level,
                 const char* what) {
   if (stream_config_hash(config, level) == recorded) return;
-  throw InputError(fmt::format(
-      "the replay's configuration differs from the recording's in keys a {} replay cannot vary "
-      "(only dca.*, classifier.*, analysis.*, robot.antigen.*, robot.vision.pamp_scale{} may "
-      "change)",
-      what,
-      level == ReplayLevel::sensors ? ", robot.vision.*, robot.signals.*, robot.localisation.*"
-                                    : ""));
+  throw InputError(
+      fmt::format("the replay's configuration differs from the recording's in keys a {} replay "
+                  "cannot vary ({})",
+                  what, may_vary(level)));
+}
+
+/// A --set of a key the replay cannot vary, named by its key (check_hash sees
+/// only that the whole configuration differs).
+void check_override_levels(const std::vector<std::string>& overrides, ReplayLevel level) {
+  for (const std::string& text : overrides) {
+    std::string key = text.substr(0, text.find('='));
+    if (const auto bracket = key.find('['); bracket != std::string::npos) key.resize(bracket);
+    const schema::KeyInfo* info = config::find_config_key(key);
+    if (!info) continue;  // an unknown key: the loader names it
+    const bool varies = info->level == schema::Replay::stream ||
+                        (level == ReplayLevel::sensors && info->level == schema::Replay::sensors);
+    if (varies || info->level == schema::Replay::sweep) continue;
+    throw InputError(fmt::format(
+        "--set {}: a {} replay cannot vary this key ({}: it changes {}); {}", text,
+        level == ReplayLevel::sensors ? "sensors" : "stream",
+        info->level == schema::Replay::world ? "a world key" : "a sensors key",
+        info->level == schema::Replay::world ? "what was simulated: run it again instead"
+                                             : "what the sensors gave (run --record-sensors)",
+        may_vary(level)));
+  }
 }
 
 /// A stream read through once: every block and record checked before any output exists.
@@ -187,7 +214,6 @@ RunSummary replay_sensors(const RunModel& model, const config::Config& config,
                      ": the run kept no raw sensors (dcabot run --record-sensors)");
   check_hash(info.header.sensors_hash, config, ReplayLevel::sensors, "sensors");
   check_length(stream_file, info, config, false);
-  cv::setNumThreads(1);
   RecordedDevice device(run_dir, info.header.sensors_hash);
   prepare_output(out, config);
   robot::Controller controller(config, model.vision(), seeds.behaviour, seeds.dca,
@@ -223,13 +249,22 @@ RunSummary replay_run(const fs::path& run_dir, const fs::path& out, const Replay
   const config::Config config = config::load_config(run_dir / "config.yaml", options.overrides);
   const fs::path stream_file = recorded_stream(run_dir);
   const StreamHeader header = CycleStreamReader(stream_file, options.partial).header();
+  // The header against the folder's own config.yaml (without the replay's --set).
+  check_stream_header(
+      header, options.overrides.empty() ? config : config::load_config(run_dir / "config.yaml"),
+      stream_file.string());
   const RunSeeds seeds = replay_seeds(config, header, options.dca_seed);
   const bool sensors =
       !options.partial &&
       (options.source == ReplaySource::sensors ||
        (options.source == ReplaySource::automatic && !header.sensors_hash.empty()));
+  check_override_levels(options.overrides, sensors ? ReplayLevel::sensors : ReplayLevel::stream);
   const RunModel model(
       config, {.vision = sensors, .localisation = sensors});  // before any output folder exists
+  check_out_folder(out, config::to_yaml(model.config()), options.force,
+                   options.log ? *options.log : std::cerr, "replay");
+  fs::create_directories(out);
+  const FolderLock lock(out, "replay");
   return sensors ? replay_sensors(model, model.config(), run_dir, seeds, out)
                  : replay_stream(model, model.config(), stream_file, seeds, out, options.partial);
 }

@@ -8,8 +8,7 @@ namespace dcabot::experiment {
 
 RunModel::RunModel(config::Config config, ModelOptions options)
     : config_(std::move(config)),
-      vision_(options.vision ? std::optional(robot::Vision::from_file(config_.robot.vision))
-                             : std::nullopt),
+      vision_(options.vision ? std::optional(robot::Vision::from_config(config_)) : std::nullopt),
       theory_(analysis::compute_theory(config_.scenario, config_.robot.antigen, config_.analysis)),
       classifier_models_(classify::ClassifierModels::load(config_)) {
   // The real robot's settings fail here, before any run folder exists.

@@ -18,6 +18,7 @@
 #include "dcabot/pool/progress.hpp"
 #include "dcabot/replay/replay.hpp"
 #include "dcabot/stream/cycle_stream.hpp"
+#include "dcabot/tools/run_identity.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -53,7 +54,8 @@ std::vector<Task> plan_tasks(const Design& design, const std::vector<Job>& todo,
           std::find(todo.begin(), todo.end(), other) != todo.end())
         continue;
       const fs::path folder = dir / job_folder(design, other);
-      if (run_complete(folder, config::to_yaml(design.cells[c].config))) {
+      if (run_complete(folder, config::to_yaml(design.cells[c].config)) &&
+          run_identity_problem(folder, design.cells[c].config, job_key(design, other)).empty()) {
         stream_of[key] = folder;
         break;
       }
@@ -102,8 +104,7 @@ void perform(const Design& design, const Task& task, const fs::path& dir, TaskRe
   const double duration_s = cell.config.experiment.duration_s;
   const auto start = std::chrono::steady_clock::now();
   double sim_s = 0;
-  try {
-    fs::remove_all(run_dir);
+  try {  // jobs_to_do checked the folder holds only the run's files: run_one clears those
     RunHooks hooks;
     hooks.on_second = [&](double t_s) {
       report.add_sim_seconds(t_s - sim_s);

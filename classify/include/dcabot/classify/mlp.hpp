@@ -13,12 +13,25 @@
 #include <vector>
 
 #include "dcabot/classify/classifier.hpp"
+#include "dcabot/common/schema.hpp"
 
-namespace cv::ml {
+namespace cv {
+class FileStorage;
+namespace ml {
 class ANN_MLP;
 }
+}  // namespace cv
 
 namespace dcabot::classify {
+
+/// The `format:` of a model file.
+inline constexpr const char* kMlpFormat = "dcabot-mlp-1";
+/// What a model file may hold (and dcabot train may make): cycles of history,
+/// neurons per hidden layer (OpenCV's ANN_MLP needs two or more), hidden layers.
+inline constexpr int kMaxHistory = 100;
+inline constexpr int kMinNeurons = 2;
+inline constexpr int kMaxNeurons = 1000;
+inline constexpr int kMaxHiddenLayers = 16;
 
 /// The input row of one cycle: (pamp, danger, safe) / 100 for the current
 /// cycle first, then each earlier one; cycles before the first count as all zero.
@@ -44,6 +57,7 @@ struct TrainingSet {
   std::size_t samples() const { return labels.size(); }
 };
 
+/// The defaults here, the ranges in visit() (the schema `dcabot train`'s options come from).
 struct MlpTrainParams {
   std::vector<int> hidden{8};  ///< neurons per hidden layer
   int max_iterations{300};
@@ -51,14 +65,30 @@ struct MlpTrainParams {
   bool balance_classes{true};  ///< weight samples so both classes weigh the same in total
 };
 
+template <class Archive>
+void visit(Archive& a, MlpTrainParams& p) {
+  a(p.hidden, "hidden", {.range = {1, 1000}, .size = {1, 16}, .help = "neurons per hidden layer"});
+  a(p.max_iterations, "max_iterations",
+    {.range = {1, 1000000}, .help = "RPROP iterations at most"});
+  a(p.epsilon, "epsilon",
+    {.range = {.min = 0, .min_open = true}, .help = "RPROP stops when the error changes less"});
+  a(p.balance_classes, "balance_classes", {.help = "both classes weigh the same in total"});
+}
+
 class MlpModel {
  public:
   /// Trains with RPROP on one thread. OpenCV draws the initial weights from a
   /// generator of its own with a fixed seed, so the same set gives the same network.
   /// std::invalid_argument for an empty set or a set with one class only.
   static MlpModel train(const TrainingSet& set, const MlpTrainParams& params);
-  /// InputError naming the file when it is missing or not a dcabot MLP model.
+  /// InputError naming the file and the field when it is missing or not a
+  /// whole dcabot MLP model: format, history (0..kMaxHistory), training_seeds
+  /// (at least one, each an unsigned integer), and a network whose layer sizes
+  /// are 3 x (history + 1), 1..kMaxHiddenLayers hidden layers of
+  /// kMinNeurons..kMaxNeurons, one output, with every scale and weight there and finite.
   static MlpModel load(const std::filesystem::path& file);
+  /// The same from the file's text (`name` stands for the file in errors).
+  static MlpModel from_text(const std::string& yaml, const std::string& name);
   void save(const std::filesystem::path& file) const;
 
   /// The network's output for one row (> 0: anomalous).
@@ -69,6 +99,7 @@ class MlpModel {
 
  private:
   MlpModel() = default;
+  static MlpModel from_storage(const cv::FileStorage& fs, const std::string& name);
   std::shared_ptr<cv::ml::ANN_MLP> net_;  // cv::Ptr is a std::shared_ptr in OpenCV 4
   int history_{0};
   std::vector<std::uint64_t> training_seeds_;

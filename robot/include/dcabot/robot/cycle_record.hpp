@@ -49,6 +49,9 @@ struct Sensed {
   config::Pose2 believed{};       ///< the localiser's estimate (the antigen's pose)
 };
 
+/// PAMP from an area: area_px * scale, clipped to 0..100.
+double pamp_from_area(double area_px, double pamp_scale);
+
 /// The record of a cycle that sensed `s`: its PAMP, antigen and copies
 /// derived; no command, behaviour none and no presentations yet.
 CycleRecord cycle_record(const config::RobotSpec& robot, const Sensed& s);
