@@ -1,6 +1,7 @@
 // The top level of a sweep folder: sweep.files and the user's files beside it.
 #include "dcabot/study/top_files.hpp"
 
+#include <fmt/format.h>
 #include <sys/stat.h>
 
 #include <fstream>
