@@ -5,7 +5,7 @@ add_executable(dcabot main.cpp process.cpp ${DCABOT_CLI_COMMANDS})
 target_include_directories(dcabot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # opencv_core: main sets OpenCV's thread count (process.cpp), a process-wide setting.
 target_link_libraries(dcabot PRIVATE CLI11::CLI11 fmt::fmt opencv_core)
-foreach(lib dca config robot_io robot sim draw analysis experiment p3dx serve cluster)
+foreach(lib dca config robot_io robot sim draw analysis record run replay study tools p3dx serve cluster)
   if(TARGET dcabot_${lib})
     target_link_libraries(dcabot PRIVATE dcabot_${lib})
   endif()

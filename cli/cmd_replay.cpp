@@ -9,7 +9,7 @@
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/config/command_keys.hpp"
-#include "dcabot/experiment/replay.hpp"
+#include "dcabot/replay/replay.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {

@@ -10,12 +10,12 @@
 
 #include "command.hpp"
 #include "dcabot/analysis/fpfn.hpp"
+#include "dcabot/common/stop.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/config/locations.hpp"
-#include "dcabot/common/stop.hpp"
-#include "dcabot/experiment/model.hpp"
-#include "dcabot/experiment/own_files.hpp"
-#include "dcabot/experiment/run.hpp"
+#include "dcabot/record/own_files.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {

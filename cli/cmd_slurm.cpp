@@ -13,7 +13,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
-#include "dcabot/experiment/sweep.hpp"
+#include "dcabot/study/sweep.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {

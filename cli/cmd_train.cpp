@@ -7,7 +7,7 @@
 
 #include "command.hpp"
 #include "dcabot/common/schema_validate.hpp"
-#include "dcabot/experiment/train.hpp"
+#include "dcabot/tools/train.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {

@@ -9,7 +9,7 @@ set(DCABOT_MODULE_GRAPH
   "common|common||"
   "media|media|common|opencv,opencv_io,png"
   "dca|dca|common|"
-  "classify|classify|common,dca|fuzzylite,opencv"
+  "classify|classify|common,config,dca|fuzzylite,opencv"
   "config|config|common,dca|yaml-cpp,fmt"
   "motion|robot/motion|common|"
   "robot_io|robot/io|common,config|"
@@ -20,9 +20,15 @@ set(DCABOT_MODULE_GRAPH
   "draw|draw|common,config,media,robot_io,sim|opencv"
   "serve|serve|common,config,media,motion,p3dx,robot_io,sim|opencv"
   "analysis|analysis|common,config,dca,robot_io|boost,fmt"
-  "experiment|experiment|analysis,classify,common,config,dca,media,p3dx,render,robot,robot_io,sim|fmt,opencv"
+  "stream|experiment/stream|common,config,dca,media,robot,robot_io|fmt,opencv"
+  "record|experiment/record|analysis,common,config,dca,robot,robot_io,stream|fmt"
+  "run|experiment/run|analysis,classify,common,config,dca,media,p3dx,record,robot,robot_io,sim,stream|fmt,opencv"
+  "replay|experiment/replay|analysis,classify,common,config,dca,record,robot,robot_io,run,stream,tools|fmt,opencv"
+  "pool|experiment/pool|common|fmt"
+  "study|experiment/study|analysis,common,config,dca,pool,record,replay,run,stream,tools|fmt"
+  "tools|experiment/tools|analysis,classify,common,config,dca,pool,record,robot,robot_io,run,stream|fmt"
   "cluster|cluster|common,config|fmt"
-  "cli|cli|analysis,cluster,common,config,dca,draw,experiment,p3dx,robot,robot_io,serve,sim|cli11,fmt,opencv"
+  "cli|cli|analysis,cluster,common,config,dca,draw,p3dx,record,replay,robot,robot_io,run,serve,sim,study,tools|cli11,fmt,opencv"
 )
 
 # External families a module keeps private, NAME|FAMILIES: they may appear in its

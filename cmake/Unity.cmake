@@ -20,8 +20,7 @@ set(dcabot_unity_alone
   "robot|robot/src/behaviours.cpp"                  # its deg_to_rad/rad_to_deg shadow units.hpp's
   "p3dx|robot/devices/p3dx/src/arcos_server.cpp"    # seconds(), as arcos_client.cpp
   "analysis|analysis/src/plot_stats.cpp"            # field(), as aggregate.cpp
-  "experiment|experiment/src/run_coverage.cpp"      # number(), as study_results.cpp
-  "experiment|experiment/src/stream_sensors.cpp"    # kMagic, as cycle_stream.cpp
+  "stream|experiment/stream/src/stream_sensors.cpp" # kMagic, as cycle_stream.cpp
 )
 foreach(entry IN LISTS dcabot_unity_alone)
   string(REPLACE "|" ";" parts "${entry}")

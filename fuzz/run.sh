@@ -17,9 +17,9 @@ config="$root/config/src"
 flags="-std=c++20 -O1 -g1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined"
 includes="-I$root/robot/devices/p3dx/include -I$root/config/include -I$config \
 -I$root/common/include -I$root/dca/include -I$root/classify/include -I/usr/include/opencv4 \
--I$root/experiment/include -I$root/experiment/src -I$root/robot/include -I$root/robot/io/include"
+-I$root/experiment/stream/include -I$root/experiment/stream/src -I$root/robot/include -I$root/robot/io/include"
 classify="$root/classify/src"
-stream="$root/experiment/src"
+stream="$root/experiment/stream/src"
 
 # Every translation unit once, in parallel: the decoders share three, the
 # loader is config/ and the DCA's schema. -c objects carry the fuzzer's
@@ -31,7 +31,7 @@ stream="$root/experiment/src"
     "$here/mlp_model_fuzz.cpp" "$classify/mlp.cpp" "$classify/mlp_file.cpp" \
     "$here/fuzzy_rules_fuzz.cpp" "$classify/fuzzy.cpp" \
     "$here/stream_header_fuzz.cpp" "$stream/cycle_stream.cpp" "$stream/blocks.cpp" \
-    "$stream/part_file.cpp"; do
+    "$stream/part_file.cpp" "$root/robot/src/cycle_record.cpp"; do
     echo "$f"
   done
 } | xargs -P "$jobs" -I{} sh -c 'f="$1"; o="$2/obj/$(echo "$f" | tr / _).o"
@@ -51,7 +51,8 @@ clang++ $flags "$(obj "$here/mlp_model_fuzz.cpp")" "$(obj "$classify/mlp.cpp")" 
 clang++ $flags "$(obj "$here/fuzzy_rules_fuzz.cpp")" "$(obj "$classify/fuzzy.cpp")" -lfuzzylite \
   -o "$out/fuzzy_rules_fuzz"
 clang++ $flags "$(obj "$here/stream_header_fuzz.cpp")" "$(obj "$stream/cycle_stream.cpp")" \
-  "$(obj "$stream/blocks.cpp")" "$(obj "$stream/part_file.cpp")" $loader -lyaml-cpp -lfmt \
+  "$(obj "$stream/blocks.cpp")" "$(obj "$stream/part_file.cpp")" \
+  "$(obj "$root/robot/src/cycle_record.cpp")" $loader -lyaml-cpp -lfmt \
   -o "$out/stream_header_fuzz"
 
 # Seeds: the worked examples of ARCOS.md (SYNC0/PULSE, ENABLE 1, VEL -100),

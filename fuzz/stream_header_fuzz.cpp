@@ -11,11 +11,11 @@
 #include <string>
 #include <string_view>
 
-#include "blocks.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
-#include "dcabot/experiment/cycle_stream.hpp"
-#include "part_file.hpp"
+#include "dcabot/stream/blocks.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
+#include "dcabot/stream/part_file.hpp"
 
 namespace {
 

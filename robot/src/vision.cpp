@@ -18,10 +18,6 @@ struct Vision::Buffers {
   detail::LargestRegion largest;
 };
 
-double pamp_from_area(double area_px, double pamp_scale) {
-  return std::clamp(area_px * pamp_scale, 0.0, 100.0);
-}
-
 Vision::Vision(std::shared_ptr<const VisionModel> model)
     : model_(std::move(model)), buffers_(std::make_unique<Buffers>()) {}
 

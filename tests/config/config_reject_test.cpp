@@ -102,8 +102,7 @@ TEST(ConfigReject, OutOfRangeAndChoices) {
   // The p3dx device checks the name against its model table; the loader only wants one.
   EXPECT_THAT(
       rejection("p3dx: {model: ''}"),
-      HasSubstr(
-          "p3dx.model: expected a non-empty text of at most 64 bytes, got an empty string"));
+      HasSubstr("p3dx.model: expected a non-empty text of at most 64 bytes, got an empty string"));
   EXPECT_THAT(rejection("p3dx: {sensor_timeout_s: 0}"),
               HasSubstr("p3dx.sensor_timeout_s: expected a number in 0.1..60 s, got 0"));
 }

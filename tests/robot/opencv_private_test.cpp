@@ -4,8 +4,8 @@
 // a header that pulled one in, directly or through another module's, stops
 // this file from compiling. Nothing else may be included before these.
 #include "dcabot/robot/behaviours.hpp"
-#include "dcabot/robot/classifier.hpp"
 #include "dcabot/robot/controller.hpp"
+#include "dcabot/robot/cycle_record.hpp"
 #include "dcabot/robot/laser_map.hpp"
 #include "dcabot/robot/localiser.hpp"
 #include "dcabot/robot/mcl.hpp"

@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "dcabot/config/spec.hpp"
+#include "dcabot/robot/cycle_record.hpp"  // pamp_from_area
 #include "dcabot/robot/vision_model.hpp"
 #include "dcabot/robot_io/device.hpp"
 
@@ -64,8 +65,5 @@ class Vision {
   std::shared_ptr<const VisionModel> model_;
   std::unique_ptr<Buffers> buffers_;
 };
-
-/// PAMP from an area: area_px * scale, clipped to 0..100.
-double pamp_from_area(double area_px, double pamp_scale);
 
 }  // namespace dcabot::robot

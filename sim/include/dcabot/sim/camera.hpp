@@ -20,7 +20,7 @@ class SimCamera {
   /// llvmpipe's threads are the process's (LP_NUM_THREADS: dcabot's main sets
   /// it from sim.render_threads).
   SimCamera(const config::ScenarioSpec& scenario, const config::CameraSpec& spec);
-  /// The same over a scene built once (experiment::RunModel::scene()).
+  /// The same over a scene built already.
   SimCamera(const render::Scene& scene, const config::CameraSpec& spec);
   robot::CameraImage capture(const config::Pose2& pose, double stamp_s);
   const config::CameraSpec& spec() const { return spec_; }

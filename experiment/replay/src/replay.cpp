@@ -1,0 +1,269 @@
+// Replays of a recorded run: the stream through a bare classifier, or the raw
+// sensors through a Controller; both go through the run loop into the
+// Recorder a run uses.
+#include "dcabot/replay/replay.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "dcabot/classify/make.hpp"
+#include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/record/own_files.hpp"
+#include "dcabot/record/recorder.hpp"
+#include "dcabot/record/run_done.hpp"
+#include "dcabot/robot/controller.hpp"
+#include "dcabot/run/run_loop.hpp"
+#include "dcabot/stream/part_file.hpp"
+#include "dcabot/stream/stream_sensors.hpp"
+#include "dcabot/tools/run_identity.hpp"
+
+namespace dcabot::experiment {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The keys a replay may vary, from their replay levels in the schema.
+std::string may_vary(ReplayLevel level) {
+  std::string keys = config::keys_at_level(schema::Replay::stream);
+  if (level == ReplayLevel::sensors) keys += ", " + config::keys_at_level(schema::Replay::sensors);
+  return "only " + keys + " may change";
+}
+
+void check_hash(const std::string& recorded, const config::Config& config, ReplayLevel level,
+                const char* what) {
+  if (stream_config_hash(config, level) == recorded) return;
+  throw InputError(
+      fmt::format("the replay's configuration differs from the recording's in keys a {} replay "
+                  "cannot vary ({})",
+                  what, may_vary(level)));
+}
+
+/// A --set of a key the replay cannot vary, named by its key (check_hash sees
+/// only that the whole configuration differs).
+void check_override_levels(const std::vector<std::string>& overrides, ReplayLevel level) {
+  for (const std::string& text : overrides) {
+    std::string key = text.substr(0, text.find('='));
+    if (const auto bracket = key.find('['); bracket != std::string::npos) key.resize(bracket);
+    const schema::KeyInfo* info = config::find_config_key(key);
+    if (!info) continue;  // an unknown key: the loader names it
+    const bool varies = info->level == schema::Replay::stream ||
+                        (level == ReplayLevel::sensors && info->level == schema::Replay::sensors);
+    if (varies || info->level == schema::Replay::sweep) continue;
+    throw InputError(fmt::format(
+        "--set {}: a {} replay cannot vary this key ({}: it changes {}); {}", text,
+        level == ReplayLevel::sensors ? "sensors" : "stream",
+        info->level == schema::Replay::world ? "a world key" : "a sensors key",
+        info->level == schema::Replay::world ? "what was simulated: run it again instead"
+                                             : "what the sensors gave (run --record-sensors)",
+        may_vary(level)));
+  }
+}
+
+/// A stream read through once: every block and record checked before any output exists.
+struct StreamInfo {
+  StreamHeader header;
+  std::uint64_t records{0};
+  bool complete{false};
+  double last_t_s{0};
+};
+
+StreamInfo scan_stream(const fs::path& file, bool partial) {
+  CycleStreamReader reader(file, partial);
+  StreamInfo info;
+  StreamRecord r;
+  while (reader.next(r)) info.last_t_s = r.t_s;
+  info.header = reader.header();
+  info.records = reader.records_read();
+  info.complete = reader.complete();
+  return info;
+}
+
+void check_length(const fs::path& file, const StreamInfo& info, const config::Config& config,
+                  bool partial) {
+  const std::uint64_t planned = run_cycles(config);
+  if (partial ? (info.records == 0 || info.records > planned) : info.records != planned)
+    throw InputError(fmt::format("{}: the stream holds {} cycles, a run of {} s has {}{}",
+                                 file.string(), info.records, config.experiment.duration_s, planned,
+                                 partial ? " (a partial replay needs 1 to that many)" : ""));
+}
+
+RunKey replay_key(const config::Config& config, const StreamHeader& header) {
+  return {static_cast<int>(std::lround(config.dca.migration_median)), header.key.run};
+}
+
+/// The recorded stream as a device: each read() is the next recorded cycle's
+/// frame (its time, and the simulator's pose when there was one); commands
+/// are ignored, since the recorded path is fixed.
+class StreamDevice : public robot::Device {
+ public:
+  explicit StreamDevice(CycleStreamReader& reader) : reader_(reader) {}
+  robot::SensorFrame read() override {
+    if (!reader_.next(current_)) throw std::out_of_range("the stream has no more cycles");
+    robot::SensorFrame frame;
+    frame.stamp_s = current_.t_s;
+    if (reader_.header().ground_truth)
+      frame.true_pose =
+          config::Pose2{current_.true_x_m, current_.true_y_m, current_.true_heading_deg};
+    return frame;
+  }
+  void write(const robot::DriveCommand&) override {}
+  const StreamRecord& current() const { return current_; }
+
+ private:
+  CycleStreamReader& reader_;
+  StreamRecord current_;
+};
+
+StreamHeader output_header(const config::Config& config, const StreamHeader& recorded,
+                           const RunSeeds& seeds) {
+  return stream_header(config, replay_key(config, recorded), seeds, recorded.ground_truth);
+}
+
+/// The model's classifier files when `config` names the same ones, else null
+/// (the classifier loads its own: a replay with another classifier.kind).
+const classify::ClassifierModels* models_for(const RunModel& model, const config::Config& config) {
+  return model.classifier_models(config);
+}
+
+/// An empty output folder holding the replay's config.yaml.
+void prepare_output(const fs::path& out, const config::Config& config) {
+  fs::create_directories(out);
+  clear_run_folder(out);
+  write_file_atomic(out / "config.yaml", config::to_yaml(config));
+}
+
+}  // namespace
+
+fs::path recorded_stream(const fs::path& run_dir) {
+  const fs::path whole = run_dir / kStreamFile;
+  if (!fs::exists(whole) && fs::is_regular_file(part_path(whole))) return part_path(whole);
+  return whole;
+}
+
+RunSeeds replay_seeds(const config::Config& config, const StreamHeader& header,
+                      std::optional<std::uint64_t> dca_seed) {
+  RunSeeds seeds = header.seeds;
+  // A recording made with dead reckoning names no localisation seed: a sensors
+  // replay with mcl takes the one a run of this key would have.
+  if (!header.estimate)
+    seeds.localisation = run_seeds(config, replay_key(config, header)).localisation;
+  if (dca_seed) {
+    seeds.dca = *dca_seed;
+    return seeds;
+  }
+  const double median = config.dca.migration_median;
+  if (median != std::round(median))
+    throw InputError(
+        fmt::format("dca.migration.median {} is not an integer: runs are keyed by "
+                    "integer medians, so give the DCA seed (--dca-seed)",
+                    median));
+  seeds.dca = run_seeds(config, replay_key(config, header)).dca;
+  return seeds;
+}
+
+RunSummary replay_stream(const RunModel& model, const config::Config& config,
+                         const fs::path& stream_file, const RunSeeds& seeds, const fs::path& out,
+                         bool partial, const classify::ClassifierModels* models) {
+  const StreamInfo info = scan_stream(stream_file, partial);
+  check_hash(info.header.config_hash, config, ReplayLevel::stream, "stream");
+  check_length(stream_file, info, config, partial);
+  std::optional<classify::ClassifierModels> own;  // before any output: a bad file leaves nothing
+  if (!models) models = models_for(model, config);
+  if (!models) models = &own.emplace(classify::ClassifierModels::load(config));
+  check_not_trained_on(config, models->mlp ? &*models->mlp : nullptr, seeds);
+  prepare_output(out, config);
+  CycleStreamReader reader(stream_file, partial);
+  StreamDevice device(reader);
+  const std::unique_ptr<classify::Classifier> classifier =
+      classify::make_classifier(config, seeds.dca, *models);
+  Recorder recorder(config, out, output_header(config, info.header, seeds), model.theory(config));
+  std::uint64_t cycle = 0;
+  const CycleStep step = [&](const robot::SensorFrame&) {
+    robot::CycleRecord r = stream_cycle(device.current(), cycle++, config.robot);
+    // As Controller::step: this cycle's signals and antigen, tagged with the cycle index.
+    classifier->cycle({r.t_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, r.cycle},
+                      r.presentations);
+    return r;
+  };
+  run_loop(device, step, info.records,
+           [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
+             recorder.cycle(frame, record);
+           });
+  std::vector<dca::Presentation> last;
+  classifier->finish(partial ? info.last_t_s : config.experiment.duration_s, last);
+  recorder.final_presentations(last);
+  const Recording recording = recorder.finish(info.header.collisions, partial);
+  return mark_run(out, model.theory(config), config, recording, info.header.collisions, seeds,
+                  info.header.ground_truth, false,
+                  partial ? std::optional(PartialRun{run_cycles(config)}) : std::nullopt);
+}
+
+RunSummary replay_sensors(const RunModel& model, const config::Config& config,
+                          const fs::path& run_dir, const RunSeeds& seeds, const fs::path& out) {
+  const fs::path stream_file = run_dir / kStreamFile;
+  const StreamInfo info = scan_stream(stream_file, false);
+  if (info.header.sensors_hash.empty())
+    throw InputError(run_dir.string() +
+                     ": the run kept no raw sensors (dcabot run --record-sensors)");
+  check_hash(info.header.sensors_hash, config, ReplayLevel::sensors, "sensors");
+  check_length(stream_file, info, config, false);
+  RecordedDevice device(run_dir, info.header.sensors_hash);
+  prepare_output(out, config);
+  robot::Controller controller(config, model.vision(), seeds.behaviour, seeds.dca,
+                               models_for(model, config), model.localisation_map(),
+                               seeds.localisation);
+  Recorder recorder(config, out, output_header(config, info.header, seeds), model.theory(config));
+  run_loop(device, controller_step(controller), info.records,
+           [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
+             recorder.cycle(frame, record);
+           });
+  recorder.final_presentations(controller.finish(config.experiment.duration_s));
+  const Recording recording = recorder.finish(info.header.collisions);
+  return mark_run(out, model.theory(config), config, recording, info.header.collisions, seeds,
+                  info.header.ground_truth, false);
+}
+
+RunSummary replay_run(const fs::path& run_dir, const fs::path& out, const ReplayOptions& options) {
+  std::error_code ec;
+  if (fs::equivalent(run_dir, out, ec))
+    throw InputError(out.string() + ": a replay must not overwrite the run it replays");
+  if (!options.partial) {
+    if (const RunCheck check = verify_run(run_dir); !check)
+      throw InputError(fmt::format(
+          "{}: not a complete run folder ({}){}", run_dir.string(), check.problem,
+          fs::exists(run_dir / kRunDoneFile) ? ""
+                                             : "; an interrupted run's recording replays with "
+                                               "--partial"));
+  } else if (options.source == ReplaySource::sensors) {
+    throw InputError("--partial replays the stream only (--from stream)");
+  }
+  if (!fs::is_regular_file(run_dir / "config.yaml"))
+    throw InputError((run_dir / "config.yaml").string() + ": missing: not a run folder");
+  const config::Config config = config::load_config(run_dir / "config.yaml", options.overrides);
+  const fs::path stream_file = recorded_stream(run_dir);
+  const StreamHeader header = CycleStreamReader(stream_file, options.partial).header();
+  // The header against the folder's own config.yaml (without the replay's --set).
+  check_stream_header(
+      header, options.overrides.empty() ? config : config::load_config(run_dir / "config.yaml"),
+      stream_file.string());
+  const RunSeeds seeds = replay_seeds(config, header, options.dca_seed);
+  const bool sensors =
+      !options.partial &&
+      (options.source == ReplaySource::sensors ||
+       (options.source == ReplaySource::automatic && !header.sensors_hash.empty()));
+  check_override_levels(options.overrides, sensors ? ReplayLevel::sensors : ReplayLevel::stream);
+  const RunModel model(
+      config, {.vision = sensors, .localisation = sensors});  // before any output folder exists
+  check_out_folder(out, config::to_yaml(model.config()), options.force,
+                   options.log ? *options.log : std::cerr, "replay");
+  fs::create_directories(out);
+  const FolderLock lock(out, "replay");
+  return sensors ? replay_sensors(model, model.config(), run_dir, seeds, out)
+                 : replay_stream(model, model.config(), stream_file, seeds, out, options.partial);
+}
+
+}  // namespace dcabot::experiment
