@@ -152,7 +152,7 @@ TEST(Plan, AClassifierFactorLoadsEachKindsFilesAndEqualsSeparateRuns) {
   EXPECT_EQ(design.cells[0].world, design.cells[1].world);
   EXPECT_EQ(design.cells[0].model, design.cells[1].model);
   ASSERT_EQ(design.models.size(), 1u);
-  const robot::ClassifierModels* fuzzy =
+  const classify::ClassifierModels* fuzzy =
       design.models[0]->classifier_models(design.cells[1].config);
   ASSERT_NE(fuzzy, nullptr);
   EXPECT_TRUE(fuzzy->fuzzy.has_value());
