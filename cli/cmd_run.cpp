@@ -112,7 +112,8 @@ const Registrar reg{
       opts->median_option =
           sub->add_option("--median", opts->median,
                           "migration threshold median: --set dca.migration.median under another "
-                          "name (default: the file's dca.migration.median)");
+                          "name (when absent: the file's, else the schema's default shown)")
+              ->capture_default_str();
       sub->add_option("--run", opts->run, "run index; with the median it fixes the run's seeds")
           ->capture_default_str();
       sub->add_option("--out", opts->out, "run folder")->check(kOutFolder);
