@@ -9,6 +9,7 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/hash.hpp"
 #include "dcabot/config/load.hpp"
+#include "study_claims.hpp"
 #include "study_compare.hpp"
 #include "study_results.hpp"
 
@@ -295,6 +296,7 @@ void write_report(const fs::path& dir, const Design& design, const StudyResults&
   out += summary_section(design, results);
   out += coverage_section(design, results);
   out += comparisons_section(compare_levels(design, results));
+  out += claims_section(study_claims(design, results), design.runs);
   if (figures) out += figures_section(design);
   out += "Written by `dcabot sweep`, `merge` and `plot` from the complete run folders.\n";
   write_file_atomic(dir / "report.md", out);

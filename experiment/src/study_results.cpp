@@ -7,6 +7,7 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/hash.hpp"
 #include "dcabot/common/rng.hpp"
+#include "study_claims.hpp"
 #include "study_compare.hpp"
 
 namespace dcabot::experiment {
@@ -140,6 +141,7 @@ void write_study_tables(const fs::path& dir, const Design& design, const StudyRe
   write_file_atomic(dir / "summary_truepose.csv", summary_table(design, results, 1));
   write_file_atomic(dir / "comparisons.csv", comparisons_table(compare_levels(design, results)));
   write_file_atomic(dir / "coverage.csv", coverage_table(design, results));
+  write_file_atomic(dir / "claims.csv", claims_table(study_claims(design, results)));
 }
 
 }  // namespace dcabot::experiment

@@ -11,6 +11,7 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 #include "folders.hpp"
+#include "study_claims.hpp"
 #include "study_compare.hpp"
 
 namespace dcabot::experiment {
@@ -69,6 +70,38 @@ TEST(StudyResults, SummaryAndComparisonsMatchHandComputation) {
             "0.062500,exact");
   EXPECT_EQ(line(comparisons, 2).substr(0, 52),
             "dca.migration.median,15,60,,final_fn,4,1,0.000000,0.");
+  fs::remove_all(dir);
+}
+
+TEST(StudyResults, ClaimsCsvAndReportCarryThePapersStatements) {
+  // Three runs per median, every run of a median alike: FP 0.15 at M240 and
+  // 0.05-0.09 below, so "highest FP at M240" holds with D = 0.15 - 0.09, in
+  // the single combination of 3-run subsets (C(3, 3)^5 = 1).
+  const Design design = make_design(
+      config::load_config(kRoot / "experiments.yaml", {"experiment.runs_per_median=3"}), false);
+  const fs::path dir = testing::temp_dir("study", "claims");
+  const std::vector<std::pair<const char*, double>> fp{
+      {"M015", 0.09}, {"M030", 0.07}, {"M060", 0.08}, {"M120", 0.05}, {"M240", 0.15}};
+  for (const auto& [folder, rate] : fp)
+    for (int r = 0; r < 3; ++r)
+      write_run(dir / folder / ("run" + std::to_string(r)), rate, rate, 0.1);
+  const StudyResults results = collect_results(dir, design, job_list(design));
+  write_study_tables(dir, design, results);
+  const std::string claims = read_file(dir / "claims.csv");
+  EXPECT_EQ(line(claims, 0),
+            "at,statement,claim,observed,ci_low,ci_high,verdict,chance_3_runs,draws,"
+            "undefined_draws,draw_method");
+  EXPECT_EQ(line(claims, 2),
+            ",m240_highest_fp,the highest FP rate is M240's,0.060000,0.060000,0.060000,holds,"
+            "1.000000,1,0,every_combination");
+  // M120's FP (0.05) is the lowest by 0.02; FN is 0.1 everywhere, a tie for the top 2.
+  EXPECT_EQ(line(claims, 8).substr(0, 52), ",m120_lowest_fp,M120 the lowest FP,0.020000,0.020000");
+  write_report(dir, design, results, false);
+  const std::string report = read_file(dir / "report.md");
+  EXPECT_NE(report.find("## The paper's statements"), std::string::npos);
+  EXPECT_NE(
+      report.find("| the highest FP rate is M240's | 0.060 | [0.060, 0.060] | holds | 100.0% |"),
+      std::string::npos);
   fs::remove_all(dir);
 }
 
