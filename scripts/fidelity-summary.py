@@ -37,11 +37,13 @@ def at_of(row, factors):
     return "; ".join(f"{k}={row[k]}" for k in factors if k != KEY)
 
 
-def main(out):
+BASELINE = ("fidelity", "robot.vision.pamp_scale=0.00326; analysis.truth_range_mm=1200")
+
+
+def gather(out):
+    """Per (part, at): the time-averaged FP per median, the M240 - M15 effects, the claims."""
+    table = {}
     parts = sorted(d for d in os.listdir(out) if os.path.isfile(os.path.join(out, d, "claims.csv")))
-    print("| part | at | avg FP M15 .. M240 | M240 - M15 avg FP [95%] | M240 - M15 final FP [95%] | "
-          + " | ".join(SHORT.values()) + " | closeness |")
-    print("|" + "---|" * (6 + len(SHORT)))
     for part in parts:
         d = os.path.join(out, part)
         summary = rows(os.path.join(d, "summary.csv"))
@@ -60,12 +62,25 @@ def main(out):
         for r in rows(os.path.join(d, "claims.csv")):
             claims[(r["at"], r["statement"])] = r
         for at, fps in fp.items():
+            table[(part, at)] = (fps, {m: effect.get((at, m)) for m in ("avg_fp", "final_fp")},
+                                 {s: claims.get((at, s)) for s in set(SHORT) | set(EIGHT)})
+    return table
+
+
+def main(out):
+    table = gather(out)
+    base = table.get(BASELINE, (None, {"avg_fp": None}, None))[1]["avg_fp"]
+    print("| part | at | avg FP M15 .. M240 | M240 - M15 avg FP [95%] | change from baseline [~95%] | "
+          "M240 - M15 final FP [95%] | " + " | ".join(SHORT.values()) + " | closeness |")
+    print("|" + "---|" * (7 + len(SHORT)))
+    for (part, at), (fps, effect, claims) in table.items():
+        if True:
             def eff(metric):
-                e = effect.get((at, metric))
+                e = effect[metric]
                 return f"{e[0]:+.3f} [{e[1]:+.3f}, {e[2]:+.3f}]" if e else "-"
             cells = []
             for s in SHORT:
-                c = claims.get((at, s))
+                c = claims.get(s)
                 if not c or c["verdict"] == "not applicable":
                     cells.append("-")
                     continue
@@ -73,11 +88,15 @@ def main(out):
                 chance = f"{100 * float(c['chance_3_runs']):.0f}%" if c["chance_3_runs"] else "-"
                 cells.append(f"{mark} {chance}")
             # closeness: the mean over the eight statements of the chance that 3 runs show it
-            chances = [float(claims[(at, s)]["chance_3_runs"] or 0) for s in EIGHT
-                       if (at, s) in claims]
+            chances = [float(claims[s]["chance_3_runs"] or 0) for s in EIGHT if claims.get(s)]
             cells.append(f"{sum(chances) / len(chances):.3f}" if chances else "-")
+            change = "-"
+            e = effect["avg_fp"]
+            if base and e:  # unpaired: half-widths added in quadrature (paired runs make it wider than need be)
+                half = ((e[2] - e[1]) ** 2 + (base[2] - base[1]) ** 2) ** 0.5 / 2
+                change = f"{e[0] - base[0]:+.3f} [{e[0] - base[0] - half:+.3f}, {e[0] - base[0] + half:+.3f}]"
             print(f"| {part} | {at or '-'} | " + " ".join(f"{v:.3f}" for v in fps)
-                  + f" | {eff('avg_fp')} | {eff('final_fp')} | " + " | ".join(cells) + " |")
+                  + f" | {eff('avg_fp')} | {change} | {eff('final_fp')} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

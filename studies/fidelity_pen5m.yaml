@@ -33,4 +33,5 @@ study:
   factors:
     dca.migration.median: [15, 30, 60, 120, 240]
     robot.vision.pamp_scale: [0.00672, 0.03]   # calibrated, and PAMP saturating as in fidelity.yaml
+    analysis.truth_range_mm: [1200, 2400]
   runs: 30
