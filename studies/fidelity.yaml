@@ -1,6 +1,6 @@
 # Why our Figure 4 differs from the paper's (README): the fidelity study.
 # This file is its first part: the paper's medians crossed with the unknowns
-# that a stream replay may vary, so that its 1800 runs need 30 simulations
+# that a stream replay may vary, so that its 1200 runs need 30 simulations
 # (sweep.pairing auto shares one simulation per run index across its cells):
 # the PAMP scale (the paper calibrated it on its own walk; we do not know
 # its value) and the theoretical model's range (the paper's Java model is
