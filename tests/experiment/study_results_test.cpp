@@ -105,6 +105,22 @@ TEST(StudyResults, ClaimsCsvAndReportCarryThePapersStatements) {
   fs::remove_all(dir);
 }
 
+TEST(StudyResults, FidelityStudiesShareOneSimulationPerRunIndex) {
+  // The shipped fidelity studies vary only keys a stream replay may vary
+  // besides their world: every cell of a file drives one world, so the
+  // planner simulates once per run index (README "Why our Figure 4 differs").
+  const std::vector<std::pair<const char*, std::size_t>> files{{"studies/fidelity.yaml", 40},
+                                                               {"studies/fidelity_pen4m.yaml", 20},
+                                                               {"studies/fidelity_speed.yaml", 20},
+                                                               {"studies/fidelity_dca.yaml", 20}};
+  for (const auto& [file, cells] : files) {
+    const Design design = make_design(config::load_config(kRoot / file), false);
+    ASSERT_EQ(design.cells.size(), cells) << file;
+    EXPECT_EQ(design.runs, 30) << file;
+    for (const Cell& cell : design.cells) EXPECT_EQ(cell.world, design.cells[0].world) << file;
+  }
+}
+
 TEST(StudyResults, CellIndexIsTheCartesianPositionLastFactorFastest) {
   const Design design = make_design(
       config::load_config(kRoot / "experiments.yaml",
