@@ -13,6 +13,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/experiment/sweep.hpp"
 #include "options.hpp"
 
 namespace dcabot::cli {
@@ -42,8 +43,18 @@ cluster::SlurmJobSpec make_spec(const SlurmOptions& options) {
     spec.overrides.push_back(
         "experiment.duration_s=" +
         format_double(checked(options.duration_s, "--duration", "experiment.duration_s")));
+  // The array runs `sweep`: its rules for settings hold before any job is queued.
+  std::vector<config::GivenSetting> given = config::settings_of(options.overrides);
+  if (options.duration_given) given.push_back({"--duration", "experiment.duration_s"});
+  config::check_settings("sweep", given);
   // Loading checks the file, its scenario and the overrides before any job is queued.
   const config::Config config = config::load_config(options.config_file, spec.overrides);
+  config::check_not_varied(config, given);
+  if (const double runs = config::study_runs(config); runs > experiment::kDefaultMaxRuns)
+    throw InputError(fmt::format(
+        "{}: the design has {} runs, more than the sweep's bound of {} (its array tasks would "
+        "refuse it): fewer levels or runs",
+        options.config_file, format_double(runs), format_double(experiment::kDefaultMaxRuns)));
   spec.config_file = fs::absolute(options.config_file).lexically_normal();
   spec.out_dir = fs::absolute(options.out_dir.empty() ? config.experiment.output : options.out_dir)
                      .lexically_normal();
@@ -91,13 +102,14 @@ void run_slurm(const SlurmOptions& options) {
 const Registrar reg{
     70, [](CLI::App& app) {
       auto options = std::make_shared<SlurmOptions>();
-      auto* sub = app.add_subcommand(
-          "slurm",
-          "Write (and with --submit, submit) the sweep as a Slurm job array plus a merge job");
+      auto* sub = app.add_subcommand("slurm", "the sweep as a Slurm job array and a merge job");
+      sub->footer(
+          "Write (and with --submit, submit) the sweep as a Slurm job array plus a merge\n"
+          "job.");
       sub->add_option("config", options->config_file, "experiments YAML file")->required();
       sub->add_option("--out", options->out_dir,
                       "shared sweep folder, seen by every node (default: experiment.output)")
-          ->check(kNonEmpty);
+          ->check(kOutFolder);
       sub->add_option("--partition", options->partition,
                       "Slurm partition (default: the cluster's)");
       auto* tasks =
@@ -105,7 +117,8 @@ const Registrar reg{
               ->check(CLI::Range(1, 100000));
       sub->add_option("--time", options->time_limit, "time limit per task, Slurm format")
           ->capture_default_str();
-      sub->add_option("--cpus-per-task", options->cpus_per_task, "CPUs per task, the sweep's -j")
+      sub->add_option("-j,--jobs,--cpus-per-task", options->cpus_per_task,
+                      "CPUs per task (Slurm's --cpus-per-task), the sweep's -j")
           ->capture_default_str()
           ->check(CLI::Range(1, 1024));
       sub->add_option("--set", options->overrides,

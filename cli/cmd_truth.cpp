@@ -23,14 +23,18 @@ struct TruthCli {
 
 void truth_command(const TruthCli& o) {
   if (o.scenario.empty() && o.config.empty()) {
-    throw InputError("dcabot truth: give --scenario FILE (and/or --config EXP.yaml)");
+    throw InputError("dcabot truth: give --scenario FILE (and/or the experiment file EXP.yaml)");
   }
   config::Config cfg;  // defaults: 300 mm x 30 deg antigen, +-22 deg, 1200 mm, 0.6
   if (!o.config.empty()) cfg = config::load_config(o.config);
   if (!o.scenario.empty())
     cfg.scenario = config::load_scenario(o.scenario, cfg.robot.body.radius_m);
-  const analysis::TheoreticalModel theory =
-      analysis::compute_theory(cfg.scenario, cfg.robot.antigen, cfg.analysis);
+  analysis::TheoreticalModel theory;
+  try {
+    theory = analysis::compute_theory(cfg.scenario, cfg.robot.antigen, cfg.analysis);
+  } catch (const InputError& e) {  // the model's bound: name the file it came from
+    throw InputError((o.scenario.empty() ? o.config : o.scenario) + ": " + e.what());
+  }
   const std::filesystem::path dir(o.out);
   write_file_atomic(dir / "truth.csv", analysis::theory_csv(theory));
   std::size_t anomalous = 0;
@@ -46,17 +50,20 @@ void truth_command(const TruthCli& o) {
 const Registrar truth_reg{
     40, [](CLI::App& app) {
       auto o = std::make_shared<TruthCli>();
-      auto* sub = app.add_subcommand(
-          "truth",
-          "The theoretical model: for every antigen type (grid square x heading segment) of the "
-          "scenario, the fraction of poses from which an anomalous object is the nearest thing in "
-          "the field ahead within range (2D, sensor at the robot centre). Writes DIR/truth.csv and "
-          "DIR/truth.png (gnuplot; the .gp script is kept beside it).");
+      auto* sub =
+          app.add_subcommand("truth", "a scenario's theoretical model: truth.csv, truth.png");
+      sub->footer(
+          "The theoretical model: for every antigen type (grid square x heading segment)\n"
+          "of the scenario, the fraction of poses from which an anomalous object is the\n"
+          "nearest thing in the field ahead within range (2D, sensor at the robot\n"
+          "centre). Writes DIR/truth.csv and DIR/truth.png (gnuplot; the .gp script is\n"
+          "kept beside it).");
       sub->add_option("--scenario", o->scenario, "scenario file (YAML)");
-      sub->add_option("--config", o->config,
-                      "experiment file: its antigen grid and analysis settings (and its scenario "
-                      "unless --scenario is given)");
-      sub->add_option("--out", o->out, "output folder")->required()->check(kNonEmpty);
+      add_experiment_file(
+          sub, o->config,
+          "experiment file: its antigen grid and analysis settings (and its scenario "
+          "unless --scenario is given)");
+      sub->add_option("--out", o->out, "output folder")->required()->check(kOutFolder);
       sub->callback([o] { truth_command(*o); });
     }};
 

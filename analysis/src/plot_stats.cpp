@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include "dcabot/common/files.hpp"
-#include "plot_data.hpp"
 
 namespace dcabot::analysis {
 namespace {
@@ -16,11 +15,11 @@ namespace {
 constexpr int kPanelWidthPx = 600;
 
 void check_name(const std::string& name) {
-  const bool plain =
-      !name.empty() && name != "." && name != ".." &&
-      std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
-      });
+  const bool plain = !name.empty() && name != "." && name != ".." &&
+                     std::all_of(name.begin(), name.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' ||
+                              c == '-' || c == '+';  // as a study's file_text keeps it
+                     });
   if (!plain) throw std::invalid_argument("figure name '" + name + "' is not a plain file stem");
 }
 
@@ -77,7 +76,7 @@ std::string preamble(const std::string& name, const std::string& what, const std
 }
 
 std::string data_ref(const std::string& name, std::size_t index) {
-  return plotdata::quoted(name + ".dat") + " index " + std::to_string(index);
+  return gnuplot_file_name(name + ".dat") + " index " + std::to_string(index);
 }
 
 }  // namespace
@@ -123,8 +122,7 @@ void plot_bands(const std::filesystem::path& dir, const BandFigure& figure,
   }
   gp += "unset multiplot\n";
   write_file_atomic(dir / (figure.name + ".dat"), dat);
-  write_file_atomic(dir / (figure.name + ".gp"), gp);
-  run_gnuplot(dir / (figure.name + ".gp"), gnuplot);
+  draw_figure(dir, figure.name, gp, gnuplot);
 }
 
 std::vector<BandPoint> band_over_runs(std::span<const RunSeries> runs,
@@ -189,7 +187,8 @@ void plot_main_effect(const std::filesystem::path& dir, const EffectFigure& figu
   gp += "set xlabel " + gnuplot_label(figure.factor) +
         "\nset xrange [-0.5:" + format_double(static_cast<double>(levels) - 0.5) + "]\nset xtics (";
   for (std::size_t l = 0; l < levels; ++l) {
-    gp += (l ? ", " : "") + gnuplot_label(figure.levels[l]) + " " + std::to_string(l);
+    gp += (l ? ", " : "") + gnuplot_string(figure.levels[l], GnuplotText::tic_label) + " " +
+          std::to_string(l);
   }
   gp += ")\nset bars small\n";
   for (std::size_t p = 0; p < panels; ++p) {
@@ -205,8 +204,7 @@ void plot_main_effect(const std::filesystem::path& dir, const EffectFigure& figu
   }
   gp += "unset multiplot\n";
   write_file_atomic(dir / (figure.name + ".dat"), dat);
-  write_file_atomic(dir / (figure.name + ".gp"), gp);
-  run_gnuplot(dir / (figure.name + ".gp"), gnuplot);
+  draw_figure(dir, figure.name, gp, gnuplot);
 }
 
 }  // namespace dcabot::analysis

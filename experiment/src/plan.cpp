@@ -9,6 +9,8 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
+#include <string_view>
 #include <thread>
 
 #include "dcabot/analysis/fpfn.hpp"
@@ -18,6 +20,7 @@
 #include "dcabot/experiment/replay.hpp"
 #include "process_pool.hpp"
 #include "progress.hpp"
+#include "run_identity.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -37,6 +40,13 @@ std::vector<Task> plan_tasks(const Design& design, const std::vector<Job>& todo,
   const bool share = design.cells[0].config.sweep.pairing != config::Pairing::independent;
   std::vector<Task> sims, replays;
   std::map<std::pair<std::string, int>, fs::path> stream_of;  // (world, run) -> folder
+  // Looked up once, not per job: a design of many cells must not cost cells x jobs.
+  std::map<std::string_view, std::vector<std::size_t>> cells_of_world;
+  if (share)
+    for (std::size_t c = 0; c < design.cells.size(); ++c)
+      cells_of_world[design.cells[c].world].push_back(c);
+  std::set<std::pair<std::size_t, int>> to_do;
+  for (const Job& job : todo) to_do.emplace(job.cell, job.run);
   for (const Job& job : todo) {
     if (!share) {
       sims.push_back({job, true, {}});
@@ -47,13 +57,12 @@ std::vector<Task> plan_tasks(const Design& design, const std::vector<Job>& todo,
       replays.push_back({job, false, it->second});
       continue;
     }
-    for (std::size_t c = 0; c < design.cells.size(); ++c) {  // a complete folder to reuse?
+    for (const std::size_t c : cells_of_world.at(key.first)) {  // a complete folder to reuse?
       const Job other{c, job.run};
-      if (design.cells[c].world != key.first ||
-          std::find(todo.begin(), todo.end(), other) != todo.end())
-        continue;
+      if (to_do.count({c, job.run})) continue;
       const fs::path folder = dir / job_folder(design, other);
-      if (run_complete(folder, config::to_yaml(design.cells[c].config))) {
+      if (run_complete(folder, config::to_yaml(design.cells[c].config)) &&
+          run_identity_problem(folder, design.cells[c].config, job_key(design, other)).empty()) {
         stream_of[key] = folder;
         break;
       }
@@ -102,8 +111,7 @@ void perform(const Design& design, const Task& task, const fs::path& dir, TaskRe
   const double duration_s = cell.config.experiment.duration_s;
   const auto start = std::chrono::steady_clock::now();
   double sim_s = 0;
-  try {
-    fs::remove_all(run_dir);
+  try {  // jobs_to_do checked the folder holds only the run's files: run_one clears those
     RunHooks hooks;
     hooks.on_second = [&](double t_s) {
       report.add_sim_seconds(t_s - sim_s);

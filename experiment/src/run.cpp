@@ -2,11 +2,9 @@
 #include "dcabot/experiment/run.hpp"
 
 #include <fmt/format.h>
-#include <malloc.h>
 
 #include <cmath>
 #include <memory>
-#include <opencv2/core/utility.hpp>
 #include <optional>
 
 #include "dcabot/common/files.hpp"
@@ -58,12 +56,13 @@ namespace {
 RunSummary record_and_score(const RunModel& model, const config::Config& c, const RunKey& key,
                             const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
   const RunSeeds seeds = options.seeds ? *options.seeds : run_seeds(c, key);
-  check_not_trained_on(c, model.classifier_models().mlp ? &*model.classifier_models().mlp : nullptr,
-                       seeds);
+  std::optional<robot::ClassifierModels> own;  // c's classifier files, unless the model has them
+  const robot::ClassifierModels* models = model.classifier_models(c);
+  if (!models) models = &own.emplace(robot::ClassifierModels::load(c));
+  check_not_trained_on(c, models->mlp ? &*models->mlp : nullptr, seeds);
   DeviceHandle handle = make_device(c, seeds.world, &model.scene());
-  robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca,
-                               &model.classifier_models(), model.localisation_map(),
-                               seeds.localisation);
+  robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca, models,
+                               model.localisation_map(), seeds.localisation);
   StreamHeader header = stream_header(c, key, seeds, handle.sim != nullptr);
   std::optional<SensorRecorder> sensors;
   if (options.record_sensors) {
@@ -91,7 +90,7 @@ RunSummary record_and_score(const RunModel& model, const config::Config& c, cons
   Recording recording = recorder.finish(collisions);
   recording.device = device_lines(handle);
   if (sensors) sensors->finish();
-  return score_and_mark(dir, model.theory(), c, recording, collisions, seeds, header.ground_truth,
+  return score_and_mark(dir, model.theory(c), c, recording, collisions, seeds, header.ground_truth,
                         options.record_sensors);
 }
 
@@ -104,13 +103,6 @@ RunSummary run_one(const RunModel& model, const RunKey& key, const fs::path& dir
 
 RunSummary run_one(const RunModel& model, const config::Config& c, const RunKey& key,
                    const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
-  cv::setNumThreads(1);  // parallel runs, not parallel pixels
-  // Every camera frame allocates and frees image-sized buffers (vision): keep
-  // them in the heap instead of faulting in fresh pages each frame. With a
-  // small, steady heap glibc's dynamic thresholds otherwise cost about 2 s of
-  // system time per 600 s run (measured: 2.8 s against 0.2 s).
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   fs::create_directories(dir);
   clear_run_folder(dir);
   write_file_atomic(dir / "config.yaml", config::to_yaml(c));  // first: a cut run keeps it

@@ -15,6 +15,7 @@
 // Without `factors`, experiment.medians is the one factor; a study whose
 // factors do not name dca.migration.median still crosses experiment.medians
 // as its first factor (set experiment.medians=[30] for one median).
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,7 +42,23 @@ struct StudySpec {
 Config with_levels(const Config& base,
                    const std::vector<std::pair<std::string, std::string>>& levels);
 
-/// Cells x runs of the design (experiment.medians crossed in unless a factor names the median).
+/// with_levels for many cells of one base: the base is emitted and parsed
+/// once, each call reads a copy of the tree (a design of 10,000 cells spent
+/// most of its time parsing the same text again).
+class LevelApplier {
+ public:
+  explicit LevelApplier(const Config& base);
+  Config operator()(const std::vector<std::pair<std::string, std::string>>& levels) const;
+
+ private:
+  struct Tree;
+  std::shared_ptr<const Tree> tree_;
+};
+
+/// Cells x runs of the design (experiment.medians crossed in unless a factor
+/// names the median), counted from the levels without expanding the design.
+double study_runs(const Config& config);
+/// The same as an int (at most INT_MAX).
 int study_run_count(const Config& config);
 
 /// The study section as YAML (appended to config.yaml by to_yaml).

@@ -10,18 +10,16 @@
 // The first three steps are one lookup per pixel in VisionModel's colour
 // table; the opening and the labelling run only on the box around the pixels
 // that matched, which holds every region (the rest of the mask is zero).
+//
+// OpenCV stays behind vision.cpp: cv::Mat is only named (vision_model.hpp),
+// for the training image and mask(), which callers holding OpenCV use.
 #include <memory>
-
-#include <opencv2/core.hpp>
 
 #include "dcabot/config/spec.hpp"
 #include "dcabot/robot/vision_model.hpp"
 #include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::robot {
-namespace detail {
-class LargestRegion;
-}
 
 struct VisionResult {
   double area_px{0};  ///< pixels in the largest matching region (0 below min_region_px)
@@ -37,6 +35,8 @@ class Vision {
   Vision(const config::VisionSpec& spec, const cv::Mat& training_bgr);
   /// A model of its own from spec.training_image; InputError if unreadable.
   static Vision from_file(const config::VisionSpec& spec);
+  /// from_file(config.robot.vision), its errors located at robot.vision.training_image.
+  static Vision from_config(const config::Config& config);
 
   /// A copy shares the (immutable) model and gets buffers of its own, so a
   /// Vision held by a sweep's compiled model can seed every run's.
@@ -59,17 +59,10 @@ class Vision {
   const VisionModel& model() const { return *model_; }
 
  private:
-  struct Matched {
-    int count{0};  ///< pixels set before the opening
-    cv::Rect box;  ///< their bounding box (empty when count is 0)
-  };
-  Matched threshold(const CameraImage& image);
-  cv::Rect open(const cv::Rect& box);
+  struct Buffers;  ///< the mask, the opening's kernel, the labelling's buffers
 
   std::shared_ptr<const VisionModel> model_;
-  cv::Mat mask_;    ///< CV_8U, the image's size
-  cv::Mat kernel_;  ///< 3x3 rectangle
-  std::unique_ptr<detail::LargestRegion> largest_;
+  std::unique_ptr<Buffers> buffers_;
 };
 
 /// PAMP from an area: area_px * scale, clipped to 0..100.

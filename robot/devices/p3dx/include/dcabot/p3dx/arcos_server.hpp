@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "dcabot/motion/arcos_motion.hpp"
 #include "dcabot/p3dx/arcos_messages.hpp"
 #include "dcabot/p3dx/robot_model.hpp"
 #include "dcabot/p3dx/transport.hpp"
@@ -36,7 +37,8 @@ struct ServedState {
   std::vector<int> laser_mm;       ///< latest full scan (-90..90 deg, 1 deg), empty if none new
 };
 
-/// What the client asked the robot to do.
+/// What the client asked the robot to do, as velocities (VEL, RVEL, VEL2,
+/// STOP, ESTOP, ENABLE; the motion callback below carries every command).
 struct ServedCommand {
   double v_mps{0};
   double omega_radps{0};
@@ -50,6 +52,9 @@ struct ServerOptions {
   double sip_period_s{0.1};
   double watchdog_s{2.0};      ///< no packet for this long: stop
   double sync_timeout_s{5.0};  ///< a connection not synced by then is closed
+  /// No whole packet for this long, in any phase (synced, open, half a packet
+  /// sent): the connection is closed, so a silent client cannot hold the slot.
+  double idle_timeout_s{5.0};
   double wheel_base_m{0.357};  ///< for VEL2
   /// The model emulated: SYNC2 subclass, CONFIG subtype and the units of every SIP field.
   RobotModel model{*find_robot_model(kDefaultServedModel)};
@@ -73,6 +78,10 @@ struct SessionReport {
 struct ServerCallbacks {
   std::function<ServedState()> state;
   std::function<void(const ServedCommand&)> command;
+  /// Each motion command for the firmware's motion control (motion::MotionControl),
+  /// only while the motors are on and no e-stop holds (the limits always); a
+  /// STOP when the watchdog trips, and an ESTOP on ENABLE 0, CLOSE or a lost client.
+  std::function<void(const motion::Command&)> motion;
   /// Each command as it is processed: session number, name, integer argument (0 if none).
   std::function<void(std::uint64_t session, const std::string& name, int argument)> processed;
   std::function<void(const SessionReport&)> session_ended;
@@ -83,6 +92,7 @@ struct ServerStats {
   std::uint64_t sessions{0};
   std::uint64_t refused{0};        ///< connections turned away while busy
   std::uint64_t sync_timeouts{0};  ///< connections closed for not syncing in time
+  std::uint64_t idle_timeouts{0};  ///< connections closed after idle_timeout_s of silence
   std::uint64_t watchdog_stops{0};
   std::uint64_t sips_sent{0};
   CommandCounts commands;  ///< summed over all sessions
@@ -133,6 +143,8 @@ class ArcosServer {
   void send(const Bytes& bytes);
   void send_sip();
   void set_command(const ServedCommand& command);
+  void forward_motion(const Packet& packet, int arg);
+  void motion(motion::Op op, int arg = 0, int arg2 = 0);
   void check_watchdog(Clock::time_point now);
 };
 
