@@ -87,6 +87,19 @@ void check_folders(const config::Config& base, const std::vector<config::Factor>
                                    ? analysis::median_folder(median_of(level))
                                    : factor.key + "=" + file_text(level);
       const std::string item = fmt::format("study.factors.{}[{}]", factor.key, i);
+      // The level's own Figure 4 is longer than its folder: the longest file
+      // the figure writes is its gnuplot script's run copy of the true-pose one.
+      const std::size_t figure_bytes = factor.key == config::kMedianKey
+                                           ? 0
+                                           : std::string("figure4_" + file_text(factor.key) + "_" +
+                                                         file_text(level) + "_truepose.gp.run.tmp")
+                                                 .size();
+      if (figure_bytes > kMaxFolderNameBytes)
+        throw config::located_error(
+            base, item,
+            fmt::format("the level's figure files would be named with {} bytes (at most {}); "
+                        "use a shorter level",
+                        figure_bytes, kMaxFolderNameBytes));
       if (name.size() > kMaxFolderNameBytes)
         throw config::located_error(
             base, item,

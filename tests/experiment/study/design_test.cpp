@@ -10,10 +10,10 @@
 #include <filesystem>
 #include <sstream>
 
+#include "../folders.hpp"
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/study/sweep.hpp"
-#include "../folders.hpp"
 
 namespace dcabot::experiment {
 namespace {
@@ -52,12 +52,16 @@ TEST(DesignFolders, LevelsThatShareAFolderAreRefusedBeforeAnyModel) {
   EXPECT_EQ(refusal(base({"study.factors.experiment.name=[a.b, a-b, a+b, a_b]"})), "accepted");
 }
 
-TEST(DesignFolders, ALevelTooLongForAFolderNameIsRefusedBeforeAnyRun) {
-  const std::string longest(255 - std::string("p3dx.port=").size(), 'x');
+TEST(DesignFolders, ALevelTooLongForItsFolderOrFigureNamesIsRefusedBeforeAnyRun) {
+  // The level's Figure 4 files are the longest names it makes: figure4_KEY_LEVEL
+  // and, while gnuplot draws, figure4_KEY_LEVEL_truepose.gp.run.tmp.
+  const std::size_t frame =
+      std::string("figure4_p3dx.port_").size() + std::string("_truepose.gp.run.tmp").size();
+  const std::string longest(255 - frame, 'x');
   EXPECT_EQ(refusal(base({"study.factors.p3dx.port=[a, " + longest + "]"})), "accepted");
   EXPECT_THAT(refusal(base({"study.factors.p3dx.port=[a, " + longest + "y]"})),
-              HasSubstr("study.factors.p3dx.port[1]: the level's folder name would be 256 bytes "
-                        "(at most 255)"));
+              HasSubstr("study.factors.p3dx.port[1]: the level's figure files would be named "
+                        "with 256 bytes (at most 255)"));
 }
 
 TEST(DesignSize, ASweepOverTheBoundIsRefusedBeforeTheDesignIsExpanded) {
