@@ -17,7 +17,8 @@ config="$root/config/src"
 flags="-std=c++20 -O1 -g1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined"
 includes="-I$root/robot/devices/p3dx/include -I$root/config/include -I$config \
 -I$root/common/include -I$root/dca/include -I$root/classify/include -I/usr/include/opencv4 \
--I$root/experiment/stream/include -I$root/experiment/stream/src -I$root/robot/include -I$root/robot/io/include"
+-I$root/experiment/stream/include -I$root/experiment/stream/src -I$root/robot/include -I$root/robot/io/include \
+-I$root/robot/motion/include"
 classify="$root/classify/src"
 stream="$root/experiment/stream/src"
 
