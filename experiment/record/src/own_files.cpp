@@ -182,12 +182,12 @@ void check_out_folder(const fs::path& dir, const std::string& config_yaml, bool 
                      dir.string());
 }
 
-FolderLock::FolderLock(const fs::path& dir, const char* who) {
+FolderLock::FolderLock(const fs::path& dir, const char* who, Share share) {
   fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd_ < 0)
     throw InputError(
         fmt::format("{}: cannot open the folder: {}", dir.string(), std::strerror(errno)));
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+  if (::flock(fd_, (share == Share::shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
     const int err = errno;
     ::close(fd_);
     fd_ = -1;

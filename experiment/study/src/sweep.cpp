@@ -142,7 +142,8 @@ SweepResult sweep(const config::Config& input, const SweepOptions& options) {
   const std::string base_yaml = config::to_yaml(base);
   check_out_dir(result.dir);
   fs::create_directories(result.dir);
-  const FolderLock lock(result.dir, "sweep");
+  const FolderLock lock(result.dir, "sweep",
+                        options.shard ? FolderLock::Share::shared : FolderLock::Share::exclusive);
   check_sweep_config(result.dir, base_yaml, options.force);
   if (!options.shard && !options.force)  // before any run: merge would refuse after them
     check_top_files(result.dir, foreign_top_files(result.dir, design), false, log);

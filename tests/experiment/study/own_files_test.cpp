@@ -203,6 +203,26 @@ TEST(OwnFiles, ASecondWriterOfAFolderIsRefusedAtOnce) {
   fs::remove_all(dir);
 }
 
+TEST(OwnFiles, ShardsOfOneSweepShareTheLockAndExcludeAWholeSweep) {
+  const fs::path dir = temp_dir("shards");
+  constexpr auto shared = FolderLock::Share::shared;
+  {
+    const FolderLock shard0(dir, "sweep", shared);
+    const FolderLock shard1(dir, "sweep", shared);  // a Slurm array's tasks side by side
+    EXPECT_NE(error_of([&] { FolderLock whole(dir, "sweep"); }).find("another dcabot is writing"),
+              std::string::npos);
+    EXPECT_NE(error_of([&] { FolderLock merge(dir, "merge"); }).find("another dcabot is writing"),
+              std::string::npos);
+  }
+  {
+    const FolderLock whole(dir, "sweep");
+    EXPECT_NE(
+        error_of([&] { FolderLock shard(dir, "sweep", shared); }).find("another dcabot is writing"),
+        std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
 // The whole chain on a 2 s sweep: a user's file in a run folder and a
 // report.md of the user's are refused before any run; run and replay --out too.
 TEST(OwnFiles, SweepRunAndReplayRefuseTheUsersFiles) {

@@ -46,9 +46,13 @@ void check_out_folder(const std::filesystem::path& dir, const std::string& confi
 /// An advisory lock (flock) on a folder, held while a sweep, merge, run or
 /// replay writes into it: a second one exits 2 at once (InputError) instead
 /// of writing the same files. Released by the destructor (or the process's end).
+/// The shards of one sweep (`--shard I/N`, a Slurm array) write their own
+/// runs side by side, so they share the lock: they exclude a whole sweep, a
+/// merge or a run, and not each other.
 class FolderLock {
  public:
-  FolderLock(const std::filesystem::path& dir, const char* who);
+  enum class Share { exclusive, shared };
+  FolderLock(const std::filesystem::path& dir, const char* who, Share share = Share::exclusive);
   ~FolderLock();
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
