@@ -87,6 +87,12 @@ void check_folders(const config::Config& base, const std::vector<config::Factor>
                                    ? analysis::median_folder(median_of(level))
                                    : factor.key + "=" + file_text(level);
       const std::string item = fmt::format("study.factors.{}[{}]", factor.key, i);
+      if (name.size() > kMaxFolderNameBytes)
+        throw config::located_error(
+            base, item,
+            fmt::format("the level's folder name would be {} bytes (at most {}); use a "
+                        "shorter level",
+                        name.size(), kMaxFolderNameBytes));
       // The level's own Figure 4 is longer than its folder: the longest file
       // the figure writes is its gnuplot script's run copy of the true-pose one.
       const std::size_t figure_bytes = factor.key == config::kMedianKey
@@ -100,12 +106,6 @@ void check_folders(const config::Config& base, const std::vector<config::Factor>
             fmt::format("the level's figure files would be named with {} bytes (at most {}); "
                         "use a shorter level",
                         figure_bytes, kMaxFolderNameBytes));
-      if (name.size() > kMaxFolderNameBytes)
-        throw config::located_error(
-            base, item,
-            fmt::format("the level's folder name would be {} bytes (at most {}); use a "
-                        "shorter level",
-                        name.size(), kMaxFolderNameBytes));
       const auto [it, added] = seen.emplace(name, i);
       if (!added)
         throw config::located_error(

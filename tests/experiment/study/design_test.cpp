@@ -62,6 +62,11 @@ TEST(DesignFolders, ALevelTooLongForItsFolderOrFigureNamesIsRefusedBeforeAnyRun)
   EXPECT_THAT(refusal(base({"study.factors.p3dx.port=[a, " + longest + "y]"})),
               HasSubstr("study.factors.p3dx.port[1]: the level's figure files would be named "
                         "with 256 bytes (at most 255)"));
+  // Its folder is checked first: p3dx.port=LEVEL over 255 bytes names the folder.
+  const std::string too_long(256 - std::string("p3dx.port=").size(), 'x');
+  EXPECT_THAT(refusal(base({"study.factors.p3dx.port=[a, " + too_long + "]"})),
+              HasSubstr("study.factors.p3dx.port[1]: the level's folder name would be 256 bytes "
+                        "(at most 255)"));
 }
 
 TEST(DesignSize, ASweepOverTheBoundIsRefusedBeforeTheDesignIsExpanded) {
