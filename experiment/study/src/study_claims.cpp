@@ -20,13 +20,6 @@ std::optional<std::size_t> median_factor(const Design& design) {
   return std::nullopt;
 }
 
-std::string at_text(const Design& design, const Cell& cell, std::size_t skip) {
-  std::string out;
-  for (std::size_t f = 0; f < design.factors.size(); ++f)
-    if (f != skip) out += (out.empty() ? "" : "; ") + design.factors[f].key + "=" + cell.levels[f];
-  return out;
-}
-
 /// The runs of the cells that differ from `first` in the median only.
 analysis::ClaimData slice_data(const Design& design, const StudyResults& results, const Cell& first,
                                std::size_t mf) {

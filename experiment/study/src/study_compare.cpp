@@ -27,9 +27,6 @@ std::size_t cell_of(const Design& design, const std::vector<std::size_t>& index)
   return cell;
 }
 
-namespace {
-
-/// "k=v; k=v" of the factors other than `skip` in a cell.
 std::string at_text(const Design& design, const Cell& cell, std::size_t skip) {
   std::string out;
   for (std::size_t f = 0; f < design.factors.size(); ++f) {
@@ -38,8 +35,6 @@ std::string at_text(const Design& design, const Cell& cell, std::size_t skip) {
   }
   return out;
 }
-
-}  // namespace
 
 std::vector<ComparisonRow> compare_levels(const Design& design, const StudyResults& results) {
   std::vector<ComparisonRow> rows;

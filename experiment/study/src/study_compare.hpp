@@ -27,4 +27,7 @@ const char* p_method_name(analysis::PValueMethod method);
 /// The cell index of a level index vector (last factor fastest).
 std::size_t cell_of(const Design& design, const std::vector<std::size_t>& index);
 
+/// "k=v; k=v" of the factors other than `skip` in a cell (comparisons.csv's and claims.csv's "at").
+std::string at_text(const Design& design, const Cell& cell, std::size_t skip);
+
 }  // namespace dcabot::experiment
