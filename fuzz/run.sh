@@ -29,7 +29,7 @@ stream="$root/experiment/stream/src"
   for f in "$src/arcos_codec.cpp" "$src/arcos_messages.cpp" "$src/lms200.cpp" \
     "$here/client_decoder_fuzz.cpp" "$here/server_decoder_fuzz.cpp" \
     "$here/config_loader_fuzz.cpp" "$config"/*.cpp "$root/dca/src/params.cpp" \
-    "$here/mlp_model_fuzz.cpp" "$classify/mlp.cpp" "$classify/mlp_file.cpp" \
+    "$here/mlp_model_fuzz.cpp" "$classify/mlp.cpp" "$classify/mlp_file.cpp" "$classify/mlp_text.cpp" \
     "$here/fuzzy_rules_fuzz.cpp" "$classify/fuzzy.cpp" \
     "$here/stream_header_fuzz.cpp" "$stream/cycle_stream.cpp" "$stream/blocks.cpp" \
     "$stream/part_file.cpp" "$root/robot/src/cycle_record.cpp"; do
@@ -48,7 +48,8 @@ for f in "$config"/*.cpp "$root/dca/src/params.cpp"; do loader="$loader $(obj "$
 clang++ $flags "$(obj "$here/config_loader_fuzz.cpp")" $loader -lyaml-cpp -lfmt \
   -o "$out/config_loader_fuzz"
 clang++ $flags "$(obj "$here/mlp_model_fuzz.cpp")" "$(obj "$classify/mlp.cpp")" \
-  "$(obj "$classify/mlp_file.cpp")" -lopencv_ml -lopencv_core -o "$out/mlp_model_fuzz"
+  "$(obj "$classify/mlp_file.cpp")" "$(obj "$classify/mlp_text.cpp")" -lopencv_ml -lopencv_core \
+  -lyaml-cpp -o "$out/mlp_model_fuzz"
 clang++ $flags "$(obj "$here/fuzzy_rules_fuzz.cpp")" "$(obj "$classify/fuzzy.cpp")" -lfuzzylite \
   -o "$out/fuzzy_rules_fuzz"
 clang++ $flags "$(obj "$here/stream_header_fuzz.cpp")" "$(obj "$stream/cycle_stream.cpp")" \
@@ -72,7 +73,7 @@ find "$root/experiments.yaml" "$root/scenarios" "$root/tests/hostile/cases" -nam
 # The files read back: a hand-made model and the shipped rule base; a stream
 # header (first byte 1: the harness frames it) with no records, and with one.
 mkdir -p "$out/corpus_mlp_model" "$out/corpus_fuzzy_rules" "$out/corpus_stream_header"
-cp "$here/seeds/model.yml" "$out/corpus_mlp_model/"
+cp "$here/seeds/"model*.yml "$out/corpus_mlp_model/"  # with the inputs OpenCV looped on
 cp "$root/classify/rules/"*.fll "$out/corpus_fuzzy_rules/"
 fields="t_s:f64:s pamp:f64:1 danger:f64:1 safe:f64:1 area_px:f64:px v_mps:f64:m/s \
 omega_radps:f64:rad/s dr_x_m:f64:m dr_y_m:f64:m dr_heading_deg:f64:deg true_x_m:f64:m \
@@ -89,7 +90,8 @@ printf "\001$header\000" >"$out/corpus_stream_header/seed_empty"
 # target max_len: each fuzzer in the background, then every status checked.
 fuzz() {
   echo "fuzz: $1 for ${seconds}s"
-  "$out/$1_fuzz" -max_total_time="$seconds" -max_len="$2" -print_final_stats=1 \
+  # A fixed seed, so CI replays the same search; an input that takes 30 s is a hang.
+  "$out/$1_fuzz" -seed=2007 -timeout=30 -max_total_time="$seconds" -max_len="$2" -print_final_stats=1 \
     -artifact_prefix="$out/" "$out/corpus_$1" 2>"$out/$1.log"
 }
 fuzz client_decoder 1024 &

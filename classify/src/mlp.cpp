@@ -7,6 +7,7 @@
 
 #include "dcabot/common/error.hpp"
 #include "mlp_file.hpp"
+#include "mlp_text.hpp"
 
 namespace dcabot::classify {
 namespace {
@@ -122,20 +123,11 @@ MlpModel MlpModel::from_storage(const cv::FileStorage& fs, const std::string& na
 MlpModel MlpModel::load(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file))
     throw InputError(file.string() + ": MLP model not found (make one with dcabot train)");
-  try {
-    const cv::FileStorage fs(file.string(), cv::FileStorage::READ);
-    if (!fs.isOpened()) throw InputError(file.string() + ": cannot read the MLP model");
-    return from_storage(fs, file.string());
-  } catch (const cv::Exception& e) {
-    throw InputError(file.string() + ": cannot read the MLP model: " + e.msg);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {  // FileStorage's parser throws std:: ones too
-    throw InputError(file.string() + ": cannot read the MLP model: " + e.what());
-  }
+  return from_text(detail::read_model_file(file), file.string());
 }
 
 MlpModel MlpModel::from_text(const std::string& yaml, const std::string& name) {
+  detail::check_model_text(yaml, name);
   try {
     const cv::FileStorage fs(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!fs.isOpened()) throw InputError(name + ": cannot read the MLP model");

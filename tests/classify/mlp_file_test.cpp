@@ -71,7 +71,7 @@ std::string refusal(const std::string& text) {
 
 void expect_refused(const std::string& text, const std::string& says) {
   const std::string why = refusal(text);
-  EXPECT_EQ(why.rfind("model.yml: ", 0), 0U) << why;
+  EXPECT_EQ(why.rfind("model.yml:", 0), 0U) << why;
   EXPECT_NE(why.find(says), std::string::npos) << "expected '" << says << "' in: " << why;
 }
 
@@ -149,6 +149,22 @@ TEST(MlpFile, LayerSizesMustMatchTheHistoryAndTheWeights) {
   expect_refused(
       edited(model_text(), "activation_function: SIGMOID_SYM", "activation_function: RELU"),
       "network.activation_function: expected SIGMOID_SYM");
+}
+
+TEST(MlpFile, MalformedYamlIsRefusedBeforeOpenCvsParserLoopsOnIt) {
+  // Each of these (from fuzz/mlp_model_fuzz, minimised) kept OpenCV 4.6's
+  // FileStorage in an endless loop; now yaml-cpp refuses them with a line.
+  expect_refused(std::string("%YAML:1.0\n  x: 1\nzz--1\nb"), "model.yml:3:");
+  expect_refused(std::string("%YAML:1.0\n  os: 4\not--1\nstoK\n"), "model.yml:3:");
+  expect_refused(std::string("%YAML:1.\n    os: 4\not--1\nstoK"),
+                 "model.yml:1:1: an MLP model opens with the line %YAML:1.0");
+  std::string with_nul = model_text();
+  with_nul.insert(with_nul.find("network:") + 9, std::string(" \0\0  :x", 8));
+  expect_refused(with_nul, "a NUL byte");
+  expect_refused(std::string("%YAML:1.0\n---\n- 1\n- 2\n"), "expected a mapping");
+  // yaml-cpp 0.7's LoadAll never returned on this one (so the check asks
+  // for a second document once rather than loading them all).
+  expect_refused(std::string("%YAML:1.0\n---\n!fo.0\n, 1., 0. ]\n ]%\x0e"), "model.yml:");
 }
 
 TEST(MlpFile, LoadNamesTheFile) {
