@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dcabot/config/load.hpp"
+#include "dcabot/config/timeline.hpp"
 
 namespace dcabot::config {
 namespace {
@@ -11,7 +12,8 @@ namespace {
 constexpr int kMaxSquareIndex = 999;  ///< antigen ids hold |square index| < 1000
 constexpr double kMaxAntigenTypes =
     2e6;  ///< squares x segments in the arena (a 100 m pen at 300 mm: 1.3e6)
-constexpr double kMaxTruthPositions = 1e6;  ///< positions the theoretical model samples
+constexpr double kMaxTruthPositions = 1e6;     ///< positions the theoretical model samples
+constexpr std::size_t kMaxTruthEpochs = 1000;  ///< theoretical models of one run model
 
 }  // namespace
 
@@ -60,7 +62,19 @@ std::optional<schema::Problem> config_problem(const Config& c) {
         "analysis.report_period_s",
         fmt::format("{} s is shorter than one control cycle ({} s at robot.controller.rate_hz)",
                     format_double(c.analysis.report_period_s), format_double(cycle_s))};
+  if (c.analysis.segment_s < cycle_s * (1 - 1e-9))
+    return schema::Problem{
+        "analysis.segment_s",
+        fmt::format("{} s is shorter than one control cycle ({} s at robot.controller.rate_hz)",
+                    format_double(c.analysis.segment_s), format_double(cycle_s))};
   if (auto p = theory_problem(c.scenario, c.robot.antigen, c.analysis)) return p;
+  if (const std::size_t epochs =
+          epoch_starts(c.scenario, c.analysis.truth_epoch_s, c.experiment.duration_s).size();
+      epochs > kMaxTruthEpochs)
+    return schema::Problem{"analysis.truth_epoch_s",
+                           fmt::format("the scenario's events make {} epochs of the theoretical "
+                                       "model (at most {}): choose longer epochs",
+                                       epochs, kMaxTruthEpochs)};
   if (auto p = start_pose_problem(c.scenario, c.robot.body.radius_m))
     return schema::Problem{"scenario." + p->key, p->reason};
   return std::nullopt;

@@ -41,6 +41,8 @@ std::string value_text(const T& v) {
     return fmt::format("[{}, {}, {}]", format_double(std::round(v.r * 255 * 1e6) / 1e6),
                        format_double(std::round(v.g * 255 * 1e6) / 1e6),
                        format_double(std::round(v.b * 255 * 1e6) / 1e6));
+  } else if constexpr (schema::Section<T>) {
+    return "{...}";  // a list item's fields (only an empty list's default is ever shown)
   } else {
     std::string out = "[";
     for (const auto& item : v) out += (out.size() > 1 ? ", " : "") + value_text(item);
@@ -54,6 +56,11 @@ struct TupleText : schema::ArchiveBase<TupleText> {
   template <class T>
   void operator()(T& v, const char*, const schema::Field&) {
     text += (text.empty() ? "" : ", ") + value_text(v);
+  }
+  template <class E, std::size_t N>
+  void choice(E& v, const char*, const schema::Choice<E> (&names)[N], const schema::Field&) {
+    for (const auto& c : names)
+      if (c.value == v) text += (text.empty() ? "" : ", ") + std::string(c.name);
   }
 };
 

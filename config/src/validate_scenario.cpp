@@ -3,11 +3,13 @@
 // which the robot can turn in place. Each broken rule names its key.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
 
 #include "dcabot/config/load.hpp"
+#include "dcabot/config/timeline.hpp"
 #include "geometry2d.hpp"
 
 namespace dcabot::config {
@@ -20,6 +22,7 @@ std::vector<std::pair<Footprint, std::string>> obstacle_footprints(const Scenari
   std::vector<std::pair<Footprint, std::string>> out;
   for (std::size_t i = 0; i < s.cylinders.size(); ++i) {
     const auto& c = s.cylinders[i];
+    if (!c.present) continue;
     out.push_back({{Footprint::Kind::circle,
                     {c.x_m, c.y_m},
                     c.radius_m,
@@ -31,6 +34,7 @@ std::vector<std::pair<Footprint, std::string>> obstacle_footprints(const Scenari
   }
   for (std::size_t i = 0; i < s.boxes.size(); ++i) {
     const auto& b = s.boxes[i];
+    if (!b.present) continue;
     out.push_back({{Footprint::Kind::rect,
                     {b.x_m, b.y_m},
                     0,
@@ -136,6 +140,57 @@ std::optional<schema::Problem> obstacle_problem(const ScenarioSpec& s) {
   return std::nullopt;
 }
 
+constexpr int kMaxPathChecks = 2000;  ///< states checked along one follow event's path
+constexpr double kPathCheckM = 0.01;  ///< at most this far apart
+
+/// The times the world is checked at for the events (each an event's index):
+/// every event's own, and along a path every centimetre; in time order.
+std::vector<std::pair<double, std::size_t>> check_times(const ScenarioSpec& s) {
+  std::vector<std::pair<double, std::size_t>> out;
+  for (std::size_t i = 0; i < s.events.size(); ++i) {
+    const EventSpec& e = s.events[i];
+    out.push_back({e.t_s, i});
+    if (e.action != EventAction::follow) continue;
+    const double end_s = arrival_s(s, i);
+    const double step_s = std::max((end_s - e.t_s) / kMaxPathChecks, kPathCheckM / e.speed_mps);
+    for (int k = 1; e.t_s + k * step_s < end_s; ++k) out.push_back({e.t_s + k * step_s, i});
+    out.push_back({end_s, i});
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return out;
+}
+
+/// The first event that names no object, or whose world (at its time or
+/// along its path) breaks a rule of obstacle_problem or, with a radius, the
+/// start pose's. The world was right before, so the first failing check is
+/// the event's that made it.
+std::optional<schema::Problem> events_problem(const ScenarioSpec& s,
+                                              std::optional<double> robot_radius_m) {
+  for (std::size_t i = 0; i < s.events.size(); ++i)
+    if (!find_object(s, s.events[i].object))
+      return schema::Problem{fmt::format("events[{}].object", i),
+                             fmt::format("no cylinder or box is named '{}'", s.events[i].object)};
+  for (const auto& [t_s, i] : check_times(s)) {
+    const ScenarioSpec now = scenario_at(s, t_s);
+    std::optional<std::string> why;
+    if (auto p = obstacle_problem(now)) why = p->reason;
+    if (!why && robot_radius_m) {
+      try {
+        check_pose(now, now.start, "", "start pose", *robot_radius_m);
+      } catch (const InputError& e) {
+        why = e.what();
+        if (why->rfind(": ", 0) == 0) why->erase(0, 2);  // check_pose's empty file name
+      }
+    }
+    if (why)
+      return schema::Problem{
+          fmt::format("events[{}]", i),
+          fmt::format("at t = {} s: {}", format_double(std::round(t_s * 1e3) / 1e3), *why)};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<schema::Problem> geometry_problem(const ScenarioSpec& file_form) {
@@ -145,7 +200,8 @@ std::optional<schema::Problem> geometry_problem(const ScenarioSpec& file_form) {
   after_reading(s);
   if (auto p = name_problem(s, file_form.walls.size())) return p;
   if (auto p = arena_problem(file_form, s)) return p;
-  return obstacle_problem(s);
+  if (auto p = obstacle_problem(s)) return p;
+  return events_problem(s, std::nullopt);
 }
 
 std::optional<schema::Problem> start_pose_problem(const ScenarioSpec& s, double robot_radius_m) {
@@ -156,7 +212,7 @@ std::optional<schema::Problem> start_pose_problem(const ScenarioSpec& s, double 
     if (what.rfind(": ", 0) == 0) what.erase(0, 2);  // check_pose's empty file name
     return schema::Problem{"start", what};
   }
-  return std::nullopt;
+  return events_problem(s, robot_radius_m);
 }
 
 void validate_scenario(const ScenarioSpec& s, const std::string& name) {

@@ -80,6 +80,13 @@ class Reader : public schema::ArchiveBase<Reader> {
   void choice(E& v, const char* key, const schema::Choice<E> (&names)[N], const schema::Field& f) {
     const YAML::Node n = take(key);
     if (!n.IsDefined()) return missing(key, f);
+    read_choice(n, key, v, names);
+  }
+
+  /// One of `names` from a node (a key's value, or a tuple's item).
+  template <class E, std::size_t N>
+  void read_choice(const YAML::Node& n, std::string_view key, E& v,
+                   const schema::Choice<E> (&names)[N]) {
     std::string all;
     for (const auto& c : names) all += std::string(all.empty() ? "" : ", ") + c.name;
     if (n.IsScalar())
@@ -190,6 +197,11 @@ class TupleReader : public schema::ArchiveBase<TupleReader> {
       : seq_(seq), owner_(owner), key_(std::move(key)) {}
   template <class T>
   void operator()(T& v, const char* name, const schema::Field& f);
+  template <class E, std::size_t N>
+  void choice(E& v, const char* name, const schema::Choice<E> (&names)[N], const schema::Field&) {
+    owner_.read_choice(seq_[next_], key_ + "." + name, v, names);
+    ++next_;
+  }
   std::size_t used() const { return next_; }
 
  private:

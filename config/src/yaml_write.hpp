@@ -119,6 +119,11 @@ class Writer : public schema::ArchiveBase<Writer> {
     void operator()(T& v, const char* key, const schema::Field& f) {
       writer.write(v, key, f);
     }
+    template <class E, std::size_t N>
+    void choice(E& v, const char*, const schema::Choice<E> (&names)[N], const schema::Field&) {
+      for (const auto& c : names)
+        if (c.value == v) writer.out_ << c.name;
+    }
   };
 
   YAML::Emitter& out_;

@@ -46,12 +46,19 @@ class Resetter : public ArchiveBase<Resetter> {
     ++fields_;
     if (varies(level)) {
       v = level == Replay::sweep ? T{} : std::any_cast<const T&>(fallback);
-      if (since > 1) omitted(k);  // at its default now: left out as a newer key at its default
+      if constexpr (Section<T>) {
+        // Its newer keys, at their defaults now, are left out as anywhere else.
+        if (level != Replay::sweep && section(v, level, since, k)) omitted(k);
+        if (level == Replay::sweep && since > 1) omitted(k);
+      } else if (since > 1) {
+        omitted(k);  // at its default now: left out as a newer key at its default
+      }
     } else if constexpr (Section<T>) {
       if (section(v, level, since, k)) omitted(k);
     } else if constexpr (OptionalSection<T>) {
       if (v) section(*v, level, since, k);
     } else if constexpr (SectionList<T>) {
+      if (since > 1 && v.empty()) omitted(k);  // a newer list left empty: as if absent
       for (std::size_t i = 0; i < v.size(); ++i) section(v[i], level, since, indexed(k, i));
     } else {
       if (since > 1 && v == std::any_cast<const T&>(fallback)) omitted(k);

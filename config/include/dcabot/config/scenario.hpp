@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dcabot/common/schema.hpp"
+#include "dcabot/config/events.hpp"
 
 namespace dcabot::config {
 
@@ -30,6 +31,7 @@ struct CylinderSpec {
   double height_m{0.25};
   Rgb colour{1.0, 0.41, 0.71};
   bool anomalous{false};  ///< the theoretical model's "dangerous" object
+  bool present{true};     ///< there at the start (false: an appear event brings it)
 };
 
 /// An axis-aligned-then-rotated box standing on the floor.
@@ -41,6 +43,7 @@ struct BoxSpec {
   double yaw_deg{0};
   Rgb colour{0.5, 0.5, 0.5};
   bool anomalous{false};
+  bool present{true};
 };
 
 /// A wall segment from (x0, y0) to (x1, y1); thickness extends to both sides.
@@ -74,6 +77,7 @@ struct ScenarioSpec {
   std::vector<WallSpec> walls;  ///< every wall, the pen's first
   std::vector<CylinderSpec> cylinders;
   std::vector<BoxSpec> boxes;
+  std::vector<EventSpec> events;  ///< changes of the world during a run (config/events.hpp)
   Rgb floor_colour{0.35, 0.35, 0.35};
   LightSpec light{};
   Pose2 start{};
@@ -105,6 +109,8 @@ void visit(Archive& a, CylinderSpec& c) {
   a(c.height_m, "height_m", {.unit = "m", .range = kHeight, .help = "height"});
   a(c.colour, "colour", {.range = kChannel, .help = "[r, g, b], 0..255"});
   a(c.anomalous, "anomalous", {.help = "the theoretical model's dangerous object"});
+  a(c.present, "present",
+    {.since = 2, .help = "there at the start (false: until an appear event)"});
 }
 
 template <class Archive>
@@ -119,6 +125,8 @@ void visit(Archive& a, BoxSpec& b) {
   a(b.yaw_deg, "yaw_deg", {.unit = "deg", .range = kAngle, .help = "rotation, CCW from +x"});
   a(b.colour, "colour", {.range = kChannel, .help = "[r, g, b], 0..255"});
   a(b.anomalous, "anomalous", {.help = "the theoretical model's dangerous object"});
+  a(b.present, "present",
+    {.since = 2, .help = "there at the start (false: until an appear event)"});
 }
 
 template <class Archive>
@@ -180,6 +188,11 @@ void visit(Archive& a, ScenarioSpec& s) {
   a(s.floor_colour, "floor_colour", {.range = kChannel, .help = "[r, g, b], 0..255"});
   a(s.light, "light", {.flow = true, .help = "the point light"});
   a(s.start, "start", {.required = true, .flow = true, .help = "the robot's start pose"});
+  a(s.events, "events",
+    {.size = {0, 1000},
+     .flow = true,
+     .since = 2,
+     .help = "objects that appear, disappear, move or follow waypoints, and mark changes"});
   a.check_with([&] { return geometry_problem(s); });
 }
 

@@ -89,6 +89,13 @@ enum class DeviceKind { sim, p3dx };
 inline constexpr schema::Choice<DeviceKind> kDevices[] = {{"sim", DeviceKind::sim},
                                                           {"p3dx", DeviceKind::p3dx}};
 
+/// cumulative: MCAV over every presentation up to each report time (the
+/// paper's measure); segment: over each analysis.segment_s of the run alone.
+enum class Window { cumulative, segment };
+
+inline constexpr schema::Choice<Window> kWindows[] = {{"cumulative", Window::cumulative},
+                                                      {"segment", Window::segment}};
+
 struct AnalysisSpec {
   double mcav_threshold{0.6};   ///< MCAV above this: anomalous
   double report_period_s{1.0};  ///< MCAV snapshots and FP/FN samples
@@ -96,6 +103,9 @@ struct AnalysisSpec {
   double truth_range_mm{1200.0};
   double truth_grid_mm{30.0};  ///< sampling step of positions in a square
   double truth_heading_step_deg{3.0};
+  Window window{Window::cumulative};
+  double segment_s{60.0};      ///< window segment: its length, and the report period
+  double truth_epoch_s{10.0};  ///< an epoch of the truth while an object moves
 };
 
 template <class Archive>
@@ -113,6 +123,19 @@ void visit(Archive& a, AnalysisSpec& s) {
   // Finer than the model's 0.5 deg ray step adds work and nothing else.
   a(s.truth_heading_step_deg, "truth_heading_step_deg",
     {.unit = "deg", .range = {0.5, 30}, .help = "its sampling of headings"});
+  a.choice(s.window, "window", kWindows,
+           {.since = 2,
+            .help = "cumulative: MCAV over the run so far (the paper's); segment: per segment_s"});
+  a(s.segment_s, "segment_s",
+    {.unit = "s",
+     .range = {0.01, 86400},
+     .since = 2,
+     .help = "window segment: each segment's length (its FP/FN rows come at their ends)"});
+  a(s.truth_epoch_s, "truth_epoch_s",
+    {.unit = "s",
+     .range = {0.1, 3600},
+     .since = 2,
+     .help = "the theoretical model's epochs while a scenario object moves"});
 }
 
 /// The real robot (device: p3dx). Ports are device paths or tcp://host:port.
