@@ -47,6 +47,12 @@ Renderer::Renderer(const Scene& scene, const CameraModel& model, std::unique_ptr
   detail::set_fixed_state(scene);
 }
 
+void Renderer::set_scene(const Scene& scene) {
+  state_->scene = scene;
+  state_->mesh = detail::index_mesh(detail::build_mesh(scene));
+  state_->lists = detail::split_mesh(state_->mesh, scene);
+}
+
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;

@@ -29,10 +29,12 @@ render::Scene scene_from_scenario(const config::ScenarioSpec& scenario) {
                            colour(w.colour)});
   }
   for (const auto& b : scenario.boxes) {
+    if (!b.present) continue;
     scene.boxes.push_back({b.x_m, b.y_m, b.height_m / 2, b.size_x_m, b.size_y_m, b.height_m,
                            b.yaw_deg * kRadPerDeg, colour(b.colour)});
   }
   for (const auto& c : scenario.cylinders) {
+    if (!c.present) continue;
     scene.cylinders.push_back({c.x_m, c.y_m, c.radius_m, c.height_m, colour(c.colour)});
   }
   if (scenario.pen) {  // its four walls (the first in `walls`) close [0, width] x [0, depth]

@@ -13,6 +13,13 @@ namespace {
 
 constexpr double kDueSlackS = 1e-9;  ///< sensor due times are compared in floating point
 
+/// Where the world and the camera's scene of `s` have an object.
+template <class Placement>
+Placement placement(const config::ScenarioSpec& s, const config::ObjectRef& o) {
+  if (o.box) return {s.boxes[o.index].present, s.boxes[o.index].x_m, s.boxes[o.index].y_m};
+  return {s.cylinders[o.index].present, s.cylinders[o.index].x_m, s.cylinders[o.index].y_m};
+}
+
 std::optional<Rng> noise_stream(const config::SensorsSpec& s, std::uint64_t seed,
                                 const char* purpose) {
   if (!s.noise) return std::nullopt;
@@ -31,7 +38,9 @@ SimDevice::SimDevice(const config::Config& config, std::uint64_t world_seed, Sim
       laser_noise_(noise_stream(config.sensors, world_seed, "laser")),
       sonar_noise_(noise_stream(config.sensors, world_seed, "sonar")),
       firmware_(config.robot.body.wheel_base_m),
-      firmware_odometry_(config.robot.body, config.scenario.start) {
+      firmware_odometry_(config.robot.body, config.scenario.start),
+      scenario_(config.scenario),
+      changing_(config::changing_objects(config.scenario)) {
   // The schema refuses such a config with its location; this guards a Config built in code.
   const auto steps =
       config::physics_steps_per_cycle(config.sim.physics_rate_hz, config.robot.controller.rate_hz);
@@ -42,6 +51,10 @@ SimDevice::SimDevice(const config::Config& config, std::uint64_t world_seed, Sim
   if (options.camera) {
     camera_ = std::make_unique<SimCamera>(config.scenario, config.sensors.camera);
   }
+  // The world and the scene were built as the scenario lists its objects.
+  for (const config::ObjectRef& o : changing_)
+    placed_.push_back(placement<Placement>(scenario_, o));
+  drawn_ = placed_;
 }
 
 SimDevice::~SimDevice() = default;
@@ -74,6 +87,16 @@ void SimDevice::deactivate() noexcept {
   if (firmware_on_) firmware_.apply({motion::Op::estop}, measured());
 }
 
+void SimDevice::place_objects(double t_s) {
+  const config::ScenarioSpec now = config::scenario_at(scenario_, t_s);
+  for (std::size_t i = 0; i < changing_.size(); ++i) {
+    const auto p = placement<Placement>(now, changing_[i]);
+    if (p == placed_[i]) continue;
+    world_.place(changing_[i], p.present, p.x_m, p.y_m);
+    placed_[i] = p;
+  }
+}
+
 robot::SensorFrame SimDevice::read() {
   robot::SensorFrame frame;
   for (std::int64_t i = 0; i < steps_per_control_; ++i) physics_step(frame);
@@ -94,6 +117,7 @@ void SimDevice::physics_step(robot::SensorFrame& frame) {
   const double left_mps = drive.v_mps - drive.omega_radps * half_base_m;
   const double right_mps = drive.v_mps + drive.omega_radps * half_base_m;
   world_.set_wheel_speeds(left_mps, right_mps);
+  if (!changing_.empty()) place_objects(double(world_.steps() + 1) * world_.step_s());
   world_.step();
   encoders_.advance(left_mps * world_.step_s(), right_mps * world_.step_s());
   if (firmware_on_) firmware_odometry_.update(encoders_.reading(world_.time_s()));
@@ -123,6 +147,10 @@ void SimDevice::sample_due_sensors(robot::SensorFrame& frame) {
   }
   if (camera_ && due(camera_count_ + 1, 1.0 / sensors_.camera.rate_hz)) {
     ++camera_count_;
+    if (placed_ != drawn_) {
+      camera_->set_scene(scene_from_scenario(config::scenario_at(scenario_, t_s)));
+      drawn_ = placed_;
+    }
     frame.camera = camera_->capture(world_.pose(), t_s);
   }
 }

@@ -68,25 +68,34 @@ std::vector<btVector3> circle(double radius_m) {
   return pts;
 }
 
-/// Registers an obstacle: its convex proxy for the robot and its mesh for rays.
-void add_obstacle(World::State& s, std::unique_ptr<btCollisionShape> convex, double height_m,
-                  const std::vector<btVector3>& base, const btTransform& floor_pose,
-                  const std::string& name) {
-  const int index = static_cast<int>(s.names.size());
-  s.names.push_back(name);
-  btTransform centre = floor_pose;
-  centre.getOrigin().setZ(btScalar(height_m / 2));
-  s.add_static(std::move(convex), centre, index, kObstacleGroup, kRobotGroup);
-  auto mesh = prism(base, height_m);
-  auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
-  s.meshes.push_back(std::move(mesh));
-  s.add_static(std::move(shape), floor_pose, index, kSensorGroup, kRayGroup);
-  World::State::RayMesh ray{s.statics.back().get(), {}};
+constexpr double kAwayZM = -1000;  ///< where an absent object waits
+
+/// The box a ray mesh is tested against, grown by kRayBoxMarginM.
+void update_ray_box(World::State::RayMesh& ray) {
   ray.object->getCollisionShape()->getAabb(ray.object->getWorldTransform(), ray.box[0], ray.box[1]);
   const btVector3 margin(kRayBoxMarginM, kRayBoxMarginM, kRayBoxMarginM);
   ray.box[0] -= margin;
   ray.box[1] += margin;
+}
+
+/// Registers an obstacle: its convex proxy for the robot and its mesh for rays.
+World::State::Placed add_obstacle(World::State& s, std::unique_ptr<btCollisionShape> convex,
+                                  double height_m, const std::vector<btVector3>& base,
+                                  const btTransform& floor_pose, const std::string& name) {
+  const int index = static_cast<int>(s.names.size());
+  s.names.push_back(name);
+  btTransform centre = floor_pose;
+  centre.getOrigin().setZ(floor_pose.getOrigin().z() + btScalar(height_m / 2));
+  s.add_static(std::move(convex), centre, index, kObstacleGroup, kRobotGroup);
+  auto mesh = prism(base, height_m);
+  auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
+  s.meshes.push_back(std::move(mesh));
+  btCollisionObject* convex_object = s.statics.back().get();
+  s.add_static(std::move(shape), floor_pose, index, kSensorGroup, kRayGroup);
+  World::State::RayMesh ray{s.statics.back().get(), {}};
+  update_ray_box(ray);
   s.ray_meshes.push_back(ray);
+  return {convex_object, ray.object, s.ray_meshes.size() - 1, 0.0, height_m};
 }
 
 void add_scenario(World::State& s, const config::ScenarioSpec& scenario) {
@@ -106,13 +115,14 @@ void add_scenario(World::State& s, const config::ScenarioSpec& scenario) {
   for (const auto& c : scenario.cylinders) {
     auto cylinder = std::make_unique<btCylinderShapeZ>(v3(c.radius_m, c.radius_m, c.height_m / 2));
     cylinder->setMargin(btScalar(kMarginM));
-    add_obstacle(s, std::move(cylinder), c.height_m, circle(c.radius_m), at(c.x_m, c.y_m, 0),
-                 c.name);
+    s.cylinders.push_back(add_obstacle(s, std::move(cylinder), c.height_m, circle(c.radius_m),
+                                       at(c.x_m, c.y_m, c.present ? 0 : kAwayZM), c.name));
   }
   for (const auto& b : scenario.boxes) {
-    add_obstacle(s, box(b.size_x_m, b.size_y_m, b.height_m), b.height_m,
-                 rectangle(b.size_x_m, b.size_y_m), at(b.x_m, b.y_m, 0, b.yaw_deg * kRadPerDeg),
-                 b.name);
+    s.boxes.push_back(add_obstacle(
+        s, box(b.size_x_m, b.size_y_m, b.height_m), b.height_m, rectangle(b.size_x_m, b.size_y_m),
+        at(b.x_m, b.y_m, b.present ? 0 : kAwayZM, b.yaw_deg * kRadPerDeg), b.name));
+    s.boxes.back().yaw_rad = b.yaw_deg * kRadPerDeg;
   }
 }
 
@@ -154,6 +164,17 @@ void World::State::add_robot(const config::Pose2& start) {
   robot->setCcdMotionThreshold(btScalar(0.01));  // sweep fast steps: never tunnel
   robot->setCcdSweptSphereRadius(btScalar(0.05));
   world.addRigidBody(robot.get(), kRobotGroup, kObstacleGroup);
+}
+
+void World::place(const config::ObjectRef& object, bool present, double x_m, double y_m) {
+  State& s = *state_;
+  State::Placed& p = (object.box ? s.boxes : s.cylinders).at(object.index);
+  const btTransform floor_pose = at(x_m, y_m, present ? 0 : kAwayZM, p.yaw_rad);
+  btTransform centre = floor_pose;
+  centre.getOrigin().setZ(btScalar((present ? 0 : kAwayZM) + p.height_m / 2));
+  p.convex->setWorldTransform(centre);
+  p.mesh->setWorldTransform(floor_pose);
+  update_ray_box(s.ray_meshes.at(p.ray));
 }
 
 World::State::~State() {

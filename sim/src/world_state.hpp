@@ -38,10 +38,19 @@ struct World::State {
     btCollisionObject* object{nullptr};
     btVector3 box[2];  ///< min, max corners (world frame)
   };
-  std::vector<RayMesh> ray_meshes;     ///< in insertion order
-  std::vector<std::string> names;      ///< indexed by btCollisionObject::getUserIndex()
-  std::unique_ptr<btRigidBody> robot;  ///< origin at the box centre, not the axle
-  double centre_ahead_m{0};            ///< box centre ahead of the axle centre
+  std::vector<RayMesh> ray_meshes;  ///< in insertion order
+  /// A cylinder or box of the scenario: its two proxies, to move them (World::place).
+  struct Placed {
+    btCollisionObject* convex{nullptr};
+    btCollisionObject* mesh{nullptr};
+    std::size_t ray{0};  ///< its index in ray_meshes
+    double yaw_rad{0};
+    double height_m{0};
+  };
+  std::vector<Placed> cylinders, boxes;  ///< as the scenario lists them
+  std::vector<std::string> names;        ///< indexed by btCollisionObject::getUserIndex()
+  std::unique_ptr<btRigidBody> robot;    ///< origin at the box centre, not the axle
+  double centre_ahead_m{0};              ///< box centre ahead of the axle centre
 
   config::BodySpec body;
   double step_s{0.01};

@@ -45,6 +45,8 @@ class Renderer {
   Image render(const CameraPose& pose);
   /// The same into the caller's buffer (width_px * height_px * 3 bytes), with no copy between.
   void render(const CameraPose& pose, std::span<std::uint8_t> rgb);
+  /// Draws `scene` from the next frame on (the same light and floor: objects moved).
+  void set_scene(const Scene& scene);
   const CameraModel& model() const;
   /// Triangles the last frame sent to GL (fewer inside a scene's enclosure).
   int triangles_drawn() const;

@@ -8,7 +8,8 @@
 
 namespace dcabot::sim {
 
-/// Walls and boxes as boxes, cylinders, the floor (padded past the arena) and the light.
+/// Walls and boxes as boxes, cylinders, the floor (padded past the arena) and the light;
+/// objects not present are left out.
 render::Scene scene_from_scenario(const config::ScenarioSpec& scenario);
 
 /// Where the camera is when the robot stands at `pose` (pen frame).
@@ -23,6 +24,8 @@ class SimCamera {
   /// The same over a scene built already.
   SimCamera(const render::Scene& scene, const config::CameraSpec& spec);
   robot::CameraImage capture(const config::Pose2& pose, double stamp_s);
+  /// The scene drawn from the next capture on (a scenario's objects moved).
+  void set_scene(const render::Scene& scene) { renderer_.set_scene(scene); }
   const config::CameraSpec& spec() const { return spec_; }
 
  private:

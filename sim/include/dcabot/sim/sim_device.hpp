@@ -56,6 +56,8 @@ class SimDevice : public robot::Device {
 
  private:
   void physics_step(robot::SensorFrame& frame);
+  /// The scenario's changing objects placed as they stand at t_s (scenario events).
+  void place_objects(double t_s);
   void sample_due_sensors(robot::SensorFrame& frame);
 
   const config::SensorsSpec& sensors_;
@@ -72,6 +74,14 @@ class SimDevice : public robot::Device {
   bool firmware_on_{false};
   motion::Measured measured() const;
   std::int64_t laser_count_{0}, camera_count_{0}, sonar_count_{0};
+  const config::ScenarioSpec& scenario_;
+  std::vector<config::ObjectRef> changing_;  ///< objects some event changes
+  struct Placement {
+    bool present{true};
+    double x_m{0}, y_m{0};
+    bool operator==(const Placement&) const = default;
+  };
+  std::vector<Placement> placed_, drawn_;  ///< of changing_: in the world, in the camera's scene
 };
 
 }  // namespace dcabot::sim

@@ -12,6 +12,7 @@
 
 #include "dcabot/config/scenario.hpp"
 #include "dcabot/config/spec.hpp"
+#include "dcabot/config/timeline.hpp"
 
 namespace dcabot::sim {
 
@@ -33,6 +34,11 @@ class World {
   void set_wheel_speeds(double left_mps, double right_mps);
   /// Advances one fixed physics step.
   void step();
+  /// Puts a cylinder or box of the scenario (config/timeline.hpp) at (x_m, y_m),
+  /// its yaw kept, or, not present, out of the world (1 km under the floor,
+  /// where nothing meets it). Rays see it at once, the robot from the next step:
+  /// an object moved into the robot pushes it out (contact resolution).
+  void place(const config::ObjectRef& object, bool present, double x_m, double y_m);
 
   double step_s() const;  ///< fixed step length, s
   double time_s() const;  ///< simulated time: steps() * step_s()
