@@ -39,22 +39,39 @@ long ReportClock::reports_until(double end_s) const {
   return static_cast<long>(std::floor(end_s / period_s_ + 1e-9));
 }
 
-FpfnTracker::FpfnTracker(const TheoreticalModel& theory, double mcav_threshold)
-    : theory_(&theory), threshold_(mcav_threshold) {}
+FpfnTracker::FpfnTracker(const TheoreticalModel& theory, double mcav_threshold,
+                         const TruthEpochs* epochs)
+    : theory_(&theory),
+      threshold_(mcav_threshold),
+      epochs_(epochs && epochs->models.size() > 1 ? epochs : nullptr) {}
 
 std::uint64_t& FpfnTracker::confusion_count(bool theory_anomalous, bool predicted_anomalous) {
   if (theory_anomalous) return predicted_anomalous ? tp_ : fn_;
   return predicted_anomalous ? fp_ : tn_;
 }
 
-void FpfnTracker::add(std::uint64_t antigen, int context) {
+std::pair<bool, bool> FpfnTracker::theory_class(std::uint64_t antigen, double t_s) {
+  if (!epochs_) {
+    const TheoreticalEntry* entry = theory_->find(antigen);
+    const bool anomalous = entry != nullptr && entry->anomalous == 1;
+    return {anomalous, anomalous};
+  }
+  Truth& truth = truth_[antigen];
+  const bool before = truth.anomalous;
+  truth.mcav_sum += epochs_->mcav_at(t_s, antigen);
+  const dca::McavEntry* seen = mcav_.find(antigen);
+  const double n = static_cast<double>(seen ? seen->presentations + 1 : 1);
+  truth.anomalous = truth.mcav_sum / n > threshold_;
+  return {before, truth.anomalous};
+}
+
+void FpfnTracker::add(std::uint64_t antigen, int context, double t_s) {
   ++presentations_;
-  const TheoreticalEntry* entry = theory_->find(antigen);
-  const bool theory_anomalous = entry != nullptr && entry->anomalous == 1;
+  const auto [theory_before, theory_after] = theory_class(antigen, t_s);
   // The type moves from the cell of its MCAV before this presentation to the one after.
   if (const dca::McavEntry* before = mcav_.find(antigen))
-    --confusion_count(theory_anomalous, before->mcav() > threshold_);
-  ++confusion_count(theory_anomalous, mcav_.add(antigen, context).mcav() > threshold_);
+    --confusion_count(theory_before, before->mcav() > threshold_);
+  ++confusion_count(theory_after, mcav_.add(antigen, context).mcav() > threshold_);
 }
 
 FpfnRow FpfnTracker::row(double t_s) const {
@@ -72,42 +89,91 @@ FpfnRow FpfnTracker::row(double t_s) const {
 }
 
 FpfnScorer::FpfnScorer(const TheoreticalModel& theory, double mcav_threshold, double period_s,
-                       double duration_s, RowSink on_row)
-    : tracker_(theory, mcav_threshold),
+                       double duration_s, RowSink on_row, ScoreOptions options)
+    : theory_(&theory),
+      threshold_(mcav_threshold),
+      options_(options),
+      tracker_(theory, mcav_threshold, options.epochs),
       clock_(period_s),
       reports_(clock_.reports_until(duration_s)),
-      on_row_(std::move(on_row)) {}
+      on_row_(std::move(on_row)) {
+  if (!options_.events) return;
+  for (const EventTruth& e : *options_.events) {
+    latencies_.push_back({e.affected.size(), std::nullopt, 0});
+    for (const auto& [antigen, anomalous] : e.affected) last_presented_s_.emplace(antigen, -1e300);
+  }
+}
+
+void FpfnScorer::report() {
+  const double t_s = clock_.next_s();
+  on_row_(tracker_.row(t_s));
+  for (std::size_t i = 0; i < latencies_.size(); ++i) {
+    EventLatency& l = latencies_[i];
+    const EventTruth& e = (*options_.events)[i];
+    if (l.detected_s || e.t_s >= t_s - kTimeTolerance_s) continue;
+    std::size_t detected = 0;
+    for (const auto& [antigen, anomalous] : e.affected) {
+      const dca::McavEntry* m = tracker_.mcav().find(antigen);
+      if (m && last_presented_s_.at(antigen) > e.t_s && (m->mcav() > threshold_) == anomalous)
+        ++detected;
+    }
+    if (detected > 0) l.detected_s = t_s, l.types_detected = detected;
+  }
+  if (options_.segment) tracker_ = FpfnTracker(*theory_, threshold_, options_.epochs);
+}
 
 void FpfnScorer::advance(double t_s) {
   // Report time k comes before a presentation that is later than it.
-  for (; clock_.next_index() <= reports_ && clock_.passed(t_s); clock_.advance())
-    on_row_(tracker_.row(clock_.next_s()));
+  for (; clock_.next_index() <= reports_ && clock_.passed(t_s); clock_.advance()) report();
 }
 
 void FpfnScorer::add(double t_s, std::uint64_t antigen, int context) {
   if (t_s < last_t_s_) throw std::invalid_argument("presentations out of time order");
   last_t_s_ = t_s;
   advance(t_s);
-  tracker_.add(antigen, context);
+  tracker_.add(antigen, context, t_s);
+  if (options_.segment) all_.add(antigen, context);
+  if (const auto it = last_presented_s_.find(antigen); it != last_presented_s_.end())
+    it->second = t_s;
 }
 
 void FpfnScorer::finish(double end_s) {
   const long last =
       std::isfinite(end_s) ? std::min(reports_, clock_.reports_until(end_s)) : reports_;
-  for (; clock_.next_index() <= last; clock_.advance()) on_row_(tracker_.row(clock_.next_s()));
+  for (; clock_.next_index() <= last; clock_.advance()) report();
 }
 
 std::vector<FpfnRow> compute_fpfn(std::span<const PresentationRecord> presentations,
                                   AntigenSource source, const TheoreticalModel& theory,
-                                  double mcav_threshold, double period_s, double duration_s) {
+                                  double mcav_threshold, double period_s, double duration_s,
+                                  ScoreOptions options) {
   std::vector<FpfnRow> rows;
-  FpfnScorer scorer(theory, mcav_threshold, period_s, duration_s,
-                    [&rows](const FpfnRow& r) { rows.push_back(r); });
+  FpfnScorer scorer(
+      theory, mcav_threshold, period_s, duration_s,
+      [&rows](const FpfnRow& r) { rows.push_back(r); }, options);
   const bool use_true = source == AntigenSource::true_pose;
   for (const PresentationRecord& p : presentations)
     scorer.add(p.t_s, use_true ? p.true_antigen : p.antigen, p.context);
   scorer.finish();
   return rows;
+}
+
+std::string events_csv(const config::ScenarioSpec& scenario,
+                       std::span<const EventLatency> latencies) {
+  std::string out(kEventsHeader);
+  out += '\n';
+  for (std::size_t i = 0; i < scenario.events.size() && i < latencies.size(); ++i) {
+    const config::EventSpec& e = scenario.events[i];
+    const EventLatency& l = latencies[i];
+    std::string action;
+    for (const auto& c : config::kEventActions)
+      if (c.value == e.action) action = c.name;
+    out += std::to_string(i) + ',' + format_fixed(e.t_s, 3) + ',' + action + ',' + e.object + ',' +
+           std::to_string(l.types_affected) + ',' +
+           (l.detected_s ? format_fixed(*l.detected_s - e.t_s, 3) : std::string()) + ',' +
+           std::to_string(l.types_detected) + '\n';
+  }
+  return out;
 }
 
 void append_fpfn_row(std::string& out, const FpfnRow& r) {

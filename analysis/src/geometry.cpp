@@ -90,10 +90,10 @@ bool near_rect(const Rect& rect, double x, double y, double clearance_m) {
 World2d make_world(const config::ScenarioSpec& scenario) {
   World2d world;
   for (const auto& wall : scenario.walls) world.rects.push_back(wall_rect(wall));
-  for (const auto& box : scenario.boxes) world.rects.push_back(box_rect(box));
-  for (const auto& cyl : scenario.cylinders) {
-    world.discs.push_back({cyl.x_m, cyl.y_m, cyl.radius_m, cyl.anomalous});
-  }
+  for (const auto& box : scenario.boxes)
+    if (box.present) world.rects.push_back(box_rect(box));
+  for (const auto& cyl : scenario.cylinders)
+    if (cyl.present) world.discs.push_back({cyl.x_m, cyl.y_m, cyl.radius_m, cyl.anomalous});
   world.min_x_m = scenario.min_x_m;
   world.min_y_m = scenario.min_y_m;
   world.max_x_m = scenario.max_x_m;

@@ -58,11 +58,13 @@ std::string obstacles_dat(const config::ScenarioSpec& scenario) {
                       0.5 * w.thickness_m, dx / length, dy / length, rgb_column(w.colour));
   }
   for (const auto& b : scenario.boxes) {
+    if (!b.present) continue;
     out += rect_block(b.x_m, b.y_m, 0.5 * b.size_x_m, 0.5 * b.size_y_m,
                       std::cos(b.yaw_deg * kRadPerDeg), std::sin(b.yaw_deg * kRadPerDeg),
                       rgb_column(b.colour));
   }
   for (const auto& c : scenario.cylinders) {
+    if (!c.present) continue;
     constexpr int kSides = 36;
     for (int i = 0; i <= kSides; ++i) {
       const double a = 2.0 * std::numbers::pi * i / kSides;
@@ -92,8 +94,10 @@ std::string arena_commands(const config::ScenarioSpec& scenario,
     out += "set label " + gnuplot_label(text) + " at " + format_fixed(x + r + 0.03, 3) + "," +
            format_fixed(y + r + 0.03, 3) + " front boxed font ',11' textcolor rgb '#000000'\n";
   };
-  for (const auto& c : scenario.cylinders) label(c.name, c.anomalous, c.x_m, c.y_m, c.radius_m);
+  for (const auto& c : scenario.cylinders)
+    if (c.present) label(c.name, c.anomalous, c.x_m, c.y_m, c.radius_m);
   for (const auto& b : scenario.boxes) {
+    if (!b.present) continue;
     label(b.name, b.anomalous, b.x_m, b.y_m, 0.5 * std::max(b.size_x_m, b.size_y_m));
   }
   return out;

@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "dcabot/common/files.hpp"
-#include "dcabot/media/media.hpp"
 #include "dcabot/draw/snapshot_png.hpp"
+#include "dcabot/media/media.hpp"
 
 namespace dcabot::draw {
 
@@ -55,11 +55,13 @@ void draw_obstacles(cv::Mat& img, const Frame& f, const config::ScenarioSpec& s)
                  w.thickness_m, std::atan2(dy, dx), bgr(w.colour) * 0.7);
   }
   for (const auto& b : s.boxes) {
+    if (!b.present) continue;
     fill_rotated(img, f, b.x_m, b.y_m, b.size_x_m, b.size_y_m, b.yaw_deg * kDeg, bgr(b.colour));
     label(img, b.name + " h " + format_fixed(b.height_m, 2) + " m",
           f.plain(b.x_m + b.size_x_m / 2 + 0.03, b.y_m));
   }
   for (const auto& c : s.cylinders) {
+    if (!c.present) continue;
     const int r = int(std::lround(c.radius_m * f.px_per_m * 16));
     cv::circle(img, f.at(c.x_m, c.y_m), r, bgr(c.colour), cv::FILLED, cv::LINE_AA, 4);
     cv::circle(img, f.at(c.x_m, c.y_m), r, kInk, 1, cv::LINE_AA, 4);

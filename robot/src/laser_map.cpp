@@ -47,13 +47,13 @@ Shapes laser_shapes(const config::ScenarioSpec& s, double scan_height_m) {
                          w.thickness_m / 2, dx / length, dy / length});
   }
   for (const auto& b : s.boxes) {
-    if (b.height_m < scan_height_m) continue;
+    if (b.height_m < scan_height_m || !b.present) continue;
     const double yaw = deg_to_rad(b.yaw_deg);
     out.rects.push_back(
         {b.x_m, b.y_m, b.size_x_m / 2, b.size_y_m / 2, std::cos(yaw), std::sin(yaw)});
   }
   for (const auto& c : s.cylinders)
-    if (c.height_m >= scan_height_m) out.discs.push_back({c.x_m, c.y_m, c.radius_m});
+    if (c.height_m >= scan_height_m && c.present) out.discs.push_back({c.x_m, c.y_m, c.radius_m});
   return out;
 }
 

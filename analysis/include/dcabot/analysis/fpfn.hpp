@@ -11,12 +11,14 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "dcabot/analysis/epochs.hpp"
 #include "dcabot/analysis/run_files.hpp"
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/dca/mcav.hpp"
@@ -61,22 +63,55 @@ class ReportClock {
 };
 
 /// Confusion counts kept up to date one presentation at a time, over the one
-/// MCAV table (dca::McavTable) of the presentations counted.
+/// MCAV table (dca::McavTable) of the presentations counted. With truth
+/// epochs, a type's theoretical class is that of the mean of the theoretical
+/// MCAVs of the epochs its presentations fell in: each presentation is scored
+/// against the epoch of its time (one epoch: the class of `theory`).
 class FpfnTracker {
  public:
-  FpfnTracker(const TheoreticalModel& theory, double mcav_threshold);
-  void add(std::uint64_t antigen, int context);
+  FpfnTracker(const TheoreticalModel& theory, double mcav_threshold,
+              const TruthEpochs* epochs = nullptr);
+  void add(std::uint64_t antigen, int context, double t_s = 0);
   FpfnRow row(double t_s) const;
   const dca::McavTable& mcav() const { return mcav_; }
 
  private:
   /// The confusion-matrix count (TP, FN, FP or TN) of a theoretical and a predicted class.
   std::uint64_t& confusion_count(bool theory_anomalous, bool predicted_anomalous);
+  /// The type's theoretical class before and after this presentation at t_s.
+  std::pair<bool, bool> theory_class(std::uint64_t antigen, double t_s);
 
   const TheoreticalModel* theory_;
   double threshold_;
+  const TruthEpochs* epochs_;  ///< null, or more than one epoch
+  struct Truth {
+    double mcav_sum{0};
+    bool anomalous{false};
+  };
+  std::map<std::uint64_t, Truth> truth_;  ///< with epochs: per type
   dca::McavTable mcav_;
   std::uint64_t tp_{0}, fp_{0}, tn_{0}, fn_{0}, presentations_{0};
+};
+
+/// An event's detection in one run: the first report (a segment's end, or a
+/// report time of the cumulative measure) after the event at which some type
+/// the event changed, presented since the event (and, by a segment, in it),
+/// is classified as its new class.
+struct EventLatency {
+  std::size_t types_affected{0};
+  std::optional<double> detected_s;  ///< that report's time; none: never (or nothing changed)
+  std::size_t types_detected{0};     ///< the types classified as their new class then
+};
+
+/// What the score reads beyond the theory; the defaults are the paper's measure.
+struct ScoreOptions {
+  /// The truth through time (null: `theory` throughout; one epoch counts as null).
+  const TruthEpochs* epochs{nullptr};
+  /// true: each report scores only the presentations since the previous one
+  /// (analysis.window: segment; the report period is then analysis.segment_s).
+  bool segment{false};
+  /// The scenario's events, for their detection latency (null: none).
+  const std::vector<EventTruth>* events{nullptr};
 };
 
 /// FP/FN rows of the report times (ReportClock) up to duration_s, from
@@ -88,7 +123,7 @@ class FpfnScorer {
   using RowSink = std::function<void(const FpfnRow&)>;
   /// std::invalid_argument unless period_s > 0.
   FpfnScorer(const TheoreticalModel& theory, double mcav_threshold, double period_s,
-             double duration_s, RowSink on_row);
+             double duration_s, RowSink on_row, ScoreOptions options = {});
   /// Emits the rows of the report times before t_s (a cycle at t_s began).
   void advance(double t_s);
   /// std::invalid_argument when t_s is before the previous presentation's.
@@ -96,10 +131,22 @@ class FpfnScorer {
   /// Emits the rows of the report times up to end_s (at most duration_s) not emitted yet.
   void finish(double end_s = std::numeric_limits<double>::infinity());
   /// The MCAV table of every presentation added.
-  const dca::McavTable& mcav() const { return tracker_.mcav(); }
+  const dca::McavTable& mcav() const { return options_.segment ? all_ : tracker_.mcav(); }
+  /// The MCAV table the rows are scored over: the segment's so far, or mcav().
+  const dca::McavTable& window_mcav() const { return tracker_.mcav(); }
+  /// One per event of ScoreOptions::events.
+  const std::vector<EventLatency>& latencies() const { return latencies_; }
 
  private:
+  void report();  ///< the row of the next report time, its latencies, and the segment's reset
+
+  const TheoreticalModel* theory_;
+  double threshold_;
+  ScoreOptions options_;
   FpfnTracker tracker_;
+  dca::McavTable all_;  ///< segment: every presentation
+  std::vector<EventLatency> latencies_;
+  std::map<std::uint64_t, double> last_presented_s_;  ///< with events: the affected types
   ReportClock clock_;
   long reports_;
   double last_t_s_{-1e300};
@@ -114,7 +161,17 @@ enum class AntigenSource {
 /// FpfnScorer over a list of presentations.
 std::vector<FpfnRow> compute_fpfn(std::span<const PresentationRecord> presentations,
                                   AntigenSource source, const TheoreticalModel& theory,
-                                  double mcav_threshold, double period_s, double duration_s);
+                                  double mcav_threshold, double period_s, double duration_s,
+                                  ScoreOptions options = {});
+
+inline constexpr std::string_view kEventsHeader =
+    "event,t_s,action,object,types_affected,latency_s,types_detected";
+
+/// events.csv: one row per scenario event (its index, time, action and
+/// object), the antigen types it changed, and its detection latency (the
+/// report's time minus the event's, 3 decimals; empty: not detected).
+std::string events_csv(const config::ScenarioSpec& scenario,
+                       std::span<const EventLatency> latencies);
 
 /// Rates with 6 decimals, t_s with 3; empty field for an undefined rate.
 void append_fpfn_row(std::string& out, const FpfnRow& row);
