@@ -56,9 +56,15 @@ class Writer : public schema::ArchiveBase<Writer> {
 
   template <class S>
   void section(S& s, const char* key, bool flow) {
+    section_at(s, schema::join(path_, key), flow);
+  }
+
+  /// A section whose key path is `path` (a list item's: `key[i]`, as the omitted keys name it).
+  template <class S>
+  void section_at(S& s, std::string path, bool flow) {
     if (flow) out_ << YAML::Flow;
     out_ << YAML::BeginMap;
-    Writer inner(out_, omit_, schema::join(path_, key));
+    Writer inner(out_, omit_, std::move(path));
     visit(inner, s);
     out_ << YAML::EndMap;
   }
@@ -77,14 +83,14 @@ class Writer : public schema::ArchiveBase<Writer> {
     } else if constexpr (schema::SectionList<T>) {
       if (f.tuple) out_ << YAML::Flow;
       out_ << YAML::BeginSeq;
-      for (auto& item : v) {
+      for (std::size_t i = 0; i < v.size(); ++i) {
         if (f.tuple) {
           out_ << YAML::Flow << YAML::BeginSeq;
           Values values{*this};
-          visit(values, item);
+          visit(values, v[i]);
           out_ << YAML::EndSeq;
         } else {
-          section(item, key, f.flow);
+          section_at(v[i], schema::detail::indexed(schema::join(path_, key), i), f.flow);
         }
       }
       out_ << YAML::EndSeq;

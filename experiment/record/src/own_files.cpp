@@ -98,9 +98,9 @@ void check_entries(const fs::path& dir, bool force, std::ostream& log, const cha
 
 const std::vector<std::string>& run_file_names() {
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> n{
-        "config.yaml", "fpfn.csv",   "fpfn_truepose.csv", kLocalisationFile, kSensorsFile,
-        kCameraFile,   kRunDoneFile, kRunPartialFile,     kErrorFile,        "camera.part.avi"};
+    std::vector<std::string> n{"config.yaml",     "fpfn.csv",   "fpfn_truepose.csv", "events.csv",
+                               kLocalisationFile, kSensorsFile, kCameraFile,         kRunDoneFile,
+                               kRunPartialFile,   kErrorFile,   "camera.part.avi"};
     for (const char* f : kRecordedFiles) n.emplace_back(f);
     return n;
   }();

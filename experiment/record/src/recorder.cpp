@@ -15,9 +15,22 @@
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
 
+namespace {
+
+bool segmented(const config::Config& c) { return c.analysis.window == config::Window::segment; }
+
+/// The score's report period: a segment's length, or analysis.report_period_s.
+double score_period_s(const config::Config& c) {
+  return segmented(c) ? c.analysis.segment_s : c.analysis.report_period_s;
+}
+
+}  // namespace
+
 Recorder::Recorder(const config::Config& config, const fs::path& dir, const StreamHeader& header,
-                   const analysis::TheoreticalModel& theory)
+                   const analysis::TheoreticalModel& theory, const analysis::TruthEpochs* epochs,
+                   const std::vector<analysis::EventTruth>* events)
     : config_(config),
+      dir_(dir),
       signals_(dir / "signals.csv"),
       trajectory_(dir / "trajectory.csv"),
       presentations_(dir / "presentations.csv"),
@@ -25,17 +38,21 @@ Recorder::Recorder(const config::Config& config, const fs::path& dir, const Stre
       fpfn_(dir / "fpfn.csv"),
       stream_(dir / kStreamFile, header),
       estimate_(header.estimate),
-      score_(theory, config.analysis.mcav_threshold, config.analysis.report_period_s,
-             config.experiment.duration_s, [this](const analysis::FpfnRow& row) { report(row); }) {
+      score_(theory, config.analysis.mcav_threshold, score_period_s(config),
+             config.experiment.duration_s, [this](const analysis::FpfnRow& row) { report(row); },
+             {.epochs = epochs, .segment = segmented(config), .events = events}) {
   if (estimate_ && header.ground_truth) localisation_.emplace(dir);
   if (header.ground_truth) {
     fpfn_true_.emplace(dir / "fpfn_truepose.csv");
-    score_true_.emplace(theory, config.analysis.mcav_threshold, config.analysis.report_period_s,
-                        config.experiment.duration_s, [this](const analysis::FpfnRow& row) {
-                          row_.clear();
-                          analysis::append_fpfn_row(row_, row);
-                          fpfn_true_->append(row_);
-                        });
+    score_true_.emplace(
+        theory, config.analysis.mcav_threshold, score_period_s(config),
+        config.experiment.duration_s,
+        [this](const analysis::FpfnRow& row) {
+          row_.clear();
+          analysis::append_fpfn_row(row_, row);
+          fpfn_true_->append(row_);
+        },
+        analysis::ScoreOptions{.epochs = epochs, .segment = segmented(config), .events = nullptr});
     analysis::AreaCoverageOptions area;
     area.cell_m = config.analysis.truth_grid_mm / 1000.0;
     area_.emplace(analysis::make_world(config.scenario), config.robot.body, area);
@@ -117,7 +134,7 @@ void Recorder::report(const analysis::FpfnRow& fpfn) {
   const std::string t = format_fixed(fpfn.t_s, 3);
   row_.clear();
   for (const std::uint64_t antigen : changed_) {
-    const dca::McavEntry& entry = score_.mcav().entries().at(antigen);
+    const dca::McavEntry& entry = score_.window_mcav().entries().at(antigen);
     row_ += t;
     row_ += ',';
     row_ += std::to_string(antigen);
@@ -149,6 +166,9 @@ Recording Recorder::finish(int collisions, bool partial) {
   if (score_true_) score_true_->finish(end_s);
   for (PartFile* f : {&signals_, &trajectory_, &presentations_, &mcav_, &fpfn_}) f->commit();
   if (fpfn_true_) fpfn_true_->commit();
+  if (!config_.scenario.events.empty())
+    write_file_atomic(dir_ / "events.csv",
+                      analysis::events_csv(config_.scenario, score_.latencies()));
   if (localisation_) {
     localisation_->commit();
     recording_.localisation = localisation_->errors();

@@ -162,6 +162,7 @@ RunSummary mark_run(const fs::path& dir, const analysis::TheoreticalModel& theor
   if (recording.localisation) files.emplace_back(kLocalisationFile);
   files.emplace_back("fpfn.csv");
   if (ground_truth) files.emplace_back("fpfn_truepose.csv");
+  if (fs::exists(dir / "events.csv")) files.emplace_back("events.csv");  // scenario events
   if (sensors) {
     files.emplace_back(kSensorsFile);
     if (fs::exists(dir / kCameraFile)) files.emplace_back(kCameraFile);

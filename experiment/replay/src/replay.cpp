@@ -180,7 +180,8 @@ RunSummary replay_stream(const RunModel& model, const config::Config& config,
   StreamDevice device(reader);
   const std::unique_ptr<classify::Classifier> classifier =
       classify::make_classifier(config, seeds.dca, *models);
-  Recorder recorder(config, out, output_header(config, info.header, seeds), model.theory(config));
+  Recorder recorder(config, out, output_header(config, info.header, seeds), model.theory(config),
+                    model.truth_epochs(config), model.event_truths(config));
   std::uint64_t cycle = 0;
   const CycleStep step = [&](const robot::SensorFrame&) {
     robot::CycleRecord r = stream_cycle(device.current(), cycle++, config.robot);
@@ -216,7 +217,8 @@ RunSummary replay_sensors(const RunModel& model, const config::Config& config,
   robot::Controller controller(config, model.vision(), seeds.behaviour, seeds.dca,
                                models_for(model, config), model.localisation_map(),
                                seeds.localisation);
-  Recorder recorder(config, out, output_header(config, info.header, seeds), model.theory(config));
+  Recorder recorder(config, out, output_header(config, info.header, seeds), model.theory(config),
+                    model.truth_epochs(config), model.event_truths(config));
   run_loop(device, controller_step(controller), info.records,
            [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
              recorder.cycle(frame, record);

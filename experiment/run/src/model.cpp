@@ -18,6 +18,12 @@ std::string theory_key(const config::AnalysisSpec& a) {
   return geometry_key(a) + ' ' + format_double(a.mcav_threshold);
 }
 
+/// What the truth through time reads besides the theory.
+std::string timeline_key(const config::Config& c) {
+  return theory_key(c.analysis) + ' ' + format_double(c.analysis.truth_epoch_s) + ' ' +
+         format_double(c.experiment.duration_s);
+}
+
 /// What ClassifierModels::load reads.
 std::string classifier_key(const config::ClassifierSpec& c) {
   return std::to_string(static_cast<int>(c.kind)) + '\n' + c.fuzzy.rules + '\n' + c.mlp.model;
@@ -47,6 +53,14 @@ RunModel::RunModel(config::Config config, ModelOptions options,
     const auto it = theories_.emplace(key, std::move(theory)).first;
     by_geometry.emplace(geometry_key(c->analysis), &it->second);
   }
+  for (const config::Config* c : all) {
+    if (config_.scenario.events.empty() || timelines_.count(timeline_key(*c))) continue;
+    Timeline t;
+    t.epochs = analysis::compute_truth_epochs(config_.scenario, config_.robot.antigen, c->analysis,
+                                              c->experiment.duration_s);
+    t.events = analysis::event_truths(config_.scenario, t.epochs);
+    timelines_.emplace(timeline_key(*c), std::move(t));
+  }
   for (const config::Config* c : all)
     if (const std::string key = classifier_key(c->classifier); !classifier_models_.count(key))
       classifier_models_.emplace(key, classify::ClassifierModels::load(*c));
@@ -61,6 +75,16 @@ const analysis::TheoreticalModel& RunModel::theory(const config::Config& c) cons
   if (it == theories_.end())
     throw std::logic_error("this RunModel has no theoretical model of these analysis settings");
   return it->second;
+}
+
+const analysis::TruthEpochs* RunModel::truth_epochs(const config::Config& c) const {
+  const auto it = timelines_.find(timeline_key(c));
+  return it == timelines_.end() ? nullptr : &it->second.epochs;
+}
+
+const std::vector<analysis::EventTruth>* RunModel::event_truths(const config::Config& c) const {
+  const auto it = timelines_.find(timeline_key(c));
+  return it == timelines_.end() ? nullptr : &it->second.events;
 }
 
 const classify::ClassifierModels* RunModel::classifier_models(const config::Config& c) const {

@@ -81,7 +81,7 @@ RunSummary record(const RunModel& model, const config::Config& c, const RunKey& 
     header.sensors_hash = stream_config_hash(c, ReplayLevel::sensors);
     sensors.emplace(dir, header.sensors_hash);
   }
-  Recorder recorder(c, dir, header, model.theory(c));
+  Recorder recorder(c, dir, header, model.theory(c), model.truth_epochs(c), model.event_truths(c));
   const std::uint64_t cycles = run_cycles(c);
   try {
     run_loop(

@@ -65,8 +65,13 @@ class Recorder {
   /// written). Scores against `theory` with analysis.mcav_threshold and
   /// analysis.report_period_s up to experiment.duration_s. `config` and
   /// `theory` must outlive the recorder.
+  /// With scenario events, `epochs` and `events` (RunModel's, outliving the
+  /// recorder) score each presentation against the truth of its time and give
+  /// events.csv; analysis.window segment scores per analysis.segment_s.
   Recorder(const config::Config& config, const std::filesystem::path& dir,
-           const StreamHeader& header, const analysis::TheoreticalModel& theory);
+           const StreamHeader& header, const analysis::TheoreticalModel& theory,
+           const analysis::TruthEpochs* epochs = nullptr,
+           const std::vector<analysis::EventTruth>* events = nullptr);
   /// Abandons the files if neither finish() nor abandon() was called.
   ~Recorder();
   Recorder(const Recorder&) = delete;
@@ -100,6 +105,7 @@ class Recorder {
   void flush();
 
   const config::Config& config_;
+  std::filesystem::path dir_;
   PartFile signals_, trajectory_, presentations_, mcav_, fpfn_;
   std::optional<PartFile> fpfn_true_;  ///< with ground truth
   CycleStreamWriter stream_;

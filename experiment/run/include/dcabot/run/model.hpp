@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dcabot/analysis/epochs.hpp"
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/classify/make.hpp"
 #include "dcabot/config/spec.hpp"
@@ -51,11 +52,18 @@ class RunModel {
   /// The theoretical model of `c`'s analysis settings: config()'s or a
   /// variant's (std::logic_error for another).
   const analysis::TheoreticalModel& theory(const config::Config& c) const;
+  /// The theoretical model through time of `c`'s analysis settings, when the
+  /// scenario has events (else null): its epochs, computed once here for every
+  /// run, and what each event changes.
+  const analysis::TruthEpochs* truth_epochs(const config::Config& c) const;
+  const std::vector<analysis::EventTruth>* event_truths(const config::Config& c) const;
   /// The vision pipeline trained on robot.vision.training_image; std::logic_error
   /// for a model built without it.
   const robot::Vision& vision() const;
   /// What config().classifier.kind reads, loaded once (InputError at the key if bad).
-  const classify::ClassifierModels& classifier_models() const { return *classifier_models(config_); }
+  const classify::ClassifierModels& classifier_models() const {
+    return *classifier_models(config_);
+  }
   /// The files `c`'s classifier reads when the model loaded them (config()'s
   /// or a variant's), else null (the classifier then loads its own).
   const classify::ClassifierModels* classifier_models(const config::Config& c) const;
@@ -66,8 +74,13 @@ class RunModel {
  private:
   config::Config config_;
   std::optional<robot::Vision> vision_;  ///< before the theories: a bad image fails at once
-  std::map<std::string, analysis::TheoreticalModel> theories_;  ///< by theory_key
+  std::map<std::string, analysis::TheoreticalModel> theories_;           ///< by theory_key
   std::map<std::string, classify::ClassifierModels> classifier_models_;  ///< by classifier_key
+  struct Timeline {
+    analysis::TruthEpochs epochs;
+    std::vector<analysis::EventTruth> events;
+  };
+  std::map<std::string, Timeline> timelines_;  ///< by timeline_key; with scenario events
   std::unique_ptr<const robot::LocalisationMap> localisation_map_;
 };
 
