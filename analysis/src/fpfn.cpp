@@ -100,6 +100,7 @@ FpfnScorer::FpfnScorer(const TheoreticalModel& theory, double mcav_threshold, do
   if (!options_.events) return;
   for (const EventTruth& e : *options_.events) {
     latencies_.push_back({e.affected.size(), std::nullopt, 0});
+    anomalous_before_.emplace_back(e.affected.size(), false);
     for (const auto& [antigen, anomalous] : e.affected) last_presented_s_.emplace(antigen, -1e300);
   }
 }
@@ -110,11 +111,20 @@ void FpfnScorer::report() {
   for (std::size_t i = 0; i < latencies_.size(); ++i) {
     EventLatency& l = latencies_[i];
     const EventTruth& e = (*options_.events)[i];
-    if (l.detected_s || e.t_s >= t_s - kTimeTolerance_s) continue;
+    if (l.detected_s) continue;
+    if (e.t_s >= t_s - kTimeTolerance_s) {  // a report before the event: what it showed
+      for (std::size_t k = 0; k < e.affected.size(); ++k) {
+        const dca::McavEntry* m = tracker_.mcav().find(e.affected[k].first);
+        anomalous_before_[i][k] = m && m->mcav() > threshold_;
+      }
+      continue;
+    }
     std::size_t detected = 0;
-    for (const auto& [antigen, anomalous] : e.affected) {
+    for (std::size_t k = 0; k < e.affected.size(); ++k) {
+      const auto& [antigen, anomalous] = e.affected[k];
       const dca::McavEntry* m = tracker_.mcav().find(antigen);
-      if (m && last_presented_s_.at(antigen) > e.t_s && (m->mcav() > threshold_) == anomalous)
+      if (m && last_presented_s_.at(antigen) > e.t_s && (m->mcav() > threshold_) == anomalous &&
+          anomalous_before_[i][k] != anomalous)
         ++detected;
     }
     if (detected > 0) l.detected_s = t_s, l.types_detected = detected;

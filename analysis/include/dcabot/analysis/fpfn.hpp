@@ -96,7 +96,9 @@ class FpfnTracker {
 /// An event's detection in one run: the first report (a segment's end, or a
 /// report time of the cumulative measure) after the event at which some type
 /// the event changed, presented since the event (and, by a segment, in it),
-/// is classified as its new class.
+/// is classified as its new class, having been classified otherwise (or not
+/// at all) at the last report before the event: a type already taken for
+/// anomalous before an intruder came is no detection of it.
 struct EventLatency {
   std::size_t types_affected{0};
   std::optional<double> detected_s;  ///< that report's time; none: never (or nothing changed)
@@ -147,6 +149,8 @@ class FpfnScorer {
   dca::McavTable all_;  ///< segment: every presentation
   std::vector<EventLatency> latencies_;
   std::map<std::uint64_t, double> last_presented_s_;  ///< with events: the affected types
+  /// Per event, its affected types classified anomalous at the last report before it.
+  std::vector<std::vector<bool>> anomalous_before_;
   ReportClock clock_;
   long reports_;
   double last_t_s_{-1e300};
