@@ -15,9 +15,14 @@
 #include "dcabot/stream/blocks.hpp"
 #include "dcabot/stream/part_file.hpp"
 #include "stream_binary.hpp"
+#include "dcabot/common/schema_lines.hpp"
 #include "stream_header.hpp"
 
 namespace dcabot::experiment {
+
+std::size_t stream_record_bytes(const StreamHeader& h) {
+  return h.estimate ? kStreamEstimateRecordBytes : kStreamRecordBytes;
+}
 
 StreamRecord stream_record(const robot::CycleRecord& r, const config::Pose2& true_pose) {
   return {r.t_s,
@@ -70,44 +75,24 @@ constexpr const char* kFields =
     "reserved:u64:-";
 constexpr const char* kEstimateFields = " est_x_m:f64:m est_y_m:f64:m est_heading_deg:f64:deg";
 
-std::size_t record_bytes(const StreamHeader& h) {
-  return h.estimate ? kStreamEstimateRecordBytes : kStreamRecordBytes;
-}
-std::string fields_text(const StreamHeader& h) {
+}  // namespace
+
+std::string stream_fields_text(const StreamHeader& h) {
   return std::string(kFields) + (h.estimate ? kEstimateFields : "");
 }
 
-std::string header_text(const StreamHeader& h) {
-  std::string text = fmt::format(
-      "source: {}\nscenario: {}\nconfig_hash: {}\nsensors_hash: {}\nexperiment_seed: {}\n"
-      "median: {}\nrun: {}\nseed_world: {}\nseed_behaviour: {}\nseed_dca: {}\nperiod_s: {}\n"
-      "ground_truth: {}\nrecord_bytes: {}\nfields: {}\n",
-      h.source, h.scenario, h.config_hash, h.sensors_hash, h.experiment_seed, h.key.median,
-      h.key.run, h.seeds.world, h.seeds.behaviour, h.seeds.dca, format_double(h.period_s),
-      h.ground_truth ? "true" : "false", record_bytes(h), fields_text(h));
-  if (h.estimate)  // only then: a dead-reckoning stream keeps its bytes
-    text += fmt::format("estimate: true\nseed_localisation: {}\n", h.seeds.localisation);
-  return text;
+namespace {
+
+std::string header_text(StreamHeader h) {
+  schema::LineWriter out;
+  visit(out, h);
+  return out.text;
 }
 
 StreamHeader parse_header(const HeaderFields& f) {
   StreamHeader h;
-  h.source = f.text("source");
-  h.scenario = f.text("scenario");
-  h.config_hash = f.text("config_hash");
-  h.sensors_hash = f.text("sensors_hash");
-  h.experiment_seed = f.u64("experiment_seed");
-  h.key.median = f.index("median");
-  h.key.run = f.index("run");
-  h.seeds = {f.u64("seed_world"), f.u64("seed_behaviour"), f.u64("seed_dca")};
-  h.period_s = f.f64("period_s");
-  if (!(h.period_s > 0) || !std::isfinite(h.period_s)) f.fail("period_s: not a positive number");
-  h.ground_truth = f.boolean("ground_truth");
-  h.estimate = f.has("estimate") && f.boolean("estimate");
-  if (h.estimate) h.seeds.localisation = f.u64("seed_localisation");
-  if (f.u64("record_bytes") != record_bytes(h))
-    f.fail(fmt::format("record_bytes: not {}", record_bytes(h)));
-  if (f.text("fields") != fields_text(h)) f.fail("fields: not the version 2 record layout");
+  schema::LineReader in(f);
+  visit(in, h);
   return h;
 }
 
@@ -223,7 +208,7 @@ struct CycleStreamReader::Impl {
   Impl(const std::filesystem::path& file, bool partial)
       : blocks(file, kMagic, kStreamVersion, partial),
         header(parse_header(HeaderFields(blocks.header_text(), file.string()))),
-        bytes(record_bytes(header)) {}
+        bytes(stream_record_bytes(header)) {}
 
   bool next(StreamRecord& out) {
     while (index >= block.count) {

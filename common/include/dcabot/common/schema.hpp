@@ -88,6 +88,12 @@ struct Field {
   bool tuple{false};     ///< list items written as [v1, v2] in field order
   int since{1};          ///< schema version that added the key (see reset_for_replay)
   const char* help{""};  ///< one line for the reference table
+  /// Line files (schema_lines.hpp) only: written only when the value is not
+  /// its type's default (false, 0), and an absent key reads as that default.
+  bool if_set{false};
+  /// Line files only: the key is left out (not written, not read: it keeps
+  /// its value), for a key that only some files have, as the data decides.
+  bool omit{false};
 };
 
 /// One name of an enum: `a.choice(p.variant, "variant", kVariants, {...})`.

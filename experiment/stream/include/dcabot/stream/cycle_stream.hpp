@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dcabot/common/schema.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/robot/cycle_record.hpp"
 #include "dcabot/stream/run_key.hpp"
@@ -79,6 +80,39 @@ struct StreamHeader {
   int collisions{0};
   bool operator==(const StreamHeader&) const = default;
 };
+
+/// Bytes per record and the `fields:` layout text the header's `estimate` implies.
+std::size_t stream_record_bytes(const StreamHeader& h);
+std::string stream_fields_text(const StreamHeader& h);
+
+/// The header's keys in file order (schema.hpp), written and read by the
+/// line archives of schema_lines.hpp. record_bytes and fields follow from
+/// `estimate` and are checked on reading; estimate and seed_localisation are
+/// written only for a run with a localiser (so a dead-reckoning stream keeps its bytes).
+template <class A>
+void visit(A& a, StreamHeader& h) {
+  a(h.source, "source", {.help = "sim or p3dx"});
+  a(h.scenario, "scenario", {.help = "the scenario's name"});
+  a(h.config_hash, "config_hash", {.help = "stream_config_hash of the run"});
+  a(h.sensors_hash, "sensors_hash", {.help = "the sensors-level hash (--record-sensors), or empty"});
+  a(h.experiment_seed, "experiment_seed", {});
+  a(h.key.median, "median", {.range = {0, 2147483647}});
+  a(h.key.run, "run", {.range = {0, 2147483647}});
+  a(h.seeds.world, "seed_world", {});
+  a(h.seeds.behaviour, "seed_behaviour", {});
+  a(h.seeds.dca, "seed_dca", {});
+  a(h.period_s, "period_s", {.unit = "s", .range = {0, schema::kUnbounded, true}});
+  a(h.ground_truth, "ground_truth", {});
+  std::uint64_t record_bytes = stream_record_bytes(h);  // a reader overwrites both
+  a(record_bytes, "record_bytes", {});
+  std::string fields = stream_fields_text(h);
+  a(fields, "fields", {});
+  a(h.estimate, "estimate", {.if_set = true});
+  a(h.seeds.localisation, "seed_localisation", {.omit = !h.estimate});
+  const std::string bytes_rule = "not " + std::to_string(stream_record_bytes(h));
+  a.check(record_bytes == stream_record_bytes(h), "record_bytes", bytes_rule);
+  a.check(fields == stream_fields_text(h), "fields", "not the version 2 record layout");
+}
 
 /// Writes stream.bin while the run goes (as stream.bin.part until finish()).
 class CycleStreamWriter {
