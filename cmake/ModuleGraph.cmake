@@ -9,7 +9,7 @@ set(DCABOT_MODULE_GRAPH
   "common|common||"
   "media|media|common|opencv,opencv_io,png"
   "dca|dca|common|"
-  "classify|classify|common,config,dca|fuzzylite,opencv"
+  "classify|classify|common,config,dca|fuzzylite,opencv,yaml-cpp"
   "config|config|common,dca|yaml-cpp,fmt"
   "motion|robot/motion|common|"
   "robot_io|robot/io|common,config|"
