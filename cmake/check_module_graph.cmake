@@ -22,7 +22,9 @@ set(family_fuzzylite "^fl/")
 # OpenCV's image and video I/O pull in ~240 shared libraries: only media (a plugin) may.
 set(family_opencv_io "^opencv2/(imgcodecs|videoio)")
 set(family_png "^png\\.h$")
-set(families opencv opencv_io yaml-cpp fmt cli11 gl eigen bullet boost fuzzylite png)
+# ROS 1: rosbag and the message packages (experiment/bag, compiled as C++17).
+set(family_ros1 "^(rosbag|ros|std_msgs|geometry_msgs|sensor_msgs|nav_msgs|tf2_msgs|visualization_msgs)/")
+set(families opencv opencv_io yaml-cpp fmt cli11 gl eigen bullet boost fuzzylite png ros1)
 
 # Arrows point from a module to what it may use; the header-only `common`
 # (which every module may use) is left out of the drawing.

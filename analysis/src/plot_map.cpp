@@ -2,6 +2,7 @@
 #include <stdexcept>
 
 #include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/analysis/outcome_colours.hpp"
 #include "dcabot/analysis/plot.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/dca/mcav.hpp"
@@ -11,15 +12,8 @@
 namespace dcabot::analysis {
 namespace {
 
-// Sector colours (0xRRGGBB): the run's final class against the theoretical class.
-constexpr long kTp = 0x2ca02c, kFp = 0xff7f0e, kTn = 0x9ecae1, kFn = 0xd62728, kUnseen = 0xe8e8e8;
-
-long outcome_colour(const dca::McavTable& table, const TheoreticalEntry& e, double threshold) {
-  if (table.entries().count(e.antigen) == 0) return kUnseen;
-  const bool predicted = table.anomalous(e.antigen, threshold);
-  if (e.anomalous == 1) return predicted ? kTp : kFn;
-  return predicted ? kFp : kTn;
-}
+constexpr long kTp = kTpColour, kFp = kFpColour, kTn = kTnColour, kFn = kFnColour,
+               kUnseen = kUnseenColour;
 
 std::string key_entry(long colour, const char* title) {
   char hex[8];

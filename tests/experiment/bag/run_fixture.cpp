@@ -1,0 +1,39 @@
+#include "run_fixture.hpp"
+
+#include <filesystem>
+#include <memory>
+
+#include "../folders.hpp"
+#include "dcabot/bag/export.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run.hpp"
+
+namespace dcabot::bag::testing {
+namespace fs = std::filesystem;
+
+const ExportedRun& exported_run(double duration_s, bool record_sensors) {
+  static std::map<std::pair<double, bool>, ExportedRun> runs;
+  const auto key = std::make_pair(duration_s, record_sensors);
+  if (const auto it = runs.find(key); it != runs.end()) return it->second;
+  const fs::path dir = experiment::testing::temp_dir(
+      "bag", (record_sensors ? "sensors_" : "stream_") + std::to_string(int(duration_s * 10)));
+  experiment::RunModel model(
+      config::load_config(fs::path(DCABOT_SOURCE_DIR) / "experiments.yaml",
+                          {"experiment.duration_s=" + std::to_string(duration_s)}));
+  experiment::RunOptions options;
+  options.record_sensors = record_sensors;
+  const auto summary = experiment::run_one(model, {30, 0}, dir, options);
+  const ExportResult r = export_rosbag(dir, dir / "run.bag");
+  ExportedRun& out = runs[key];
+  out.dir = dir.string();
+  out.bag = (dir / "run.bag").string();
+  out.cycles = summary.cycles;
+  out.first_s = r.first_s;
+  out.last_s = r.last_s;
+  out.messages = r.messages;
+  out.missing = r.missing;
+  return out;
+}
+
+}  // namespace dcabot::bag::testing
