@@ -16,6 +16,8 @@ option(DCABOT_BUILD_BENCH "Build the Google Benchmark targets" ON)
 # Each library's sources compiled in unity batches (CMAKE_UNITY_BUILD): the
 # headers are parsed once per batch, not once per file (README, How it is built).
 option(DCABOT_UNITY "Compile the libraries in unity batches" OFF)
+# `dcabot export --rosbag` when ROS 1's bag library is found (OFF: without it even then).
+option(DCABOT_ROSBAG "Build the ROS 1 bag export when its packages are found" ON)
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)

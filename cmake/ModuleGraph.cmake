@@ -28,7 +28,7 @@ set(DCABOT_MODULE_GRAPH
   "study|experiment/study|analysis,common,config,dca,pool,record,replay,run,stream,tools|fmt"
   "tools|experiment/tools|analysis,classify,common,config,dca,pool,record,robot,robot_io,run,stream|fmt"
   "cluster|cluster|common,config|fmt"
-  "bag|experiment/bag|analysis,common,config,dca,media,robot_io,stream|fmt,opencv,ros1"
+  "bag|experiment/bag|analysis,common,config,dca,media,robot_io,stream|opencv,ros1"
   "cli|cli|analysis,bag,cluster,common,config,dca,draw,p3dx,record,replay,robot,robot_io,run,serve,sim,study,tools|cli11,fmt,opencv"
 )
 

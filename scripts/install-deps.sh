@@ -15,6 +15,8 @@ build_and_run=(
 )
 tests=(
   libgtest-dev libgmock-dev libbenchmark-dev
+  librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
+  libvisualization-msgs-dev libstd-msgs-dev python3-rosbag
   clang libclang-rt-14-dev
   time
 )

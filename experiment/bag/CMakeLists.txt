@@ -9,7 +9,7 @@ target_include_directories(dcabot_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dcabot_bag PUBLIC dcabot::config
                                  PRIVATE dcabot::analysis dcabot::dca dcabot::media
-                                         dcabot::robot_io dcabot::stream ros1_bag fmt::fmt
+                                         dcabot::robot_io dcabot::stream ros1_bag
                                          opencv_core)
 # ROS 1's message headers need C++17 (std::allocator<void>::rebind is gone in C++20); the
 # later -std wins. Alone, not in a unity batch.

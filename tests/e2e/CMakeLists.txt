@@ -32,3 +32,9 @@ if(TARGET dcabot)
                                      $<TARGET_FILE:dcabot>)
   set_tests_properties(settings_e2e PROPERTIES LABELS e2e TIMEOUT 120)
 endif()
+# `dcabot export --rosbag` read by ROS's own Python reader (python3-rosbag): `rosbag info`
+# and every message of a 5 s run's bag; about 5 s. Skipped without ROS 1 (exit 77).
+if(TARGET dcabot)
+  add_test(NAME rosbag_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rosbag_e2e.sh $<TARGET_FILE:dcabot>)
+  set_tests_properties(rosbag_e2e PROPERTIES LABELS e2e TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

@@ -1,9 +1,6 @@
 #include "dcabot/bag/export.hpp"
 
-#include <fmt/format.h>
-
 #include <opencv2/core/mat.hpp>
-#include <optional>
 
 #include "dcabot/analysis/outcome_colours.hpp"
 #include "dcabot/analysis/run_files.hpp"
@@ -29,20 +26,19 @@ std::vector<Transform> cycle_transforms(const experiment::StreamRecord& r, bool 
       {"map", "odom", {}, 0, 0},
       {"odom", "base_link", {r.dr_x_m, r.dr_y_m, deg_to_rad(r.dr_heading_deg)}, 0, 0}};
   if (ground_truth)
-    tfs.push_back({"map", "base_link_true",
-                   {r.true_x_m, r.true_y_m, deg_to_rad(r.true_heading_deg)}, 0, 0});
+    tfs.push_back(
+        {"map", "base_link_true", {r.true_x_m, r.true_y_m, deg_to_rad(r.true_heading_deg)}, 0, 0});
   return tfs;
 }
 
 /// Where the sensors sit on the robot (config sensors.*), for /tf_static.
 std::vector<Transform> mount_transforms(const config::SensorsSpec& s) {
-  std::vector<Transform> tfs{
-      {"base_link", "laser", {s.laser.mount_x_m, 0, 0}, s.laser.height_m, 0},
-      {"base_link",
-       "camera",
-       {s.camera.mount_x_m, 0, 0},
-       s.camera.mount_z_m,
-       -deg_to_rad(s.camera.tilt_deg)}};
+  std::vector<Transform> tfs{{"base_link", "laser", {s.laser.mount_x_m, 0, 0}, s.laser.height_m, 0},
+                             {"base_link",
+                              "camera",
+                              {s.camera.mount_x_m, 0, 0},
+                              s.camera.mount_z_m,
+                              -deg_to_rad(s.camera.tilt_deg)}};
   for (std::size_t i = 0; i < s.sonar.transducers.size(); ++i) {
     const config::SonarTransducer& t = s.sonar.transducers[i];
     tfs.push_back({"base_link",
@@ -71,12 +67,14 @@ StreamPass write_stream(const fs::path& run_dir, Ros1Writer& bag) {
   while (reader.next(r)) {
     if (pass.records++ == 0) pass.first_s = r.t_s;
     pass.last_s = r.t_s;
-    bag.odometry("/odom", "odom", "base_link",
-                 {r.t_s, {r.dr_x_m, r.dr_y_m, deg_to_rad(r.dr_heading_deg)}, r.v_mps,
-                  r.omega_radps});
+    bag.odometry(
+        "/odom", "odom", "base_link",
+        {r.t_s, {r.dr_x_m, r.dr_y_m, deg_to_rad(r.dr_heading_deg)}, r.v_mps, r.omega_radps});
     if (truth)
       bag.odometry("/ground_truth", "map", "base_link_true",
-                   {r.t_s, {r.true_x_m, r.true_y_m, deg_to_rad(r.true_heading_deg)}, r.v_mps,
+                   {r.t_s,
+                    {r.true_x_m, r.true_y_m, deg_to_rad(r.true_heading_deg)},
+                    r.v_mps,
                     r.omega_radps});
     bag.transforms("/tf", r.t_s, cycle_transforms(r, truth));
     bag.values("/dca/signals", r.t_s, "pamp,danger,safe", {r.pamp, r.danger, r.safe});
@@ -119,20 +117,18 @@ std::vector<Wedge> antigen_wedges(const fs::path& run_dir, const config::Config&
   analysis::TheoreticalModel theory =
       analysis::compute_theory(c.scenario, c.robot.antigen, c.analysis);
   dca::McavTable table;
-  analysis::for_each_presentation(run_dir / "presentations.csv",
-                                  [&](const analysis::PresentationRecord& p) {
-                                    table.add(p.antigen, p.context);
-                                  });
+  analysis::for_each_presentation(
+      run_dir / "presentations.csv",
+      [&](const analysis::PresentationRecord& p) { table.add(p.antigen, p.context); });
   const double square_m = c.robot.antigen.square_mm / 1000.0;
   const double segment_rad = deg_to_rad(360.0 / robot::segment_count(c.robot.antigen));
   std::vector<Wedge> wedges;
   for (analysis::TheoreticalEntry& e : theory.entries) {
     e.anomalous = e.mcav > c.analysis.mcav_threshold ? 1 : 0;
-    const auto rgb = static_cast<std::uint32_t>(
-        analysis::outcome_colour(table, e, c.analysis.mcav_threshold));
-    wedges.push_back({(e.square_x + 0.5) * square_m, (e.square_y + 0.5) * square_m,
-                      0.46 * square_m, e.segment * segment_rad, (e.segment + 1) * segment_rad,
-                      rgb});
+    const auto rgb =
+        static_cast<std::uint32_t>(analysis::outcome_colour(table, e, c.analysis.mcav_threshold));
+    wedges.push_back({(e.square_x + 0.5) * square_m, (e.square_y + 0.5) * square_m, 0.46 * square_m,
+                      e.segment * segment_rad, (e.segment + 1) * segment_rad, rgb});
   }
   return wedges;
 }
@@ -149,14 +145,16 @@ ExportResult export_rosbag(const fs::path& run_dir, const fs::path& bag_file) {
   try {
     Ros1Writer bag(tmp.string());
     const StreamPass pass = write_stream(run_dir, bag);
-    if (pass.records == 0) throw InputError((run_dir / experiment::kStreamFile).string() + ": no cycles");
+    if (pass.records == 0)
+      throw InputError((run_dir / experiment::kStreamFile).string() + ": no cycles");
     result.first_s = pass.first_s, result.last_s = pass.last_s;
     if (!pass.complete)
-      result.missing.push_back("stream.bin has no end block (an interrupted run): its whole "
-                               "blocks are exported");
+      result.missing.push_back(
+          "stream.bin has no end block (an interrupted run): its whole "
+          "blocks are exported");
     bag.transforms("/tf_static", pass.first_s, mount_transforms(c.sensors));
-    const bool sensors = !pass.sensors_hash.empty() &&
-                         fs::is_regular_file(run_dir / experiment::kSensorsFile);
+    const bool sensors =
+        !pass.sensors_hash.empty() && fs::is_regular_file(run_dir / experiment::kSensorsFile);
     if (sensors) {
       write_sensors(run_dir, c, pass.sensors_hash, bag);
       if (bag.counts().count("/camera/image/compressed") == 0)

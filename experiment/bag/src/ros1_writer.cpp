@@ -167,8 +167,10 @@ void Ros1Writer::wedges(const std::string& topic, double stamp_s, const std::str
       const double a0 = w.from_rad + (w.to_rad - w.from_rad) * k / kSteps;
       const double a1 = w.from_rad + (w.to_rad - w.from_rad) * (k + 1) / kSteps;
       m.points.push_back(point(w.cx_m, w.cy_m));
-      m.points.push_back(point(w.cx_m + w.radius_m * std::cos(a0), w.cy_m + w.radius_m * std::sin(a0)));
-      m.points.push_back(point(w.cx_m + w.radius_m * std::cos(a1), w.cy_m + w.radius_m * std::sin(a1)));
+      m.points.push_back(
+          point(w.cx_m + w.radius_m * std::cos(a0), w.cy_m + w.radius_m * std::sin(a0)));
+      m.points.push_back(
+          point(w.cx_m + w.radius_m * std::cos(a1), w.cy_m + w.radius_m * std::sin(a1)));
       for (int v = 0; v < 3; ++v) m.colors.push_back(c);
     }
   }

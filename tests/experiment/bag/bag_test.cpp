@@ -3,6 +3,7 @@
 // decoded here by hand from experiment/stream/STREAM-FORMAT.md, not through
 // dcabot's reader.
 #include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/CompressedImage.h>
@@ -11,10 +12,13 @@
 #include <std_msgs/Float64MultiArray.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -29,7 +33,8 @@ using testing::ExportedRun;
 std::map<std::string, std::vector<double>> stamps_by_topic(const std::string& file) {
   rosbag::Bag bag(file, rosbag::bagmode::Read);
   std::map<std::string, std::vector<double>> out;
-  for (const rosbag::MessageInstance& m : rosbag::View(bag)) out[m.getTopic()].push_back(m.getTime().toSec());
+  for (const rosbag::MessageInstance& m : rosbag::View(bag))
+    out[m.getTopic()].push_back(m.getTime().toSec());
   return out;
 }
 
@@ -78,9 +83,10 @@ HandDecoded decode_sensors(const std::string& dir) {
         s.range_max_m = take<double>(b, at);
         s.range_m.resize(take<std::uint32_t>(b, at));
         for (float& r : s.range_m) r = take<float>(b, at);
-        if (first) d.stamp_s = s.stamp_s, d.angle_min_rad = s.angle_min_rad,
-                   d.angle_increment_rad = s.angle_increment_rad, d.range_max_m = s.range_max_m,
-                   d.range_m = s.range_m;
+        if (first)
+          d.stamp_s = s.stamp_s, d.angle_min_rad = s.angle_min_rad,
+          d.angle_increment_rad = s.angle_increment_rad, d.range_max_m = s.range_max_m,
+          d.range_m = s.range_m;
       }
       d.echoes += take<std::uint32_t>(b, at);
       if (flags & 8) ++d.images;
@@ -112,8 +118,9 @@ TEST(RosbagExport, EveryTopicHasItsMessagesInSimulatedTime) {
   EXPECT_EQ(d.scans, 30u);  // 10 Hz laser, 10 Hz control
   EXPECT_EQ(stamps.at("/sonar").size(), d.echoes);
   EXPECT_GT(d.echoes, 0u);
-  EXPECT_EQ(stamps.count("/camera/image/compressed") ? stamps.at("/camera/image/compressed").size() : 0u,
-            d.images);
+  EXPECT_EQ(
+      stamps.count("/camera/image/compressed") ? stamps.at("/camera/image/compressed").size() : 0u,
+      d.images);
   for (const auto& [topic, t] : stamps) {
     EXPECT_EQ(t.size(), run.messages.at(topic)) << topic;
     for (std::size_t i = 1; i < t.size(); ++i) EXPECT_LE(t[i - 1], t[i]) << topic;
@@ -123,10 +130,54 @@ TEST(RosbagExport, EveryTopicHasItsMessagesInSimulatedTime) {
   EXPECT_TRUE(run.missing.empty());
 }
 
+/// The last row of trajectory.csv: t_s, true x, y, heading, dead-reckoned x, y, heading.
+std::vector<double> last_trajectory_row(const std::string& dir) {
+  std::ifstream in(dir + "/trajectory.csv");
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  std::vector<double> row;
+  std::istringstream fields(last);
+  for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
+  return row;
+}
+
+double yaw_deg(const geometry_msgs::Quaternion& q) {
+  double deg =
+      std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)) * 180 / M_PI;
+  return deg;
+}
+
+double wrap_deg(double deg) { return deg - 360 * std::floor(deg / 360); }
+
+TEST(RosbagExport, OdometryIsTheDeadReckonedPoseAndGroundTruthTheTrueOne) {
+  const ExportedRun& run = exported_run(3.0, true);
+  const std::vector<double> row = last_trajectory_row(run.dir);
+  ASSERT_EQ(row.size(), 7u);
+  ASSERT_EQ(row[0], 3.0);
+  rosbag::Bag bag(run.bag, rosbag::bagmode::Read);
+  std::map<std::string, nav_msgs::Odometry> last;
+  for (const rosbag::MessageInstance& m :
+       rosbag::View(bag, rosbag::TopicQuery(std::vector<std::string>{"/odom", "/ground_truth"})))
+    last[m.getTopic()] = *m.instantiate<nav_msgs::Odometry>();
+  const nav_msgs::Odometry& odom = last.at("/odom");
+  EXPECT_EQ(odom.header.frame_id, "odom");
+  EXPECT_EQ(odom.child_frame_id, "base_link");
+  EXPECT_NEAR(odom.pose.pose.position.x, row[4], 1e-12);
+  EXPECT_NEAR(odom.pose.pose.position.y, row[5], 1e-12);
+  EXPECT_NEAR(wrap_deg(yaw_deg(odom.pose.pose.orientation)), wrap_deg(row[6]), 1e-9);
+  const nav_msgs::Odometry& truth = last.at("/ground_truth");
+  EXPECT_EQ(truth.header.frame_id, "map");
+  EXPECT_NEAR(truth.pose.pose.position.x, row[1], 1e-12);
+  EXPECT_NEAR(truth.pose.pose.position.y, row[2], 1e-12);
+  EXPECT_NEAR(wrap_deg(yaw_deg(truth.pose.pose.orientation)), wrap_deg(row[3]), 1e-9);
+  // Dead reckoning drifts: the two differ after 3 s.
+  EXPECT_NE(odom.pose.pose.position.x, truth.pose.pose.position.x);
+}
+
 TEST(RosbagExport, TheFirstScanIsSensorsBinsFirstScan) {
   const ExportedRun& run = exported_run(3.0, true);
   const HandDecoded d = decode_sensors(run.dir);
-  ASSERT_EQ(d.range_m.size(), 181u);  // sensors.laser.beams
+  ASSERT_EQ(d.range_m.size(), 181u);               // sensors.laser.beams
   EXPECT_NEAR(d.angle_min_rad, -M_PI / 2, 1e-12);  // fov 180 deg
   EXPECT_NEAR(d.angle_increment_rad, M_PI / 180, 1e-12);
   EXPECT_EQ(d.range_max_m, 8.0);

@@ -12,7 +12,7 @@ struct ExportedRun {
   std::string dir;  ///< the run folder
   std::string bag;  ///< the bag exported from it
   std::uint64_t cycles{0};
-  double first_s{0}, last_s{0};  ///< the stream's first and last cycle
+  double first_s{0}, last_s{0};                   ///< the stream's first and last cycle
   std::map<std::string, std::uint64_t> messages;  ///< export's own count per topic
   std::vector<std::string> missing;
 };

@@ -15,8 +15,8 @@ namespace dcabot::bag {
 
 struct ExportResult {
   std::map<std::string, std::uint64_t> messages;  ///< per topic
-  std::vector<std::string> missing;  ///< what the run folder lacked, one sentence each
-  double first_s{0}, last_s{0};      ///< the stream's first and last cycle times
+  std::vector<std::string> missing;               ///< what the run folder lacked, one sentence each
+  double first_s{0}, last_s{0};                   ///< the stream's first and last cycle times
 };
 
 /// Writes `bag_file` (as bag_file + ".tmp", renamed when whole). InputError when
