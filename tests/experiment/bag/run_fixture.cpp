@@ -12,8 +12,19 @@
 namespace dcabot::bag::testing {
 namespace fs = std::filesystem;
 
+namespace {
+/// The runs made so far; their folders are removed when the process ends.
+struct Runs {
+  std::map<std::pair<double, bool>, ExportedRun> by_key;
+  ~Runs() {
+    for (const auto& [key, run] : by_key) fs::remove_all(run.dir);
+  }
+};
+}  // namespace
+
 const ExportedRun& exported_run(double duration_s, bool record_sensors) {
-  static std::map<std::pair<double, bool>, ExportedRun> runs;
+  static Runs all;
+  auto& runs = all.by_key;
   const auto key = std::make_pair(duration_s, record_sensors);
   if (const auto it = runs.find(key); it != runs.end()) return it->second;
   const fs::path dir = experiment::testing::temp_dir(
