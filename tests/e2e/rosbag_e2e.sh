@@ -2,7 +2,9 @@
 # End to end: `dcabot export --rosbag` read by a reader nobody here wrote, ROS's
 # own Python implementation (Debian's python3-rosbag): `rosbag info` and
 # rosbag_read.py, which reads every message and checks the counts, for a 5 s
-# run with --record-sensors and a 2 s run without. About 5 s.
+# run with --record-sensors and a 2 s run without; and the command's own rules:
+# what a run lacks named on stderr, no bag replaced without --force, exit 2 for a
+# folder that is not a run, the same bytes from two exports. About 7 s.
 # Skipped (exit 77) when dcabot was built without ROS 1's bag library or
 # python3-rosbag is not installed; CI installs both (scripts/install-deps.sh --tests).
 # Usage: tests/e2e/rosbag_e2e.sh PATH/TO/dcabot
@@ -30,6 +32,14 @@ fi
 grep -q -- "--record-sensors" "$work/stream.err" || fail "no word on stderr of the missing raw sensors"
 "$dcabot" export "$work/stream" --rosbag "$work/stream.bag" >/dev/null 2>&1 &&
   fail "export replaced an existing bag without --force"
+status=0
+"$dcabot" export "$work" --rosbag "$work/none.bag" >/dev/null 2>"$work/none.err" || status=$?
+[ "$status" -eq 2 ] && grep -q "not a run folder" "$work/none.err" ||
+  fail "a folder that is not a run: exit $status, $(cat "$work/none.err")"
+[ ! -e "$work/none.bag" ] && [ ! -e "$work/none.bag.tmp" ] || fail "a refused export left a file"
+# the same folder, the same bytes
+"$dcabot" export "$work/sensors" --rosbag "$work/again.bag" >/dev/null
+cmp -s "$work/sensors.bag" "$work/again.bag" || fail "two exports of one run differ"
 
 rosbag_tool=$(command -v rosbag || true)
 [ -n "$rosbag_tool" ] || skip "python3-rosbag is not installed (apt-get install python3-rosbag)"
