@@ -4,7 +4,8 @@
 #   scripts/install-deps.sh          what building and running dcabot needs
 #                                    (scripts/run-paper.sh: the paper's sweep and figures)
 #   scripts/install-deps.sh --tests  that and what the tests, benchmarks, sanitizer
-#                                    build and fuzzers need (scripts/test.sh, CI)
+#                                    build and fuzzers need (scripts/test.sh, CI), with ROS 1's
+#                                    bag library for `dcabot export --rosbag` and its tests
 set -euo pipefail
 build_and_run=(
   build-essential cmake ninja-build pkg-config git ca-certificates
