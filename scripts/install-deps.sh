@@ -4,7 +4,8 @@
 #   scripts/install-deps.sh          what building and running dcabot needs
 #                                    (scripts/run-paper.sh: the paper's sweep and figures)
 #   scripts/install-deps.sh --tests  that and what the tests, benchmarks, sanitizer
-#                                    build and fuzzers need (scripts/test.sh, CI)
+#                                    build and fuzzers need (scripts/test.sh, CI), with ROS 1's
+#                                    bag library for `dcabot export --rosbag` and its tests
 set -euo pipefail
 build_and_run=(
   build-essential cmake ninja-build pkg-config git ca-certificates
@@ -15,6 +16,8 @@ build_and_run=(
 )
 tests=(
   libgtest-dev libgmock-dev libbenchmark-dev
+  librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
+  libvisualization-msgs-dev libstd-msgs-dev python3-rosbag
   clang libclang-rt-14-dev
   time
 )
