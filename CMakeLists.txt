@@ -16,6 +16,8 @@ option(DCABOT_BUILD_BENCH "Build the Google Benchmark targets" ON)
 # Each library's sources compiled in unity batches (CMAKE_UNITY_BUILD): the
 # headers are parsed once per batch, not once per file (README, How it is built).
 option(DCABOT_UNITY "Compile the libraries in unity batches" OFF)
+# `dcabot export --rosbag` when ROS 1's bag library is found (OFF: without it even then).
+option(DCABOT_ROSBAG "Build the ROS 1 bag export when its packages are found" ON)
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
@@ -25,7 +27,7 @@ include(cmake/Testing.cmake)
 # and the module_graph test fails on an include outside a module's dependencies).
 set(DCABOT_MODULES common media dca classify config robot/motion robot/io robot robot/devices/p3dx render sim draw serve
                    analysis experiment/stream experiment/record experiment/run experiment/replay
-                   experiment/pool experiment/study experiment/tools cluster cli)
+                   experiment/pool experiment/study experiment/tools experiment/bag cluster cli)
 # tests/<name>/ folders for modules whose folder name differs, and end-to-end tests
 set(DCABOT_TEST_FOLDERS p3dx e2e hostile)
 # Developers may build a subset while other folders are mid-change.

@@ -9,7 +9,7 @@ set(DCABOT_MODULE_GRAPH
   "common|common||"
   "media|media|common|opencv,opencv_io,png"
   "dca|dca|common|"
-  "classify|classify|common,config,dca|fuzzylite,opencv"
+  "classify|classify|common,config,dca|fuzzylite,opencv,yaml-cpp"
   "config|config|common,dca|yaml-cpp,fmt"
   "motion|robot/motion|common|"
   "robot_io|robot/io|common,config|"
@@ -28,7 +28,8 @@ set(DCABOT_MODULE_GRAPH
   "study|experiment/study|analysis,common,config,dca,pool,record,replay,run,stream,tools|fmt"
   "tools|experiment/tools|analysis,classify,common,config,dca,pool,record,robot,robot_io,run,stream|fmt"
   "cluster|cluster|common,config|fmt"
-  "cli|cli|analysis,cluster,common,config,dca,draw,p3dx,record,replay,robot,robot_io,run,serve,sim,study,tools|cli11,fmt,opencv"
+  "bag|experiment/bag|analysis,common,config,dca,media,robot_io,stream|opencv,ros1"
+  "cli|cli|analysis,bag,cluster,common,config,dca,draw,p3dx,record,replay,robot,robot_io,run,serve,sim,study,tools|cli11,fmt,opencv"
 )
 
 # External families a module keeps private, NAME|FAMILIES: they may appear in its
