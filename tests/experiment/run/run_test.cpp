@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "../folders.hpp"
+#include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/analysis/run_files.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
@@ -257,6 +258,46 @@ TEST(RunSeeds, DependOnMedianAndRunUnlessPaired) {
   EXPECT_NE(pa.dca, pb.dca);
   EXPECT_EQ(run_folder({30, 2}).generic_string(), "M030/run2");
   EXPECT_EQ(run_folder({240, 0}).generic_string(), "M240/run0");
+}
+
+}  // namespace
+}  // namespace dcabot::experiment
+
+namespace dcabot::experiment {
+namespace {
+
+// A run of a scenario with an event, scored by segments: events.csv is
+// written, listed and checked in run.done, and fpfn.csv has one row per segment.
+TEST(RunWithEvents, WritesEventsCsvAndScoresBySegments) {
+  const fs::path dir = temp_dir("events");
+  fs::create_directories(dir);
+  const fs::path scenario = dir / "appear.yaml";
+  write_file_atomic(scenario,
+                    "name: appear\npen: {width_m: 3, depth_m: 3}\n"
+                    "start: {x_m: 1.5, y_m: 0.4, heading_deg: 90}\n"
+                    "cylinders: [{name: I, x_m: 1.5, y_m: 1.6, radius_m: 0.1, height_m: 0.25, "
+                    "colour: [255, 105, 180], anomalous: true, present: false}]\n"
+                    "events: [{t_s: 8, object: I, action: appear}]\n");
+  const RunModel model(config::load_config(
+      kRoot / "experiments.yaml", {"scenario=" + scenario.string(), "experiment.duration_s=20",
+                                   "analysis.window=segment", "analysis.segment_s=5"}));
+  ASSERT_NE(model.truth_epochs(model.config()), nullptr);
+  EXPECT_EQ(model.truth_epochs(model.config())->start_s, (std::vector<double>{0, 8}));
+  const fs::path run = dir / "run";
+  run_one(model, {30, 0}, run);
+  const std::string events = read_file(run / "events.csv");
+  EXPECT_EQ(events.rfind("event,t_s,action,object,types_affected,latency_s,types_detected\n"
+                         "0,8.000,appear,I,",
+                         0),
+            0u)
+      << events;
+  EXPECT_NE(read_file(run / "run.done").find("events.csv: {"), std::string::npos);
+  EXPECT_TRUE(verify_run(run)) << verify_run(run).problem;
+  const auto rows = analysis::read_fpfn(run / "fpfn.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_DOUBLE_EQ(rows[0].t_s, 5.0);
+  EXPECT_DOUBLE_EQ(rows[3].t_s, 20.0);
+  fs::remove_all(dir);
 }
 
 }  // namespace
