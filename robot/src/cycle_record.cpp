@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "dcabot/common/units.hpp"
+#include "dcabot/robot/schedule.hpp"
 #include "dcabot/robot_io/antigen.hpp"
 
 namespace dcabot::robot {
@@ -28,6 +29,12 @@ CycleRecord cycle_record(const config::RobotSpec& robot, const Sensed& s) {
   r.est_y_m = s.believed.y_m;
   r.est_heading_deg = s.believed.heading_deg;
   r.antigen = antigen_id(robot.antigen, r.est_x_m, r.est_y_m, r.est_heading_deg);
+  if (!robot.signals.schedule.empty()) {  // sensitivity by place and time, at the believed pose
+    const SignalScales k = schedule_scales(robot.signals.schedule, r.est_x_m, r.est_y_m, r.t_s);
+    r.safe = std::clamp(r.safe * k.safe, 0.0, 100.0);
+    r.danger = std::clamp(r.danger * k.danger, 0.0, 100.0);
+    r.pamp = std::clamp(r.pamp * k.pamp, 0.0, 100.0);
+  }
   const config::ControllerSpec& c = robot.controller;
   r.copies = antigen_copies(r.v_mps, rad_to_deg(r.omega_radps), c.v_max_mps, c.omega_max_dps);
   return r;

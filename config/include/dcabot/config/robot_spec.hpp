@@ -9,6 +9,7 @@
 #include "dcabot/common/schema.hpp"
 #include "dcabot/config/aria_wander_spec.hpp"
 #include "dcabot/config/localisation_spec.hpp"
+#include "dcabot/config/schedule_spec.hpp"
 
 namespace dcabot::config {
 
@@ -134,6 +135,7 @@ struct SignalSpec {
   double fov_half_deg{22.0};  ///< field -fov..+fov ahead of the robot
   std::vector<LutPoint> lut{{0, 100}, {300, 90}, {600, 50}, {900, 20}, {1200, 0}};
   std::vector<int> danger_sonars{3, 4};  ///< transducers facing into the field
+  std::vector<ScheduleRule> schedule;    ///< sensitivity by place and time (schedule_spec.hpp)
 };
 
 template <class Archive>
@@ -147,6 +149,10 @@ void visit(Archive& a, SignalSpec& s) {
      .help = "Table 1: [distance_mm, strength], linear between points, 0 beyond"});
   a(s.danger_sonars, "danger_sonars",
     {.range = {0, 31}, .size = {0, 32}, .help = "the sonar transducers facing the field"});
+  a(s.schedule, "schedule",
+    {.size = {0, 100},
+     .since = 2,
+     .help = "rules scaling safe, danger and PAMP in a zone and a time window"});
   for (std::size_t i = 1; i < s.lut.size(); ++i)
     if (s.lut[i].distance_mm <= s.lut[i - 1].distance_mm)
       a.check(false, "lut[" + std::to_string(i) + "]", "distances must increase strictly");
