@@ -17,7 +17,7 @@ set(DCABOT_MODULE_GRAPH
   "p3dx|robot/devices/p3dx|common,config,media,motion,robot_io|opencv"
   "render|render|common,media|gl,opencv"
   "sim|sim|common,config,motion,render,robot_io|bullet,eigen"
-  "draw|draw|common,config,media,robot_io,sim|opencv"
+  "draw|draw|analysis,common,config,dca,media,robot,robot_io,sim,stream|opencv"
   "serve|serve|common,config,media,motion,p3dx,robot_io,sim|opencv"
   "analysis|analysis|common,config,dca,robot_io|boost,fmt"
   "stream|experiment/stream|common,config,dca,media,robot,robot_io|fmt,opencv"

@@ -2,6 +2,7 @@
 #include <stdexcept>
 
 #include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/analysis/outcome.hpp"
 #include "dcabot/analysis/plot.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/dca/mcav.hpp"
@@ -11,14 +12,8 @@
 namespace dcabot::analysis {
 namespace {
 
-// Sector colours (0xRRGGBB): the run's final class against the theoretical class.
-constexpr long kTp = 0x2ca02c, kFp = 0xff7f0e, kTn = 0x9ecae1, kFn = 0xd62728, kUnseen = 0xe8e8e8;
-
 long outcome_colour(const dca::McavTable& table, const TheoreticalEntry& e, double threshold) {
-  if (table.entries().count(e.antigen) == 0) return kUnseen;
-  const bool predicted = table.anomalous(e.antigen, threshold);
-  if (e.anomalous == 1) return predicted ? kTp : kFn;
-  return predicted ? kFp : kTn;
+  return outcome_rgb(outcome(table, e, threshold));
 }
 
 std::string key_entry(long colour, const char* title) {
@@ -73,9 +68,9 @@ void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
         gnuplot_label("true path") + ", \\\n";
   gp += "     " + trajectory + " skip 1 using 5:6 with lines lc rgb '#7b3294' lw 1 dt 2 title " +
         gnuplot_label("dead-reckoned path") + ", \\\n";
-  gp += "     " + key_entry(kTp, "TP") + ", " + key_entry(kFp, "FP") + ", \\\n     " +
-        key_entry(kTn, "TN") + ", " + key_entry(kFn, "FN") + ", " +
-        key_entry(kUnseen, "not presented") + "\n";
+  gp += "     " + key_entry(kTpRgb, "TP") + ", " + key_entry(kFpRgb, "FP") + ", \\\n     " +
+        key_entry(kTnRgb, "TN") + ", " + key_entry(kFnRgb, "FN") + ", " +
+        key_entry(kUnseenRgb, "not presented") + "\n";
   draw_figure(sweep_dir, name, gp, gnuplot);
 }
 

@@ -23,9 +23,8 @@ class Capture final : public dcabot::media::FrameSource {
 
 class Writer final : public dcabot::media::FrameSink {
  public:
-  bool open(const char* file, double fps, int width_px, int height_px) {
-    return writer_.open(file, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), fps,
-                        cv::Size(width_px, height_px), true);
+  bool open(const char* file, int fourcc, double fps, int width_px, int height_px) {
+    return writer_.open(file, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width_px, height_px), true);
   }
   void write(const cv::Mat& bgr) override { writer_.write(bgr); }
   void release() override { writer_.release(); }
@@ -59,7 +58,18 @@ __attribute__((visibility("default"))) dcabot::media::FrameSource* dcabot_media_
 __attribute__((visibility("default"))) dcabot::media::FrameSink* dcabot_media_open_ffv1_sink(
     const char* file, double fps, int width_px, int height_px) {
   auto writer = std::make_unique<Writer>();
-  if (!writer->open(file, fps, width_px, height_px)) return nullptr;
+  if (!writer->open(file, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), fps, width_px, height_px))
+    return nullptr;
+  return writer.release();
+}
+
+// avc1: H.264 in MP4 (Debian 12's FFmpeg encodes it with libx264, which gives
+// the same bytes for the same frames).
+__attribute__((visibility("default"))) dcabot::media::FrameSink* dcabot_media_open_mp4_sink(
+    const char* file, double fps, int width_px, int height_px) {
+  auto writer = std::make_unique<Writer>();
+  if (!writer->open(file, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, width_px, height_px))
+    return nullptr;
   return writer.release();
 }
 }

@@ -18,6 +18,7 @@ struct Plugin {
   DcabotEncodeImage encode_image{nullptr};
   DcabotOpenSource open_source{nullptr};
   DcabotOpenFfv1Sink open_ffv1_sink{nullptr};
+  DcabotOpenMp4Sink open_mp4_sink{nullptr};
 };
 
 template <class F>
@@ -42,7 +43,8 @@ Plugin load_plugin() {
   return {symbol<DcabotReadImage>(handle, "dcabot_media_read_image", path),
           symbol<DcabotEncodeImage>(handle, "dcabot_media_encode_image", path),
           symbol<DcabotOpenSource>(handle, "dcabot_media_open_source", path),
-          symbol<DcabotOpenFfv1Sink>(handle, "dcabot_media_open_ffv1_sink", path)};
+          symbol<DcabotOpenFfv1Sink>(handle, "dcabot_media_open_ffv1_sink", path),
+          symbol<DcabotOpenMp4Sink>(handle, "dcabot_media_open_mp4_sink", path)};
 }
 
 const Plugin& plugin() {
@@ -87,6 +89,11 @@ std::unique_ptr<FrameSink> open_ffv1_sink(const std::filesystem::path& file, dou
                                           int width_px, int height_px) {
   return std::unique_ptr<FrameSink>(
       plugin().open_ffv1_sink(file.c_str(), fps, width_px, height_px));
+}
+
+std::unique_ptr<FrameSink> open_mp4_sink(const std::filesystem::path& file, double fps,
+                                         int width_px, int height_px) {
+  return std::unique_ptr<FrameSink>(plugin().open_mp4_sink(file.c_str(), fps, width_px, height_px));
 }
 
 }  // namespace dcabot::media

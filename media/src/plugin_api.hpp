@@ -10,4 +10,6 @@ using DcabotEncodeImage = bool (*)(const char* extension, const cv::Mat& image,
 using DcabotOpenSource = dcabot::media::FrameSource* (*)(const char* source, bool ffmpeg);
 using DcabotOpenFfv1Sink = dcabot::media::FrameSink* (*)(const char* file, double fps, int width_px,
                                                          int height_px);
+using DcabotOpenMp4Sink = dcabot::media::FrameSink* (*)(const char* file, double fps, int width_px,
+                                                        int height_px);
 }

@@ -31,4 +31,8 @@ if(TARGET dcabot)
   add_test(NAME settings_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/settings_e2e.sh
                                      $<TARGET_FILE:dcabot>)
   set_tests_properties(settings_e2e PROPERTIES LABELS e2e TIMEOUT 120)
+  # `dcabot video`: refusals by name (exit 2), a 5 s run drawn with every
+  # re-rendered frame checked, stills; about 10 s.
+  add_test(NAME video_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video_e2e.sh $<TARGET_FILE:dcabot>)
+  set_tests_properties(video_e2e PROPERTIES LABELS e2e TIMEOUT 120)
 endif()

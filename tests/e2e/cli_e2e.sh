@@ -21,7 +21,7 @@ cd "$root"
 "$dcabot" --help >"$work/help.txt"
 awk 'length($0) > 80 { print "line " NR " has " length($0) " columns: " $0; bad = 1 }
      END { exit bad }' "$work/help.txt" || fail "dcabot --help is wider than 80 columns"
-for sub in config run replay sweep merge plot calibrate truth sense train compare dca serve slurm; do
+for sub in config run replay sweep merge plot calibrate truth sense train compare dca serve slurm video; do
   grep -Eq "^  $sub +[a-z]" "$work/help.txt" || fail "no one-line summary of $sub in dcabot --help"
   "$dcabot" "$sub" --help >/dev/null || fail "dcabot $sub --help failed"
 done

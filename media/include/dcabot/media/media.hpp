@@ -58,4 +58,9 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& source, bool f
 std::unique_ptr<FrameSink> open_ffv1_sink(const std::filesystem::path& file, double fps,
                                           int width_px, int height_px);
 
+/// An MP4 file of H.264 (fourcc avc1: libx264 through FFmpeg's libavcodec);
+/// nullptr if it does not open. Even sizes only (4:2:0 chroma).
+std::unique_ptr<FrameSink> open_mp4_sink(const std::filesystem::path& file, double fps,
+                                         int width_px, int height_px);
+
 }  // namespace dcabot::media

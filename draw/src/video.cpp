@@ -1,0 +1,205 @@
+// dcabot video: a run's cycles, classes and re-rendered camera images as frames.
+#include "dcabot/draw/video.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+
+#include "dcabot/analysis/fpfn.hpp"
+#include "dcabot/analysis/run_files.hpp"
+#include "dcabot/analysis/theory.hpp"
+#include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/draw/video_frame.hpp"
+#include "dcabot/media/media.hpp"
+#include "dcabot/robot/vision.hpp"
+#include "dcabot/sim/camera.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
+
+namespace dcabot::draw {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kTimeSlackS = 1e-9;
+
+/// What a run folder gives a video.
+struct RunInputs {
+  config::Config config;
+  experiment::CycleStream stream;
+  std::vector<analysis::PresentationRecord> presentations;
+  analysis::TheoreticalModel theory;
+};
+
+RunInputs load_run(const fs::path& run_dir) {
+  if (!fs::is_directory(run_dir)) throw InputError(run_dir.string() + ": not a folder");
+  for (const char* name : {"config.yaml", experiment::kStreamFile, "presentations.csv"})
+    if (!fs::is_regular_file(run_dir / name))
+      throw InputError(run_dir.string() + ": not a run folder (no " + name + ")");
+  RunInputs in;
+  in.config = config::load_config(run_dir / "config.yaml");
+  in.stream = experiment::read_cycle_stream(run_dir / experiment::kStreamFile, true);
+  if (in.stream.records.empty())
+    throw InputError((run_dir / experiment::kStreamFile).string() + ": holds no cycle");
+  return in;
+}
+
+/// The slow part of loading, after the options were checked.
+void load_classes(const fs::path& run_dir, RunInputs& in) {
+  in.presentations = analysis::read_presentations(run_dir / "presentations.csv");
+  in.theory =
+      analysis::compute_theory(in.config.scenario, in.config.robot.antigen, in.config.analysis);
+  for (auto& e : in.theory.entries) e.anomalous = e.mcav > in.config.analysis.mcav_threshold;
+}
+
+void check_options(const VideoOptions& o, double last_t_s) {
+  const auto bad = [](const std::string& what) { throw InputError(what); };
+  if (!(o.speed > 0 && o.speed <= 1000))
+    bad("--speed " + format_double(o.speed) + ": expected 0 < X <= 1000");
+  if (o.fps && !(*o.fps > 0 && *o.fps <= 240))
+    bad("--fps " + format_double(*o.fps) + ": expected 0 < FPS <= 240");
+  if (o.width_px % 2 != 0 || o.width_px < 640 || o.width_px > 3840 || o.height_px % 2 != 0 ||
+      o.height_px < 360 || o.height_px > 2160)
+    bad("--size " + std::to_string(o.width_px) + "x" + std::to_string(o.height_px) +
+        ": expected even WIDTHxHEIGHT within 640x360..3840x2160");
+  if (o.png_every < 0) bad("--png-every " + std::to_string(o.png_every) + ": expected N >= 0");
+  if (o.out.extension() != ".mp4") bad("--out " + o.out.string() + ": expected a NAME.mp4");
+  const std::string last = " (the run's last cycle is at " + format_fixed(last_t_s, 3) + " s)";
+  if (!(o.from_s >= 0 && o.from_s < last_t_s))
+    bad("--from " + format_double(o.from_s) + ": expected 0 <= T < the run's end" + last);
+  if (o.to_s && !(*o.to_s > o.from_s && *o.to_s <= last_t_s + kTimeSlackS))
+    bad("--to " + format_double(*o.to_s) + ": expected --from < T <= the run's end" + last);
+}
+
+/// Whether the camera fired at the cycle of time t_s (so the cycle's area_px
+/// is of an image taken at its recorded pose): the simulator samples it on
+/// its own clock, k / rate_hz.
+bool camera_fired(double t_s, double rate_hz) {
+  const double k = t_s * rate_hz;
+  return k >= 1 - 1e-6 && std::abs(k - std::round(k)) < 1e-6;
+}
+
+/// The largest 8-connected region of `mask`, as a mask of its own.
+cv::Mat largest_region(const cv::Mat& mask) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  int best = 0;
+  for (int i = 1; i < n; ++i)
+    if (best == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA))
+      best = i;
+  if (best == 0) return {};
+  return labels == best;
+}
+
+/// The camera of a simulated run, rendered again in the run's scene.
+struct Rerender {
+  sim::SimCamera camera;
+  robot::Vision vision;
+  robot::CameraImage image;
+  cv::Mat region;
+  double area_px{0};
+
+  explicit Rerender(const config::Config& c)
+      : camera(c.scenario, c.sensors.camera), vision(robot::Vision::from_config(c)) {}
+  void at(const experiment::StreamRecord& r) {
+    image = camera.capture({r.true_x_m, r.true_y_m, r.true_heading_deg}, r.t_s);
+    area_px = vision.analyse(image).area_px;
+    region = area_px > 0 ? largest_region(vision.mask(image)) : cv::Mat();
+  }
+};
+
+fs::path still_path(const fs::path& out, long frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "_%06ld.png", frame);
+  return out.parent_path() / (out.stem().string() + name);
+}
+
+}  // namespace
+
+long video_frame_count(double from_s, double to_s, double step_s) {
+  return static_cast<long>(std::floor((to_s - from_s) / step_s + kTimeSlackS));
+}
+
+VideoSummary make_video(const fs::path& run_dir, const VideoOptions& o) {
+  RunInputs in = load_run(run_dir);
+  const auto& records = in.stream.records;
+  const auto& header = in.stream.header;
+  check_options(o, records.back().t_s);
+  const double fps = o.fps.value_or(1.0 / header.period_s);
+  const double step_s = o.speed / fps, to_s = o.to_s.value_or(records.back().t_s);
+  const long frames = video_frame_count(o.from_s, to_s, step_s);
+  if (frames < 1)
+    throw InputError("--from " + format_double(o.from_s) + " --to " + format_double(to_s) +
+                     ": shorter than one frame (" + format_double(step_s) + " s of run)");
+  load_classes(run_dir, in);
+  VideoSummary summary;
+  std::optional<Rerender> rerender;
+  if (header.ground_truth && header.source == "sim") rerender.emplace(in.config);
+  summary.rendered = rerender.has_value();
+  const fs::path part = o.out.parent_path() / (o.out.stem().string() + ".part.mp4");
+  auto sink = media::open_mp4_sink(part, fps, o.width_px, o.height_px);
+  if (!sink) throw std::runtime_error(part.string() + ": cannot open an H.264 MP4 writer");
+  VideoCanvas canvas(in.config, in.theory, o.width_px, o.height_px);
+  analysis::FpfnTracker tracker(in.theory, in.config.analysis.mcav_threshold);
+  std::deque<ChartSample> chart;
+  std::vector<cv::Point2d> true_trail, dr_trail;
+  std::size_t next_presentation = 0;
+  for (const auto& r : records) {
+    for (; next_presentation < in.presentations.size() &&
+           in.presentations[next_presentation].t_s <= r.t_s + kTimeSlackS;
+         ++next_presentation) {
+      const auto& p = in.presentations[next_presentation];
+      tracker.add(p.antigen, p.context);
+    }
+    const analysis::FpfnRow row = tracker.row(r.t_s);
+    chart.push_back({r.t_s, r.pamp, r.danger, r.safe, r.behaviour, row.fp_rate, row.fn_rate});
+    while (chart.front().t_s < r.t_s - o.chart_window_s) chart.pop_front();
+    if (r.t_s + kTimeSlackS < o.from_s) continue;
+    true_trail.emplace_back(r.true_x_m, r.true_y_m);
+    dr_trail.emplace_back(r.dr_x_m, r.dr_y_m);
+    while (summary.frames < frames &&
+           r.t_s + kTimeSlackS >= o.from_s + double(summary.frames + 1) * step_s) {
+      FrameState s;
+      s.t_s = r.t_s;
+      s.true_pose = {r.true_x_m, r.true_y_m, r.true_heading_deg};
+      s.dead_reckoned = {r.dr_x_m, r.dr_y_m, r.dr_heading_deg};
+      s.ground_truth = header.ground_truth;
+      s.true_trail = &true_trail;
+      s.dr_trail = &dr_trail;
+      s.mcav = &tracker.mcav();
+      s.chart = &chart;
+      s.chart_window_s = o.chart_window_s;
+      if (header.estimate) s.estimate = config::Pose2{r.est_x_m, r.est_y_m, r.est_heading_deg};
+      if (rerender) {
+        rerender->at(r);
+        s.camera = &rerender->image;
+        s.region = &rerender->region;
+        s.area_px = rerender->area_px;
+        if (camera_fired(r.t_s, in.config.sensors.camera.rate_hz)) {
+          s.recorded_area_px = r.area_px;
+          ++summary.checked;
+          if (rerender->area_px != r.area_px && !summary.mismatched++)
+            summary.first_mismatch_t_s = r.t_s;
+        }
+      }
+      const cv::Mat& frame = canvas.draw(s);
+      sink->write(frame);
+      if (o.png_every > 0 && summary.frames % o.png_every == 0) {
+        const auto png = media::encode_image(".png", frame);
+        summary.stills.push_back(still_path(o.out, summary.frames));
+        write_file_atomic(summary.stills.back(),
+                          {reinterpret_cast<const char*>(png.data()), png.size()});
+      }
+      ++summary.frames;
+      if (o.progress) o.progress(summary.frames, frames);
+    }
+    if (summary.frames == frames) break;
+  }
+  sink->release();
+  fs::rename(part, o.out);
+  return summary;
+}
+
+}  // namespace dcabot::draw

@@ -1,0 +1,125 @@
+// `dcabot video` on a whole short simulated run (draw/video.hpp): every
+// re-rendered camera image gives the pink area the run recorded, the MP4 opens
+// again with the expected number of frames, and bad options are refused.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "dcabot/common/error.hpp"
+#include "dcabot/config/load.hpp"
+#include "dcabot/draw/video.hpp"
+#include "dcabot/media/media.hpp"
+#include "dcabot/run/model.hpp"
+#include "dcabot/run/run.hpp"
+#include "dcabot/stream/cycle_stream.hpp"
+
+namespace dcabot::draw {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ShortRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const fs::path root = DCABOT_SOURCE_DIR;
+    dir_ = new fs::path(fs::temp_directory_path() / ("dcabot_video_" + std::to_string(::getpid())));
+    fs::remove_all(*dir_);
+    const experiment::RunModel model(
+        config::load_config(root / "experiments.yaml", {"experiment.duration_s=20"}));
+    experiment::run_one(model, {30, 0}, *dir_ / "run");
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static long frames_in(const fs::path& mp4) {
+    auto source = media::open_frame_source(mp4.string(), true);
+    if (!source) return -1;
+    long n = 0;
+    cv::Mat frame;
+    while (source->read(frame)) {
+      EXPECT_EQ(frame.cols, 640);
+      EXPECT_EQ(frame.rows, 360);
+      ++n;
+    }
+    return n;
+  }
+  static VideoOptions small(const std::string& name) {
+    VideoOptions o;
+    o.out = *dir_ / name;
+    o.width_px = 640;
+    o.height_px = 360;
+    return o;
+  }
+  static fs::path* dir_;
+};
+fs::path* ShortRun::dir_ = nullptr;
+
+// At --speed 1 every cycle is a frame (200 in 20 s at 10 Hz), and the camera
+// fired at every cycle: each re-render is checked against its cycle's area_px.
+TEST_F(ShortRun, EveryReRenderedFrameHasTheRecordedPinkArea) {
+  const auto stream = experiment::read_cycle_stream(*dir_ / "run" / "stream.bin");
+  long pink = 0;
+  for (const auto& r : stream.records) pink += r.area_px > 0;
+  ASSERT_GT(pink, 10) << "the run must see the pink cylinders for the check to mean anything";
+  const VideoSummary s = make_video(*dir_ / "run", small("all.mp4"));
+  EXPECT_TRUE(s.rendered);
+  EXPECT_EQ(s.frames, 200);
+  EXPECT_EQ(s.checked, 200);
+  EXPECT_EQ(s.mismatched, 0) << "first at " << s.first_mismatch_t_s.value_or(-1) << " s";
+  EXPECT_EQ(frames_in(*dir_ / "all.mp4"), 200);
+  EXPECT_FALSE(fs::exists(*dir_ / "all.part.mp4"));
+}
+
+// frames = floor((to - from) / (speed / fps)): 10 s at speed 2 and 10 fps is
+// 50 frames; with --png-every 20 the stills are frames 0, 20 and 40.
+TEST_F(ShortRun, FramesFollowSpeedAndFps) {
+  VideoOptions o = small("part.mp4");
+  o.from_s = 5;
+  o.to_s = 15;
+  o.speed = 2;
+  o.png_every = 20;
+  const VideoSummary s = make_video(*dir_ / "run", o);
+  EXPECT_EQ(s.frames, 50);
+  EXPECT_EQ(frames_in(o.out), 50);
+  ASSERT_EQ(s.stills.size(), 3u);
+  EXPECT_EQ(s.stills[2].filename(), "part_000040.png");
+  EXPECT_EQ(media::read_image_bgr(s.stills[0]).cols, 640);
+  EXPECT_EQ(video_frame_count(0, 600, 1.0), 600);
+}
+
+void expect_input_error(const fs::path& run, const VideoOptions& o, const std::string& part) {
+  try {
+    make_video(run, o);
+    ADD_FAILURE() << "no error; expected one naming " << part;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ShortRun, BadOptionsAndFoldersAreRefusedByName) {
+  const fs::path run = *dir_ / "run";
+  VideoOptions o = small("bad.mp4");
+  o.from_s = 25;
+  expect_input_error(run, o, "--from 25");
+  o.from_s = 10;
+  o.to_s = 5;
+  expect_input_error(run, o, "--to 5");
+  o.to_s = 30;
+  expect_input_error(run, o, "--to 30");
+  o = small("bad.mp4");
+  o.speed = 0;
+  expect_input_error(run, o, "--speed 0");
+  o = small("bad.mp4");
+  o.width_px = 641;
+  expect_input_error(run, o, "--size 641x360");
+  o = small("bad.avi");
+  expect_input_error(run, o, "--out");
+  fs::create_directories(*dir_ / "empty");
+  expect_input_error(*dir_ / "empty", small("bad.mp4"), (*dir_ / "empty").string() + ": not a run");
+  EXPECT_FALSE(fs::exists(*dir_ / "bad.mp4"));
+}
+
+}  // namespace
+}  // namespace dcabot::draw
