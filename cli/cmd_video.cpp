@@ -77,20 +77,19 @@ void video_command(const VideoCli& o) {
   fmt::print("{}: {} frames, H.264, {}x{}{}\n", options.out.string(), s.frames, options.width_px,
              options.height_px,
              s.stills.empty() ? "" : fmt::format(", {} PNG stills beside it", s.stills.size()));
-  if (!s.rendered) {
-    fmt::print(
-        "no camera images: the run is not a simulated one (a real robot's frames are "
-        "not recorded yet)\n");
+  using Camera = draw::VideoSummary::Camera;
+  if (s.camera == Camera::none) {
+    fmt::print("no camera images: a real robot's run keeps them with run --record-sensors\n");
     return;
   }
-  fmt::print(
-      "camera re-rendered from the true pose: pink area equal to the recorded area_px in "
-      "{} of {} checked frames\n",
-      s.checked - s.mismatched, s.checked);
+  fmt::print("{}: pink area equal to the recorded area_px in {} of {} checked frames\n",
+             s.camera == Camera::recorded ? "camera images as recorded (camera.avi)"
+                                          : "camera re-rendered from the true pose",
+             s.checked - s.mismatched, s.checked);
   if (s.mismatched > 0) {
     std::fprintf(stderr,
-                 "dcabot: %ld re-rendered frames differ from the run's vision (first at %.3f s): "
-                 "the scene or the vision settings are not the run's\n",
+                 "dcabot: in %ld frames vision's pink area differs from the run's (first at "
+                 "%.3f s): the scene or the vision settings are not the run's\n",
                  s.mismatched, *s.first_mismatch_t_s);
     set_exit_status(1);
   }
@@ -104,8 +103,9 @@ const Registrar reg{
           "Draw a run as an H.264 MP4: the top view of the pen (true, dead-reckoned and\n"
           "estimated poses, path, every antigen segment in its class against the\n"
           "theoretical class), the camera image with the largest pink region outlined\n"
-          "(a simulated run's images are rendered again from the recorded true pose, and\n"
-          "their pink area checked against the recorded area_px), and a strip chart of\n"
+          "(as recorded with run --record-sensors; else a simulated run's images are\n"
+          "rendered again from the recorded true pose), its pink area checked against\n"
+          "the recorded area_px, and a strip chart of\n"
           "PAMP, danger, safe, the behaviour and the FP and FN rates so far. Frame k shows\n"
           "run time FROM + (k + 1) x SPEED / FPS.");
       sub->add_option("run_dir", o->run_dir, "a run folder (dcabot run's --out)")->required();

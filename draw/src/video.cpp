@@ -18,6 +18,7 @@
 #include "dcabot/robot/vision.hpp"
 #include "dcabot/sim/camera.hpp"
 #include "dcabot/stream/cycle_stream.hpp"
+#include "dcabot/stream/stream_sensors.hpp"
 
 namespace dcabot::draw {
 namespace fs = std::filesystem;
@@ -93,21 +94,52 @@ cv::Mat largest_region(const cv::Mat& mask) {
   return labels == best;
 }
 
-/// The camera of a simulated run, rendered again in the run's scene.
-struct Rerender {
-  sim::SimCamera camera;
-  robot::Vision vision;
-  robot::CameraImage image;
-  cv::Mat region;
-  double area_px{0};
-
-  explicit Rerender(const config::Config& c)
-      : camera(c.scenario, c.sensors.camera), vision(robot::Vision::from_config(c)) {}
-  void at(const experiment::StreamRecord& r) {
-    image = camera.capture({r.true_x_m, r.true_y_m, r.true_heading_deg}, r.t_s);
-    area_px = vision.analyse(image).area_px;
-    region = area_px > 0 ? largest_region(vision.mask(image)) : cv::Mat();
+/// The camera image of each frame: the recorded one (camera.avi) or one
+/// rendered again in the run's scene, and vision's result on it.
+class FrameCamera {
+ public:
+  FrameCamera(const fs::path& run_dir, const RunInputs& in) {
+    const auto& h = in.stream.header;
+    if (!h.sensors_hash.empty() && fs::is_regular_file(run_dir / "sensors.bin")) {
+      recorded_.emplace(run_dir, h.sensors_hash);
+      kind_ = VideoSummary::Camera::recorded;
+    } else if (h.ground_truth && h.source == "sim") {
+      rendered_.emplace(in.config.scenario, in.config.sensors.camera);
+      kind_ = VideoSummary::Camera::rerendered;
+    }
+    rate_hz_ = in.config.sensors.camera.rate_hz;
+    if (kind_ != VideoSummary::Camera::none) vision_.emplace(robot::Vision::from_config(in.config));
   }
+  VideoSummary::Camera kind() const { return kind_; }
+  /// Every cycle, in order (the recorded frames are read one per cycle).
+  void cycle() {
+    if (!recorded_) return;
+    robot::SensorFrame frame = recorded_->read();
+    if (frame.camera) image_ = std::move(*frame.camera);
+  }
+  /// The image of the cycle `r`; true when its area is the one r.area_px
+  /// recorded (a recorded image always; a re-render when the camera fired at
+  /// that cycle, so at its recorded pose).
+  bool at(const experiment::StreamRecord& r) {
+    if (rendered_) image_ = rendered_->capture({r.true_x_m, r.true_y_m, r.true_heading_deg}, r.t_s);
+    area_px_ = image_.rgb.empty() ? 0.0 : vision_->analyse(image_).area_px;
+    region_ = area_px_ > 0 ? largest_region(vision_->mask(image_)) : cv::Mat();
+    if (recorded_) return !image_.rgb.empty();
+    return rendered_ && camera_fired(r.t_s, rate_hz_);
+  }
+  const robot::CameraImage& image() const { return image_; }
+  const cv::Mat& region() const { return region_; }
+  double area_px() const { return area_px_; }
+
+ private:
+  VideoSummary::Camera kind_{VideoSummary::Camera::none};
+  std::optional<robot::Vision> vision_;
+  std::optional<experiment::RecordedDevice> recorded_;
+  std::optional<sim::SimCamera> rendered_;
+  double rate_hz_{10};
+  robot::CameraImage image_;
+  cv::Mat region_;
+  double area_px_{0};
 };
 
 fs::path still_path(const fs::path& out, long frame) {
@@ -135,18 +167,17 @@ VideoSummary make_video(const fs::path& run_dir, const VideoOptions& o) {
                      ": shorter than one frame (" + format_double(step_s) + " s of run)");
   load_classes(run_dir, in);
   VideoSummary summary;
-  std::optional<Rerender> rerender;
-  if (header.ground_truth && header.source == "sim") rerender.emplace(in.config);
-  summary.rendered = rerender.has_value();
+  FrameCamera camera(run_dir, in);
+  summary.camera = camera.kind();
   const fs::path part = o.out.parent_path() / (o.out.stem().string() + ".part.mp4");
   auto sink = media::open_mp4_sink(part, fps, o.width_px, o.height_px);
   if (!sink) throw std::runtime_error(part.string() + ": cannot open an H.264 MP4 writer");
   VideoCanvas canvas(in.config, in.theory, o.width_px, o.height_px);
   analysis::FpfnTracker tracker(in.theory, in.config.analysis.mcav_threshold);
   std::deque<ChartSample> chart;
-  std::vector<cv::Point2d> true_trail, dr_trail;
   std::size_t next_presentation = 0;
   for (const auto& r : records) {
+    camera.cycle();
     for (; next_presentation < in.presentations.size() &&
            in.presentations[next_presentation].t_s <= r.t_s + kTimeSlackS;
          ++next_presentation) {
@@ -154,11 +185,17 @@ VideoSummary make_video(const fs::path& run_dir, const VideoOptions& o) {
       tracker.add(p.antigen, p.context);
     }
     const analysis::FpfnRow row = tracker.row(r.t_s);
-    chart.push_back({r.t_s, r.pamp, r.danger, r.safe, r.behaviour, row.fp_rate, row.fn_rate});
+    chart.push_back({r.t_s,
+                     {r.true_x_m, r.true_y_m},
+                     {r.dr_x_m, r.dr_y_m},
+                     r.pamp,
+                     r.danger,
+                     r.safe,
+                     r.behaviour,
+                     row.fp_rate,
+                     row.fn_rate});
     while (chart.front().t_s < r.t_s - o.chart_window_s) chart.pop_front();
     if (r.t_s + kTimeSlackS < o.from_s) continue;
-    true_trail.emplace_back(r.true_x_m, r.true_y_m);
-    dr_trail.emplace_back(r.dr_x_m, r.dr_y_m);
     while (summary.frames < frames &&
            r.t_s + kTimeSlackS >= o.from_s + double(summary.frames + 1) * step_s) {
       FrameState s;
@@ -166,21 +203,19 @@ VideoSummary make_video(const fs::path& run_dir, const VideoOptions& o) {
       s.true_pose = {r.true_x_m, r.true_y_m, r.true_heading_deg};
       s.dead_reckoned = {r.dr_x_m, r.dr_y_m, r.dr_heading_deg};
       s.ground_truth = header.ground_truth;
-      s.true_trail = &true_trail;
-      s.dr_trail = &dr_trail;
       s.mcav = &tracker.mcav();
       s.chart = &chart;
       s.chart_window_s = o.chart_window_s;
       if (header.estimate) s.estimate = config::Pose2{r.est_x_m, r.est_y_m, r.est_heading_deg};
-      if (rerender) {
-        rerender->at(r);
-        s.camera = &rerender->image;
-        s.region = &rerender->region;
-        s.area_px = rerender->area_px;
-        if (camera_fired(r.t_s, in.config.sensors.camera.rate_hz)) {
+      if (camera.kind() != VideoSummary::Camera::none) {
+        const bool comparable = camera.at(r);
+        s.camera = &camera.image();
+        s.region = &camera.region();
+        s.area_px = camera.area_px();
+        if (comparable) {
           s.recorded_area_px = r.area_px;
           ++summary.checked;
-          if (rerender->area_px != r.area_px && !summary.mismatched++)
+          if (camera.area_px() != r.area_px && !summary.mismatched++)
             summary.first_mismatch_t_s = r.t_s;
         }
       }

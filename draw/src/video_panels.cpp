@@ -30,12 +30,15 @@ void body_outline(cv::Mat& img, const VideoCanvas& c, const config::BodySpec& bo
                   colour, thickness, cv::LINE_AA, kShift, 0.25);
 }
 
-void trail(cv::Mat& img, const VideoCanvas& c, const std::vector<cv::Point2d>* points,
-           const cv::Scalar& colour) {
-  if (points == nullptr || points->size() < 2) return;
+void trail(cv::Mat& img, const VideoCanvas& c, const std::deque<ChartSample>* samples,
+           cv::Point2d ChartSample::*position, const cv::Scalar& colour) {
+  if (samples == nullptr || samples->size() < 2) return;
   std::vector<cv::Point> px;
-  px.reserve(points->size());
-  for (const auto& p : *points) px.push_back(fixed(c.top_view_px(p.x, p.y)));
+  px.reserve(samples->size());
+  for (const auto& sample : *samples) {
+    const cv::Point2d& p = sample.*position;
+    px.push_back(fixed(c.top_view_px(p.x, p.y)));
+  }
   cv::polylines(img, px, false, colour, 1, cv::LINE_AA, kShift);
 }
 
@@ -131,8 +134,8 @@ void VideoCanvas::draw_top_view(const FrameState& s) {
     }
   }
   obstacles(frame_, *this, config_->scenario);
-  trail(frame_, *this, s.dr_trail, kDeadReckoned);
-  if (s.ground_truth) trail(frame_, *this, s.true_trail, kInk);
+  trail(frame_, *this, s.chart, &ChartSample::dead_reckoned_m, kDeadReckoned);
+  if (s.ground_truth) trail(frame_, *this, s.chart, &ChartSample::true_m, kInk);
   const auto& body = config_->robot.body;
   body_outline(frame_, *this, body, s.dead_reckoned, kDeadReckoned, 1);
   if (s.estimate) body_outline(frame_, *this, body, *s.estimate, kEstimate, 1);

@@ -12,7 +12,9 @@
 #include "dcabot/media/media.hpp"
 #include "dcabot/run/model.hpp"
 #include "dcabot/run/run.hpp"
+#include "dcabot/sim/camera.hpp"
 #include "dcabot/stream/cycle_stream.hpp"
+#include "dcabot/stream/stream_sensors.hpp"
 
 namespace dcabot::draw {
 namespace {
@@ -28,6 +30,11 @@ class ShortRun : public ::testing::Test {
     const experiment::RunModel model(
         config::load_config(root / "experiments.yaml", {"experiment.duration_s=20"}));
     experiment::run_one(model, {30, 0}, *dir_ / "run");
+    const experiment::RunModel ten(
+        config::load_config(root / "experiments.yaml", {"experiment.duration_s=10"}));
+    experiment::RunOptions sensors;
+    sensors.record_sensors = true;
+    experiment::run_one(ten, {30, 0}, *dir_ / "sensors", sensors);
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
@@ -64,7 +71,7 @@ TEST_F(ShortRun, EveryReRenderedFrameHasTheRecordedPinkArea) {
   for (const auto& r : stream.records) pink += r.area_px > 0;
   ASSERT_GT(pink, 10) << "the run must see the pink cylinders for the check to mean anything";
   const VideoSummary s = make_video(*dir_ / "run", small("all.mp4"));
-  EXPECT_TRUE(s.rendered);
+  EXPECT_EQ(s.camera, VideoSummary::Camera::rerendered);
   EXPECT_EQ(s.frames, 200);
   EXPECT_EQ(s.checked, 200);
   EXPECT_EQ(s.mismatched, 0) << "first at " << s.first_mismatch_t_s.value_or(-1) << " s";
@@ -87,6 +94,35 @@ TEST_F(ShortRun, FramesFollowSpeedAndFps) {
   EXPECT_EQ(s.stills[2].filename(), "part_000040.png");
   EXPECT_EQ(media::read_image_bgr(s.stills[0]).cols, 640);
   EXPECT_EQ(video_frame_count(0, 600, 1.0), 600);
+}
+
+// A run that kept its raw sensors (camera.avi) is drawn with its recorded
+// images, every one checked against its cycle's area_px.
+TEST_F(ShortRun, RecordedImagesAreShownAndChecked) {
+  const VideoSummary s = make_video(*dir_ / "sensors", small("sensors.mp4"));
+  EXPECT_EQ(s.camera, VideoSummary::Camera::recorded);
+  EXPECT_EQ(s.frames, 100);
+  EXPECT_EQ(s.checked, 100);
+  EXPECT_EQ(s.mismatched, 0);
+}
+
+// The re-render is the run's very scene: every image the run recorded equals,
+// byte for byte, the one rendered again from its cycle's recorded true pose.
+TEST_F(ShortRun, ReRenderEqualsEveryRecordedImage) {
+  const fs::path run = *dir_ / "sensors";
+  const config::Config c = config::load_config(run / "config.yaml");
+  const auto stream = experiment::read_cycle_stream(run / "stream.bin");
+  experiment::RecordedDevice device(run, stream.header.sensors_hash);
+  sim::SimCamera camera(c.scenario, c.sensors.camera);
+  long images = 0;
+  for (const auto& r : stream.records) {
+    const robot::SensorFrame frame = device.read();
+    if (!frame.camera) continue;
+    ++images;
+    const auto again = camera.capture({r.true_x_m, r.true_y_m, r.true_heading_deg}, r.t_s);
+    ASSERT_EQ(again.rgb, frame.camera->rgb) << "the image of " << r.t_s << " s";
+  }
+  EXPECT_EQ(images, 100);
 }
 
 void expect_input_error(const fs::path& run, const VideoOptions& o, const std::string& part) {

@@ -2,10 +2,12 @@
 // `dcabot video`: a run folder as an MP4 (H.264) of VideoCanvas frames.
 //
 // The run's cycles come from stream.bin (its exact doubles), the classes from
-// presentations.csv and the theoretical model of the run's config.yaml. A
-// simulated run stored no images: each frame's camera image is rendered again
-// from the recorded true pose in the run's own scene, and vision's pink area
-// of it is compared with the area_px the run recorded.
+// presentations.csv and the theoretical model of the run's config.yaml. The
+// camera images: a run made with `run --record-sensors` (a simulated or a
+// real robot's) kept them in camera.avi, and those are shown; otherwise a
+// simulated run's images are rendered again from the recorded true pose in the
+// run's own scene. Either way vision's pink area of the image shown is
+// compared with the area_px the run recorded.
 //
 // Frames: step = speed / fps seconds of run time per frame; frame k (0-based)
 // shows the first cycle at or after from + (k + 1) * step, for k + 1 up to
@@ -41,7 +43,8 @@ struct VideoSummary {
   long checked{0};
   long mismatched{0};
   std::optional<double> first_mismatch_t_s;
-  bool rendered{false};  ///< false: no images (a real robot's run)
+  /// Where the images came from.
+  enum class Camera { none, rerendered, recorded } camera{Camera::none};
   std::vector<std::filesystem::path> stills;
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
 
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
@@ -18,12 +19,13 @@
 
 namespace dcabot::draw {
 
-/// One control cycle as the strip chart plots it.
+/// One control cycle as the strip chart and the trails draw it.
 struct ChartSample {
   double t_s{0};
-  double pamp{0}, danger{0}, safe{0};  ///< 0..100
-  int behaviour{0};                    ///< robot::BehaviourId
-  std::optional<double> fp_rate;       ///< so far; none while undefined
+  cv::Point2d true_m, dead_reckoned_m;  ///< positions in the pen, m
+  double pamp{0}, danger{0}, safe{0};   ///< 0..100
+  int behaviour{0};                     ///< robot::BehaviourId
+  std::optional<double> fp_rate;        ///< so far; none while undefined
   std::optional<double> fn_rate;
 };
 
@@ -32,16 +34,15 @@ struct FrameState {
   double t_s{0};
   config::Pose2 true_pose{};
   config::Pose2 dead_reckoned{};
-  std::optional<config::Pose2> estimate;  ///< the localiser's, when not dead reckoning
-  bool ground_truth{true};                ///< false: true_pose repeats the dead-reckoned one
-  const std::vector<cv::Point2d>* true_trail{nullptr};  ///< pen metres, oldest first
-  const std::vector<cv::Point2d>* dr_trail{nullptr};
+  std::optional<config::Pose2> estimate;      ///< the localiser's, when not dead reckoning
+  bool ground_truth{true};                    ///< false: true_pose repeats the dead-reckoned one
   const dca::McavTable* mcav{nullptr};        ///< every presentation up to t_s
   const robot::CameraImage* camera{nullptr};  ///< null or empty: no image
   const cv::Mat* region{nullptr};          ///< CV_8U mask of the largest pink region (camera size)
   double area_px{0};                       ///< the re-render's, as vision measured it
   std::optional<double> recorded_area_px;  ///< the run's, when this image is checked against it
-  const std::deque<ChartSample>* chart{nullptr};  ///< the window, oldest first
+  /// The last chart_window_s of cycles, oldest first: the strip chart and the trails.
+  const std::deque<ChartSample>* chart{nullptr};
   double chart_window_s{60};
 };
 
