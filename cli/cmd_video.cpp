@@ -105,9 +105,9 @@ const Registrar reg{
           "theoretical class), the camera image with the largest pink region outlined\n"
           "(as recorded with run --record-sensors; else a simulated run's images are\n"
           "rendered again from the recorded true pose), its pink area checked against\n"
-          "the recorded area_px, and a strip chart of\n"
-          "PAMP, danger, safe, the behaviour and the FP and FN rates so far. Frame k shows\n"
-          "run time FROM + (k + 1) x SPEED / FPS.");
+          "the recorded area_px, and a strip chart of PAMP, danger, safe, the behaviour\n"
+          "and the FP and FN rates so far. Frame k shows run time\n"
+          "FROM + (k + 1) x SPEED / FPS.");
       sub->add_option("run_dir", o->run_dir, "a run folder (dcabot run's --out)")->required();
       sub->add_option("--out", o->out, "the MP4 (default: RUN_DIR.mp4 beside the folder)")
           ->check(kNonEmpty);
@@ -118,7 +118,7 @@ const Registrar reg{
       sub->add_option("--fps", o->fps, "frames per second (default: the control rate, 10)");
       sub->add_option("--size", o->size, "frame size, even WIDTHxHEIGHT")->capture_default_str();
       sub->add_option("--png-every", o->png_every,
-                      "also write every Nth frame as OUT_STEM_FRAME.png (0: none)")
+                      "also every Nth frame as OUT_STEM_FRAME.png (0: none)")
           ->capture_default_str();
       sub->callback([o] { video_command(*o); });
     }};
