@@ -21,24 +21,29 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// ctest runs each case in a process of its own: each makes only the run it draws.
 class ShortRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const fs::path root = DCABOT_SOURCE_DIR;
     dir_ = new fs::path(fs::temp_directory_path() / ("dcabot_video_" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
-    const experiment::RunModel model(
-        config::load_config(root / "experiments.yaml", {"experiment.duration_s=20"}));
-    experiment::run_one(model, {30, 0}, *dir_ / "run");
-    const experiment::RunModel ten(
-        config::load_config(root / "experiments.yaml", {"experiment.duration_s=10"}));
-    experiment::RunOptions sensors;
-    sensors.record_sensors = true;
-    experiment::run_one(ten, {30, 0}, *dir_ / "sensors", sensors);
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
     delete dir_;
+  }
+  /// A run of `duration_s` (median 30, run 0), made on first use.
+  static fs::path run(int duration_s, bool record_sensors) {
+    const fs::path dir =
+        *dir_ / ((record_sensors ? "sensors" : "run") + std::to_string(duration_s));
+    if (fs::exists(dir / "run.done")) return dir;
+    const experiment::RunModel model(
+        config::load_config(fs::path(DCABOT_SOURCE_DIR) / "experiments.yaml",
+                            {"experiment.duration_s=" + std::to_string(duration_s)}));
+    experiment::RunOptions options;
+    options.record_sensors = record_sensors;
+    experiment::run_one(model, {30, 0}, dir, options);
+    return dir;
   }
   static long frames_in(const fs::path& mp4) {
     auto source = media::open_frame_source(mp4.string(), true);
@@ -66,11 +71,12 @@ fs::path* ShortRun::dir_ = nullptr;
 // At --speed 1 every cycle is a frame (200 in 20 s at 10 Hz), and the camera
 // fired at every cycle: each re-render is checked against its cycle's area_px.
 TEST_F(ShortRun, EveryReRenderedFrameHasTheRecordedPinkArea) {
-  const auto stream = experiment::read_cycle_stream(*dir_ / "run" / "stream.bin");
+  const fs::path dir = run(20, false);
+  const auto stream = experiment::read_cycle_stream(dir / "stream.bin");
   long pink = 0;
   for (const auto& r : stream.records) pink += r.area_px > 0;
   ASSERT_GT(pink, 10) << "the run must see the pink cylinders for the check to mean anything";
-  const VideoSummary s = make_video(*dir_ / "run", small("all.mp4"));
+  const VideoSummary s = make_video(dir, small("all.mp4"));
   EXPECT_EQ(s.camera, VideoSummary::Camera::rerendered);
   EXPECT_EQ(s.frames, 200);
   EXPECT_EQ(s.checked, 200);
@@ -79,19 +85,19 @@ TEST_F(ShortRun, EveryReRenderedFrameHasTheRecordedPinkArea) {
   EXPECT_FALSE(fs::exists(*dir_ / "all.part.mp4"));
 }
 
-// frames = floor((to - from) / (speed / fps)): 10 s at speed 2 and 10 fps is
-// 50 frames; with --png-every 20 the stills are frames 0, 20 and 40.
+// frames = floor((to - from) / (speed / fps)): 6 s at speed 2 and 10 fps is
+// 30 frames; with --png-every 10 the stills are frames 0, 10 and 20.
 TEST_F(ShortRun, FramesFollowSpeedAndFps) {
   VideoOptions o = small("part.mp4");
-  o.from_s = 5;
-  o.to_s = 15;
+  o.from_s = 2;
+  o.to_s = 8;
   o.speed = 2;
-  o.png_every = 20;
-  const VideoSummary s = make_video(*dir_ / "run", o);
-  EXPECT_EQ(s.frames, 50);
-  EXPECT_EQ(frames_in(o.out), 50);
+  o.png_every = 10;
+  const VideoSummary s = make_video(run(10, false), o);
+  EXPECT_EQ(s.frames, 30);
+  EXPECT_EQ(frames_in(o.out), 30);
   ASSERT_EQ(s.stills.size(), 3u);
-  EXPECT_EQ(s.stills[2].filename(), "part_000040.png");
+  EXPECT_EQ(s.stills[2].filename(), "part_000020.png");
   EXPECT_EQ(media::read_image_bgr(s.stills[0]).cols, 640);
   EXPECT_EQ(video_frame_count(0, 600, 1.0), 600);
 }
@@ -99,7 +105,7 @@ TEST_F(ShortRun, FramesFollowSpeedAndFps) {
 // A run that kept its raw sensors (camera.avi) is drawn with its recorded
 // images, every one checked against its cycle's area_px.
 TEST_F(ShortRun, RecordedImagesAreShownAndChecked) {
-  const VideoSummary s = make_video(*dir_ / "sensors", small("sensors.mp4"));
+  const VideoSummary s = make_video(run(10, true), small("sensors.mp4"));
   EXPECT_EQ(s.camera, VideoSummary::Camera::recorded);
   EXPECT_EQ(s.frames, 100);
   EXPECT_EQ(s.checked, 100);
@@ -109,10 +115,10 @@ TEST_F(ShortRun, RecordedImagesAreShownAndChecked) {
 // The re-render is the run's very scene: every image the run recorded equals,
 // byte for byte, the one rendered again from its cycle's recorded true pose.
 TEST_F(ShortRun, ReRenderEqualsEveryRecordedImage) {
-  const fs::path run = *dir_ / "sensors";
-  const config::Config c = config::load_config(run / "config.yaml");
-  const auto stream = experiment::read_cycle_stream(run / "stream.bin");
-  experiment::RecordedDevice device(run, stream.header.sensors_hash);
+  const fs::path dir = run(10, true);
+  const config::Config c = config::load_config(dir / "config.yaml");
+  const auto stream = experiment::read_cycle_stream(dir / "stream.bin");
+  experiment::RecordedDevice device(dir, stream.header.sensors_hash);
   sim::SimCamera camera(c.scenario, c.sensors.camera);
   long images = 0;
   for (const auto& r : stream.records) {
@@ -135,11 +141,11 @@ void expect_input_error(const fs::path& run, const VideoOptions& o, const std::s
 }
 
 TEST_F(ShortRun, BadOptionsAndFoldersAreRefusedByName) {
-  const fs::path run = *dir_ / "run";
+  const fs::path run = ShortRun::run(10, false);
   VideoOptions o = small("bad.mp4");
-  o.from_s = 25;
-  expect_input_error(run, o, "--from 25");
-  o.from_s = 10;
+  o.from_s = 10;  // the last cycle's time: no frame after it
+  expect_input_error(run, o, "--from 10");
+  o.from_s = 6;
   o.to_s = 5;
   expect_input_error(run, o, "--to 5");
   o.to_s = 30;
