@@ -39,11 +39,11 @@ VideoCanvas::VideoCanvas(const config::Config& config, const analysis::Theoretic
   const double span_m = std::max(s.max_x_m - s.min_x_m, s.max_y_m - s.min_y_m) + 2 * kPadM;
   min_x_m_ = s.min_x_m - kPadM;
   max_y_m_ = s.max_y_m + kPadM;
-  px_per_m_ = (layout_.top_view.width - 2 * kMarginPx) / span_m;
+  px_per_m_ = (layout_.top_view.width - 2 * kViewMarginPx) / span_m;
   background_ = cv::Mat(layout_.top_view.size(), CV_8UC3, kWhite);
   cv::rectangle(background_, fixed(top_view_px(s.min_x_m, s.max_y_m)),
                 fixed(top_view_px(s.max_x_m, s.min_y_m)),
-                bgr(s.floor_colour) * 0.35 + cv::Scalar(165, 165, 165), cv::FILLED, cv::LINE_8,
+                to_bgr(s.floor_colour) * 0.35 + cv::Scalar(165, 165, 165), cv::FILLED, cv::LINE_8,
                 kShift);
   const double square_m = config.robot.antigen.square_mm / 1000.0;
   for (double x = std::ceil(s.min_x_m / square_m) * square_m; x <= s.max_x_m + 1e-9; x += square_m)
@@ -59,7 +59,7 @@ VideoCanvas::VideoCanvas(const config::Config& config, const analysis::Theoretic
     const double cx = (e.square_x + 0.5) * square_m, cy = (e.square_y + 0.5) * square_m;
     std::vector<cv::Point> poly{fixed(top_view_px(cx, cy))};
     for (int i = 0; i <= 6; ++i) {
-      const double a = (e.segment + i / 6.0) * segment_deg * kDeg;
+      const double a = (e.segment + i / 6.0) * segment_deg * kRadPerDegree;
       poly.push_back(fixed(top_view_px(cx + radius_m * std::cos(a), cy + radius_m * std::sin(a))));
     }
     sectors_.push_back(std::move(poly));
@@ -67,8 +67,8 @@ VideoCanvas::VideoCanvas(const config::Config& config, const analysis::Theoretic
 }
 
 cv::Point2d VideoCanvas::top_view_px(double x_m, double y_m) const {
-  return {layout_.top_view.x + kMarginPx + (x_m - min_x_m_) * px_per_m_,
-          layout_.top_view.y + kMarginPx + (max_y_m_ - y_m) * px_per_m_};
+  return {layout_.top_view.x + kViewMarginPx + (x_m - min_x_m_) * px_per_m_,
+          layout_.top_view.y + kViewMarginPx + (max_y_m_ - y_m) * px_per_m_};
 }
 
 const cv::Mat& VideoCanvas::draw(const FrameState& state) {

@@ -15,7 +15,7 @@ namespace {
 
 void body_outline(cv::Mat& img, const VideoCanvas& c, const config::BodySpec& body,
                   const config::Pose2& p, const cv::Scalar& colour, int thickness) {
-  const double h = p.heading_deg * kDeg, off = body.front_m - body.length_m / 2;
+  const double h = p.heading_deg * kRadPerDegree, off = body.front_m - body.length_m / 2;
   const double cx = p.x_m + off * std::cos(h), cy = p.y_m + off * std::sin(h);
   std::vector<cv::Point> pts;
   for (auto [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
@@ -50,24 +50,24 @@ void obstacles(cv::Mat& img, const VideoCanvas& c, const config::ScenarioSpec& s
                                      fixed(c.top_view_px(w.x1_m + nx, w.y1_m + ny)),
                                      fixed(c.top_view_px(w.x1_m - nx, w.y1_m - ny)),
                                      fixed(c.top_view_px(w.x0_m - nx, w.y0_m - ny))};
-    cv::fillConvexPoly(img, pts, bgr(w.colour) * 0.7, cv::LINE_AA, kShift);
+    cv::fillConvexPoly(img, pts, to_bgr(w.colour) * 0.7, cv::LINE_AA, kShift);
   }
   for (const auto& b : s.boxes) {
-    const double h = b.yaw_deg * kDeg;
+    const double h = b.yaw_deg * kRadPerDegree;
     std::vector<cv::Point> pts;
     for (auto [u, v] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
       const double lx = u * b.size_x_m / 2, ly = v * b.size_y_m / 2;
       pts.push_back(fixed(c.top_view_px(b.x_m + lx * std::cos(h) - ly * std::sin(h),
                                         b.y_m + lx * std::sin(h) + ly * std::cos(h))));
     }
-    cv::fillConvexPoly(img, pts, bgr(b.colour), cv::LINE_AA, kShift);
+    cv::fillConvexPoly(img, pts, to_bgr(b.colour), cv::LINE_AA, kShift);
   }
   const double px_per_m = c.top_view_px(1, 0).x - c.top_view_px(0, 0).x;
   for (const auto& cyl : s.cylinders) {
     const int r = int(std::lround(cyl.radius_m * px_per_m * (1 << kShift)));
-    cv::circle(img, fixed(c.top_view_px(cyl.x_m, cyl.y_m)), r, bgr(cyl.colour), cv::FILLED,
+    cv::circle(img, fixed(c.top_view_px(cyl.x_m, cyl.y_m)), r, to_bgr(cyl.colour), cv::FILLED,
                cv::LINE_AA, kShift);
-    cv::circle(img, fixed(c.top_view_px(cyl.x_m, cyl.y_m)), r, kInk, 1, cv::LINE_AA, kShift);
+    cv::circle(img, fixed(c.top_view_px(cyl.x_m, cyl.y_m)), r, kInkBgr, 1, cv::LINE_AA, kShift);
   }
 }
 
@@ -77,18 +77,18 @@ void swatch(cv::Mat& img, cv::Point at, const cv::Scalar& colour, const std::str
 }
 
 void top_legend(cv::Mat& img, const FrameLayout& l, const FrameState& s) {
-  text(img, "t = " + format_fixed(s.t_s, 1) + " s", {l.top_view.x + kMarginPx, 17}, 0.5);
-  int x = l.top_view.x + kMarginPx;
+  text(img, "t = " + format_fixed(s.t_s, 1) + " s", {l.top_view.x + kViewMarginPx, 17}, 0.5);
+  int x = l.top_view.x + kViewMarginPx;
   const int y = l.top_view.br().y - 6;
   for (auto [o, name] : {std::pair{analysis::Outcome::tp, "TP"},
                          {analysis::Outcome::fp, "FP"},
                          {analysis::Outcome::tn, "TN"},
                          {analysis::Outcome::fn, "FN"},
                          {analysis::Outcome::unseen, "not presented"}}) {
-    swatch(img, {x, y}, bgr(analysis::outcome_rgb(o)), name);
+    swatch(img, {x, y}, to_bgr(analysis::outcome_rgb(o)), name);
     x += o == analysis::Outcome::unseen ? 130 : 50;
   }
-  swatch(img, {x, y}, kInk, s.ground_truth ? "true" : "reported");
+  swatch(img, {x, y}, kInkBgr, s.ground_truth ? "true" : "reported");
   swatch(img, {x + 60, y}, kDeadReckoned, "dead reckoning");
   if (s.estimate) swatch(img, {x + 190, y}, kEstimate, "estimate");
 }
@@ -130,16 +130,16 @@ void VideoCanvas::draw_top_view(const FrameState& s) {
     for (std::size_t i = 0; i < sectors_.size(); ++i) {
       const auto o = analysis::outcome(*s.mcav, theory_->entries[i], threshold);
       // Without anti-aliasing: a sector's inside has exactly its class's colour.
-      cv::fillConvexPoly(frame_, sectors_[i], bgr(analysis::outcome_rgb(o)), cv::LINE_8, kShift);
+      cv::fillConvexPoly(frame_, sectors_[i], to_bgr(analysis::outcome_rgb(o)), cv::LINE_8, kShift);
     }
   }
   obstacles(frame_, *this, config_->scenario);
   trail(frame_, *this, s.chart, &ChartSample::dead_reckoned_m, kDeadReckoned);
-  if (s.ground_truth) trail(frame_, *this, s.chart, &ChartSample::true_m, kInk);
+  if (s.ground_truth) trail(frame_, *this, s.chart, &ChartSample::true_m, kInkBgr);
   const auto& body = config_->robot.body;
   body_outline(frame_, *this, body, s.dead_reckoned, kDeadReckoned, 1);
   if (s.estimate) body_outline(frame_, *this, body, *s.estimate, kEstimate, 1);
-  if (s.ground_truth) body_outline(frame_, *this, body, s.true_pose, kInk, 2);
+  if (s.ground_truth) body_outline(frame_, *this, body, s.true_pose, kInkBgr, 2);
   top_legend(frame_, layout_, s);
 }
 
@@ -166,7 +166,7 @@ void VideoCanvas::draw_camera(const FrameState& s) {
     cv::polylines(frame_, contours, true, kRegion, 2, cv::LINE_AA, kShift);
   }
   std::string line = "largest pink region " + format_fixed(s.area_px, 0) + " px";
-  cv::Scalar colour = kInk;
+  cv::Scalar colour = kInkBgr;
   if (s.recorded_area_px) {
     const bool same = *s.recorded_area_px == s.area_px;
     line += same ? " = recorded" : " != recorded " + format_fixed(*s.recorded_area_px, 0);
@@ -201,9 +201,9 @@ void VideoCanvas::draw_chart(const FrameState& s) {
     cv::rectangle(frame_, {xa, band.y}, {std::min(xb, band.br().x), band.br().y},
                   behaviour_colour(d[i].behaviour), cv::FILLED);
   }
-  series(frame_, rates, d, t0, t1, 1, bgr(analysis::kFpRgb),
+  series(frame_, rates, d, t0, t1, 1, to_bgr(analysis::kFpRgb),
          [](const ChartSample& c) { return c.fp_rate; });
-  series(frame_, rates, d, t0, t1, 1, bgr(analysis::kFnRgb),
+  series(frame_, rates, d, t0, t1, 1, to_bgr(analysis::kFnRgb),
          [](const ChartSample& c) { return c.fn_rate; });
   const ChartSample now = d.empty() ? ChartSample{} : d.back();
   const int y = r.y - 10;
@@ -213,9 +213,9 @@ void VideoCanvas::draw_chart(const FrameState& s) {
   text(frame_, behaviour_text(now.behaviour), {r.x + 315, y}, 0.42,
        behaviour_colour(now.behaviour));
   text(frame_, "FP rate " + rate_label(now.fp_rate), {rates.x + 6, rates.y + 14}, 0.42,
-       bgr(analysis::kFpRgb));
+       to_bgr(analysis::kFpRgb));
   text(frame_, "FN rate " + rate_label(now.fn_rate), {rates.x + 120, rates.y + 14}, 0.42,
-       bgr(analysis::kFnRgb));
+       to_bgr(analysis::kFnRgb));
   text(frame_, format_fixed(t0, 0) + " s", {r.x - 10, r.br().y + 16}, 0.38);
   text(frame_, format_fixed(t1, 0) + " s", {r.br().x - 40, r.br().y + 16}, 0.38);
 }

@@ -13,16 +13,16 @@
 
 namespace dcabot::draw::video {
 
-inline constexpr double kDeg = std::numbers::pi / 180.0;
-inline constexpr int kMarginPx = 24;
+inline constexpr double kRadPerDegree = std::numbers::pi / 180.0;
+inline constexpr int kViewMarginPx = 24;
 inline constexpr double kPadM = 0.1;
 inline constexpr int kShift = 4;  ///< sub-pixel bits of the drawing calls
-inline const cv::Scalar kInk{40, 40, 40}, kWhite{255, 255, 255}, kDeadReckoned{148, 50, 123},
+inline const cv::Scalar kInkBgr{40, 40, 40}, kWhite{255, 255, 255}, kDeadReckoned{148, 50, 123},
     kEstimate{150, 130, 0}, kPamp{180, 60, 230}, kDanger{40, 40, 214}, kSafe{200, 120, 30},
     kRegion{0, 255, 255};
 
-inline cv::Scalar bgr(const config::Rgb& c) { return {c.b * 255, c.g * 255, c.r * 255}; }
-inline cv::Scalar bgr(long rgb) {
+inline cv::Scalar to_bgr(const config::Rgb& c) { return {c.b * 255, c.g * 255, c.r * 255}; }
+inline cv::Scalar to_bgr(long rgb) {
   return {double(rgb & 0xff), double((rgb >> 8) & 0xff), double((rgb >> 16) & 0xff)};
 }
 
@@ -31,7 +31,7 @@ inline cv::Point fixed(const cv::Point2d& p) {
 }
 
 inline void text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45,
-                 const cv::Scalar& colour = kInk) {
+                 const cv::Scalar& colour = kInkBgr) {
   cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
 }
 
