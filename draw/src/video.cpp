@@ -142,10 +142,72 @@ class FrameCamera {
   double area_px_{0};
 };
 
-fs::path still_path(const fs::path& out, long frame) {
+/// The run up to a cycle: the classes and rates of the presentations so far,
+/// and the chart's window of cycles.
+class Timeline {
+ public:
+  Timeline(const RunInputs& in, double window_s)
+      : in_(&in), tracker_(in.theory, in.config.analysis.mcav_threshold), window_s_(window_s) {}
+  void advance(const experiment::StreamRecord& r) {
+    const auto& presentations = in_->presentations;
+    for (; next_ < presentations.size() && presentations[next_].t_s <= r.t_s + kTimeSlackS; ++next_)
+      tracker_.add(presentations[next_].antigen, presentations[next_].context);
+    const analysis::FpfnRow row = tracker_.row(r.t_s);
+    chart_.push_back({r.t_s,
+                      {r.true_x_m, r.true_y_m},
+                      {r.dr_x_m, r.dr_y_m},
+                      r.pamp,
+                      r.danger,
+                      r.safe,
+                      r.behaviour,
+                      row.fp_rate,
+                      row.fn_rate});
+    while (chart_.front().t_s < r.t_s - window_s_) chart_.pop_front();
+  }
+  /// The frame of cycle `r` (no camera yet).
+  FrameState frame(const experiment::StreamRecord& r) const {
+    const auto& header = in_->stream.header;
+    FrameState s;
+    s.t_s = r.t_s;
+    s.true_pose = {r.true_x_m, r.true_y_m, r.true_heading_deg};
+    s.dead_reckoned = {r.dr_x_m, r.dr_y_m, r.dr_heading_deg};
+    if (header.estimate) s.estimate = config::Pose2{r.est_x_m, r.est_y_m, r.est_heading_deg};
+    s.ground_truth = header.ground_truth;
+    s.mcav = &tracker_.mcav();
+    s.chart = &chart_;
+    s.chart_window_s = window_s_;
+    return s;
+  }
+
+ private:
+  const RunInputs* in_;
+  analysis::FpfnTracker tracker_;
+  double window_s_;
+  std::size_t next_{0};
+  std::deque<ChartSample> chart_;
+};
+
+/// The camera panel of the frame of cycle `r`, and its check against r.area_px.
+void add_camera(FrameCamera& camera, const experiment::StreamRecord& r, FrameState& s,
+                VideoSummary& summary) {
+  if (camera.kind() == VideoSummary::Camera::none) return;
+  const bool comparable = camera.at(r);
+  s.camera = &camera.image();
+  s.region = &camera.region();
+  s.area_px = camera.area_px();
+  if (!comparable) return;
+  s.recorded_area_px = r.area_px;
+  ++summary.checked;
+  if (camera.area_px() != r.area_px && !summary.mismatched++) summary.first_mismatch_t_s = r.t_s;
+}
+
+/// OUT_STEM_FRAME.png beside the MP4.
+void write_still(const fs::path& out, long frame, const cv::Mat& image, VideoSummary& summary) {
   char name[32];
   std::snprintf(name, sizeof name, "_%06ld.png", frame);
-  return out.parent_path() / (out.stem().string() + name);
+  summary.stills.push_back(out.parent_path() / (out.stem().string() + name));
+  const auto png = media::encode_image(".png", image);
+  write_file_atomic(summary.stills.back(), {reinterpret_cast<const char*>(png.data()), png.size()});
 }
 
 }  // namespace
@@ -173,60 +235,20 @@ VideoSummary make_video(const fs::path& run_dir, const VideoOptions& o) {
   auto sink = media::open_mp4_sink(part, fps, o.width_px, o.height_px);
   if (!sink) throw std::runtime_error(part.string() + ": cannot open an H.264 MP4 writer");
   VideoCanvas canvas(in.config, in.theory, o.width_px, o.height_px);
-  analysis::FpfnTracker tracker(in.theory, in.config.analysis.mcav_threshold);
-  std::deque<ChartSample> chart;
-  std::size_t next_presentation = 0;
+  Timeline timeline(in, o.chart_window_s);
   for (const auto& r : records) {
     camera.cycle();
-    for (; next_presentation < in.presentations.size() &&
-           in.presentations[next_presentation].t_s <= r.t_s + kTimeSlackS;
-         ++next_presentation) {
-      const auto& p = in.presentations[next_presentation];
-      tracker.add(p.antigen, p.context);
-    }
-    const analysis::FpfnRow row = tracker.row(r.t_s);
-    chart.push_back({r.t_s,
-                     {r.true_x_m, r.true_y_m},
-                     {r.dr_x_m, r.dr_y_m},
-                     r.pamp,
-                     r.danger,
-                     r.safe,
-                     r.behaviour,
-                     row.fp_rate,
-                     row.fn_rate});
-    while (chart.front().t_s < r.t_s - o.chart_window_s) chart.pop_front();
+    timeline.advance(r);
     if (r.t_s + kTimeSlackS < o.from_s) continue;
+    // Frame k shows the first cycle at or after from + (k + 1) * step.
     while (summary.frames < frames &&
            r.t_s + kTimeSlackS >= o.from_s + double(summary.frames + 1) * step_s) {
-      FrameState s;
-      s.t_s = r.t_s;
-      s.true_pose = {r.true_x_m, r.true_y_m, r.true_heading_deg};
-      s.dead_reckoned = {r.dr_x_m, r.dr_y_m, r.dr_heading_deg};
-      s.ground_truth = header.ground_truth;
-      s.mcav = &tracker.mcav();
-      s.chart = &chart;
-      s.chart_window_s = o.chart_window_s;
-      if (header.estimate) s.estimate = config::Pose2{r.est_x_m, r.est_y_m, r.est_heading_deg};
-      if (camera.kind() != VideoSummary::Camera::none) {
-        const bool comparable = camera.at(r);
-        s.camera = &camera.image();
-        s.region = &camera.region();
-        s.area_px = camera.area_px();
-        if (comparable) {
-          s.recorded_area_px = r.area_px;
-          ++summary.checked;
-          if (camera.area_px() != r.area_px && !summary.mismatched++)
-            summary.first_mismatch_t_s = r.t_s;
-        }
-      }
+      FrameState s = timeline.frame(r);
+      add_camera(camera, r, s, summary);
       const cv::Mat& frame = canvas.draw(s);
       sink->write(frame);
-      if (o.png_every > 0 && summary.frames % o.png_every == 0) {
-        const auto png = media::encode_image(".png", frame);
-        summary.stills.push_back(still_path(o.out, summary.frames));
-        write_file_atomic(summary.stills.back(),
-                          {reinterpret_cast<const char*>(png.data()), png.size()});
-      }
+      if (o.png_every > 0 && summary.frames % o.png_every == 0)
+        write_still(o.out, summary.frames, frame, summary);
       ++summary.frames;
       if (o.progress) o.progress(summary.frames, frames);
     }
