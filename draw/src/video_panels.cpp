@@ -88,9 +88,11 @@ void top_legend(cv::Mat& img, const FrameLayout& l, const FrameState& s) {
     swatch(img, {x, y}, to_bgr(analysis::outcome_rgb(o)), name);
     x += o == analysis::Outcome::unseen ? 130 : 50;
   }
-  swatch(img, {x, y}, kInkBgr, s.ground_truth ? "true" : "reported");
-  swatch(img, {x + 60, y}, kDeadReckoned, "dead reckoning");
-  if (s.estimate) swatch(img, {x + 190, y}, kEstimate, "estimate");
+  // The poses on the top line, beside the time.
+  x = l.top_view.x + kViewMarginPx + 140;
+  swatch(img, {x, 17}, kInkBgr, s.ground_truth ? "true" : "reported");
+  swatch(img, {x + 60, 17}, kDeadReckoned, "dead reckoning");
+  if (s.estimate) swatch(img, {x + 190, 17}, kEstimate, "estimate");
 }
 
 /// A series of 0..`top` values against time in `r` (time window [t0, t1]).
