@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/draw/video.hpp"
 #include "dcabot/media/media.hpp"
@@ -86,7 +87,8 @@ TEST_F(ShortRun, EveryReRenderedFrameHasTheRecordedPinkArea) {
 }
 
 // frames = floor((to - from) / (speed / fps)): 6 s at speed 2 and 10 fps is
-// 30 frames; with --png-every 10 the stills are frames 0, 10 and 20.
+// 30 frames; with --png-every 10 the stills are frames 0, 10 and 20; a second
+// video of the same run is the same file.
 TEST_F(ShortRun, FramesFollowSpeedAndFps) {
   VideoOptions o = small("part.mp4");
   o.from_s = 2;
@@ -99,6 +101,11 @@ TEST_F(ShortRun, FramesFollowSpeedAndFps) {
   ASSERT_EQ(s.stills.size(), 3u);
   EXPECT_EQ(s.stills[2].filename(), "part_000020.png");
   EXPECT_EQ(media::read_image_bgr(s.stills[0]).cols, 640);
+  // The same run and options give the same bytes (libx264 is deterministic).
+  const std::string first = read_file(o.out);
+  o.png_every = 0;
+  make_video(run(10, false), o);
+  EXPECT_EQ(read_file(o.out), first);
   EXPECT_EQ(video_frame_count(0, 600, 1.0), 600);
 }
 
