@@ -117,8 +117,7 @@ const Registrar reg{
           ->capture_default_str();
       sub->add_option("--fps", o->fps, "frames per second (default: the control rate, 10)");
       sub->add_option("--size", o->size, "frame size, even WIDTHxHEIGHT")->capture_default_str();
-      sub->add_option("--png-every", o->png_every,
-                      "every Nth frame also as a PNG (0: none)")
+      sub->add_option("--png-every", o->png_every, "every Nth frame also as a PNG (0: none)")
           ->capture_default_str();
       sub->callback([o] { video_command(*o); });
     }};
