@@ -2,7 +2,7 @@
 #include <stdexcept>
 
 #include "dcabot/analysis/aggregate.hpp"
-#include "dcabot/analysis/outcome.hpp"
+#include "dcabot/analysis/outcome_colours.hpp"
 #include "dcabot/analysis/plot.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/dca/mcav.hpp"
@@ -12,9 +12,8 @@
 namespace dcabot::analysis {
 namespace {
 
-long outcome_colour(const dca::McavTable& table, const TheoreticalEntry& e, double threshold) {
-  return outcome_rgb(outcome(table, e, threshold));
-}
+constexpr long kTp = kTpColour, kFp = kFpColour, kTn = kTnColour, kFn = kFnColour,
+               kUnseen = kUnseenColour;
 
 std::string key_entry(long colour, const char* title) {
   char hex[8];
@@ -68,9 +67,9 @@ void plot_map(const std::filesystem::path& sweep_dir, const MapInput& input,
         gnuplot_label("true path") + ", \\\n";
   gp += "     " + trajectory + " skip 1 using 5:6 with lines lc rgb '#7b3294' lw 1 dt 2 title " +
         gnuplot_label("dead-reckoned path") + ", \\\n";
-  gp += "     " + key_entry(kTpRgb, "TP") + ", " + key_entry(kFpRgb, "FP") + ", \\\n     " +
-        key_entry(kTnRgb, "TN") + ", " + key_entry(kFnRgb, "FN") + ", " +
-        key_entry(kUnseenRgb, "not presented") + "\n";
+  gp += "     " + key_entry(kTp, "TP") + ", " + key_entry(kFp, "FP") + ", \\\n     " +
+        key_entry(kTn, "TN") + ", " + key_entry(kFn, "FN") + ", " +
+        key_entry(kUnseen, "not presented") + "\n";
   draw_figure(sweep_dir, name, gp, gnuplot);
 }
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "dcabot/analysis/outcome.hpp"
+#include "dcabot/analysis/outcome_colours.hpp"
 #include "dcabot/draw/video_frame.hpp"
 #include "video_style.hpp"
 
@@ -80,13 +80,13 @@ void top_legend(cv::Mat& img, const FrameLayout& l, const FrameState& s) {
   text(img, "t = " + format_fixed(s.t_s, 1) + " s", {l.top_view.x + kViewMarginPx, 17}, 0.5);
   int x = l.top_view.x + kViewMarginPx;
   const int y = l.top_view.br().y - 6;
-  for (auto [o, name] : {std::pair{analysis::Outcome::tp, "TP"},
-                         {analysis::Outcome::fp, "FP"},
-                         {analysis::Outcome::tn, "TN"},
-                         {analysis::Outcome::fn, "FN"},
-                         {analysis::Outcome::unseen, "not presented"}}) {
-    swatch(img, {x, y}, to_bgr(analysis::outcome_rgb(o)), name);
-    x += o == analysis::Outcome::unseen ? 130 : 50;
+  for (auto [colour, name] : {std::pair{analysis::kTpColour, "TP"},
+                              {analysis::kFpColour, "FP"},
+                              {analysis::kTnColour, "TN"},
+                              {analysis::kFnColour, "FN"},
+                              {analysis::kUnseenColour, "not presented"}}) {
+    swatch(img, {x, y}, to_bgr(colour), name);
+    x += colour == analysis::kUnseenColour ? 130 : 50;
   }
   // The poses on the top line, beside the time.
   x = l.top_view.x + kViewMarginPx + 140;
@@ -130,9 +130,9 @@ void VideoCanvas::draw_top_view(const FrameState& s) {
   if (s.mcav != nullptr) {
     const double threshold = config_->analysis.mcav_threshold;
     for (std::size_t i = 0; i < sectors_.size(); ++i) {
-      const auto o = analysis::outcome(*s.mcav, theory_->entries[i], threshold);
+      const long rgb = analysis::outcome_colour(*s.mcav, theory_->entries[i], threshold);
       // Without anti-aliasing: a sector's inside has exactly its class's colour.
-      cv::fillConvexPoly(frame_, sectors_[i], to_bgr(analysis::outcome_rgb(o)), cv::LINE_8, kShift);
+      cv::fillConvexPoly(frame_, sectors_[i], to_bgr(rgb), cv::LINE_8, kShift);
     }
   }
   obstacles(frame_, *this, config_->scenario);
@@ -203,9 +203,9 @@ void VideoCanvas::draw_chart(const FrameState& s) {
     cv::rectangle(frame_, {xa, band.y}, {std::min(xb, band.br().x), band.br().y},
                   behaviour_colour(d[i].behaviour), cv::FILLED);
   }
-  series(frame_, rates, d, t0, t1, 1, to_bgr(analysis::kFpRgb),
+  series(frame_, rates, d, t0, t1, 1, to_bgr(analysis::kFpColour),
          [](const ChartSample& c) { return c.fp_rate; });
-  series(frame_, rates, d, t0, t1, 1, to_bgr(analysis::kFnRgb),
+  series(frame_, rates, d, t0, t1, 1, to_bgr(analysis::kFnColour),
          [](const ChartSample& c) { return c.fn_rate; });
   const ChartSample now = d.empty() ? ChartSample{} : d.back();
   const int y = r.y - 10;
@@ -215,9 +215,9 @@ void VideoCanvas::draw_chart(const FrameState& s) {
   text(frame_, behaviour_text(now.behaviour), {r.x + 315, y}, 0.42,
        behaviour_colour(now.behaviour));
   text(frame_, "FP rate " + rate_label(now.fp_rate), {rates.x + 6, rates.y + 14}, 0.42,
-       to_bgr(analysis::kFpRgb));
+       to_bgr(analysis::kFpColour));
   text(frame_, "FN rate " + rate_label(now.fn_rate), {rates.x + 120, rates.y + 14}, 0.42,
-       to_bgr(analysis::kFnRgb));
+       to_bgr(analysis::kFnColour));
   text(frame_, format_fixed(t0, 0) + " s", {r.x - 10, r.br().y + 16}, 0.38);
   text(frame_, format_fixed(t1, 0) + " s", {r.br().x - 40, r.br().y + 16}, 0.38);
 }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "dcabot/analysis/outcome.hpp"
+#include "dcabot/analysis/outcome_colours.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/draw/video_frame.hpp"
 #include "dcabot/robot_io/antigen.hpp"
@@ -65,15 +65,16 @@ TEST(VideoFrame, AKnownTpSquareHasTheTpColourAtItsPixel) {
   s.true_pose = s.dead_reckoned = {0.5, 2.6, 90};  // the body clear of both points
   s.mcav = &mcav;
   const cv::Mat& frame = canvas.draw(s);
-  EXPECT_EQ(pixel(frame, 216.5, 450.7), bgr_of(analysis::kTpRgb));
+  EXPECT_EQ(pixel(frame, 216.5, 450.7), bgr_of(analysis::kTpColour));
   // Square (7, 7) spans 2.1..2.4 m: centre (2.25, 2.25), the point half-way out at 195 deg.
   const double x = 2.25 + 0.069 * std::cos(195 * std::numbers::pi / 180),
                y = 2.25 + 0.069 * std::sin(195 * std::numbers::pi / 180);
-  EXPECT_EQ(pixel(frame, 24 + (x + 0.1) * 210, 24 + (3.1 - y) * 210), bgr_of(analysis::kUnseenRgb));
+  EXPECT_EQ(pixel(frame, 24 + (x + 0.1) * 210, 24 + (3.1 - y) * 210),
+            bgr_of(analysis::kUnseenColour));
   // The same square once presented semi-mature only: MCAV 0, a TN.
   mcav.add(unseen_id, 0);
   const cv::Mat& again = canvas.draw(s);
-  EXPECT_EQ(pixel(again, 24 + (x + 0.1) * 210, 24 + (3.1 - y) * 210), bgr_of(analysis::kTnRgb));
+  EXPECT_EQ(pixel(again, 24 + (x + 0.1) * 210, 24 + (3.1 - y) * 210), bgr_of(analysis::kTnColour));
 }
 
 // Without a camera image the camera panel says so (grey), and the frame has its size.
