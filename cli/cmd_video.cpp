@@ -9,6 +9,7 @@
 
 #include "command.hpp"
 #include "dcabot/common/error.hpp"
+#include "dcabot/common/stop.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/draw/video.hpp"
 #include "options.hpp"
@@ -66,9 +67,13 @@ void video_command(const VideoCli& o) {
     apply_process_settings(config::load_config(run_dir / "config.yaml"));
   const bool tty = isatty(STDERR_FILENO);
   if (tty) options.progress = progress_bar;
+  // SIGINT or SIGTERM stops at the next frame, and the frames so far stay a playable MP4.
+  StopScope stop;
+  options.stop_requested = [] { return stop_signal() != 0; };
   draw::VideoSummary s;
   try {
     s = draw::make_video(run_dir, options);
+    stop.close();
   } catch (const std::exception&) {
     if (tty) std::fprintf(stderr, "\n");
     throw;

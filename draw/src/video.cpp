@@ -243,6 +243,11 @@ VideoSummary make_video(const fs::path& run_dir, const VideoOptions& o) {
     // Frame k shows the first cycle at or after from + (k + 1) * step.
     while (summary.frames < frames &&
            r.t_s + kTimeSlackS >= o.from_s + double(summary.frames + 1) * step_s) {
+      if (o.stop_requested && o.stop_requested()) {
+        sink->release();  // a whole MP4 of the frames so far
+        throw VideoStopped("stopped after " + std::to_string(summary.frames) + " of " +
+                           std::to_string(frames) + " frames; " + part.string() + " holds them");
+      }
       FrameState s = timeline.frame(r);
       add_camera(camera, r, s, summary);
       const cv::Mat& frame = canvas.draw(s);

@@ -138,6 +138,17 @@ TEST_F(ShortRun, ReRenderEqualsEveryRecordedImage) {
   EXPECT_EQ(images, 100);
 }
 
+// A stop request (SIGINT in dcabot video) ends the video at the next frame;
+// NAME.part.mp4 is a whole MP4 of the frames written, and NAME.mp4 is not made.
+TEST_F(ShortRun, StoppedVideoKeepsItsFramesSoFar) {
+  VideoOptions o = small("stopped.mp4");
+  int polls = 0;
+  o.stop_requested = [&polls] { return ++polls > 12; };
+  EXPECT_THROW(make_video(run(10, false), o), VideoStopped);
+  EXPECT_FALSE(fs::exists(o.out));
+  EXPECT_EQ(frames_in(*dir_ / "stopped.part.mp4"), 12);
+}
+
 void expect_input_error(const fs::path& run, const VideoOptions& o, const std::string& part) {
   try {
     make_video(run, o);

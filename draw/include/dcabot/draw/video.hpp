@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,15 @@ struct VideoOptions {
   double chart_window_s{60};   ///< run seconds the strip chart spans
   /// Called after each frame with (frames done, frames in all).
   std::function<void(long, long)> progress;
+  /// Polled before each frame; true stops the video (VideoStopped).
+  std::function<bool()> stop_requested;
+};
+
+/// The video was stopped before its last frame: OUT.part.mp4 holds the
+/// frames written so far, as a whole MP4.
+class VideoStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct VideoSummary {
