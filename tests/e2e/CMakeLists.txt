@@ -31,6 +31,10 @@ if(TARGET dcabot)
   add_test(NAME settings_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/settings_e2e.sh
                                      $<TARGET_FILE:dcabot>)
   set_tests_properties(settings_e2e PROPERTIES LABELS e2e TIMEOUT 120)
+  # `dcabot video`: refusals by name (exit 2), a 5 s run drawn with every
+  # re-rendered frame checked, stills; about 10 s.
+  add_test(NAME video_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video_e2e.sh $<TARGET_FILE:dcabot>)
+  set_tests_properties(video_e2e PROPERTIES LABELS e2e TIMEOUT 120)
 endif()
 # `dcabot export --rosbag` read by ROS's own Python reader (python3-rosbag): `rosbag info`
 # and every message of a 5 s run's bag; about 5 s. Skipped without ROS 1 (exit 77).
