@@ -13,6 +13,7 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/config/timeline.hpp"
 #include "dcabot/draw/video_frame.hpp"
 #include "dcabot/media/media.hpp"
 #include "dcabot/robot/vision.hpp"
@@ -106,6 +107,7 @@ class FrameCamera {
     } else if (h.ground_truth && h.source == "sim") {
       rendered_.emplace(in.config.scenario, in.config.sensors.camera);
       kind_ = VideoSummary::Camera::rerendered;
+      if (!in.config.scenario.events.empty()) changing_ = in.config.scenario;
     }
     rate_hz_ = in.config.sensors.camera.rate_hz;
     if (kind_ != VideoSummary::Camera::none) vision_.emplace(robot::Vision::from_config(in.config));
@@ -121,6 +123,8 @@ class FrameCamera {
   /// recorded (a recorded image always; a re-render when the camera fired at
   /// that cycle, so at its recorded pose).
   bool at(const experiment::StreamRecord& r) {
+    if (rendered_ && changing_)  // the scene as the run's camera drew it at this time
+      rendered_->set_scene(sim::scene_from_scenario(config::scenario_at(*changing_, r.t_s)));
     if (rendered_) image_ = rendered_->capture({r.true_x_m, r.true_y_m, r.true_heading_deg}, r.t_s);
     area_px_ = image_.rgb.empty() ? 0.0 : vision_->analyse(image_).area_px;
     region_ = area_px_ > 0 ? largest_region(vision_->mask(image_)) : cv::Mat();
@@ -136,6 +140,7 @@ class FrameCamera {
   std::optional<robot::Vision> vision_;
   std::optional<experiment::RecordedDevice> recorded_;
   std::optional<sim::SimCamera> rendered_;
+  std::optional<config::ScenarioSpec> changing_;  ///< a scenario with events
   double rate_hz_{10};
   robot::CameraImage image_;
   cv::Mat region_;

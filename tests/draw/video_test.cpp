@@ -12,6 +12,7 @@
 #include "dcabot/draw/video.hpp"
 #include "dcabot/media/media.hpp"
 #include "dcabot/run/model.hpp"
+#include "dcabot/robot/vision.hpp"
 #include "dcabot/run/run.hpp"
 #include "dcabot/sim/camera.hpp"
 #include "dcabot/stream/cycle_stream.hpp"
@@ -136,6 +137,42 @@ TEST_F(ShortRun, ReRenderEqualsEveryRecordedImage) {
     ASSERT_EQ(again.rgb, frame.camera->rgb) << "the image of " << r.t_s << " s";
   }
   EXPECT_EQ(images, 100);
+}
+
+// A scenario with events: a pink cylinder appears in front of the robot at
+// 1 s, crosses and leaves at 6 s. The re-render draws the scene of each
+// frame's time, so every frame's area is the recorded one; the scene of t = 0
+// alone would miss it (checked, so the case means something).
+TEST_F(ShortRun, AWorldThatChangesIsReRenderedAtEachFramesTime) {
+  const fs::path scenario = *dir_ / "crossing.yaml";
+  fs::create_directories(*dir_);
+  std::string text = read_file(fs::path(DCABOT_SOURCE_DIR) / "scenarios/intruder.yaml");
+  const std::string from = "x_m: 0.15, y_m: 1.5, radius_m: 0.10, height_m: 0.25";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "x_m: 0.9, y_m: 1.3, radius_m: 0.10, height_m: 0.60");
+  text = text.substr(0, text.find("events:")) +
+         "events:\n"
+         "  - {t_s: 1, object: I, action: appear}\n"
+         "  - {t_s: 1, object: I, action: follow, waypoints: [[2.1, 1.3]], speed_mps: 0.3}\n"
+         "  - {t_s: 6, object: I, action: disappear}\n";
+  write_file_atomic(scenario, text);
+  const fs::path dir = *dir_ / "events8";
+  const experiment::RunModel model(config::load_config(
+      fs::path(DCABOT_SOURCE_DIR) / "experiments.yaml",
+      {"experiment.duration_s=8", "scenario=" + scenario.string()}));
+  experiment::run_one(model, {30, 0}, dir, {});
+  const VideoSummary s = make_video(dir, small("events.mp4"));
+  EXPECT_EQ(s.checked, 80);
+  EXPECT_EQ(s.mismatched, 0) << "first at " << s.first_mismatch_t_s.value_or(-1) << " s";
+  const config::Config c = config::load_config(dir / "config.yaml");
+  sim::SimCamera at_start(c.scenario, c.sensors.camera);
+  robot::Vision vision = robot::Vision::from_config(c);
+  long missed = 0;
+  for (const auto& r : experiment::read_cycle_stream(dir / "stream.bin").records) {
+    const auto image = at_start.capture({r.true_x_m, r.true_y_m, r.true_heading_deg}, r.t_s);
+    missed += vision.analyse(image).area_px != r.area_px;
+  }
+  EXPECT_GT(missed, 5) << "the intruder must be in view for this case to test anything";
 }
 
 // A stop request (SIGINT in dcabot video) ends the video at the next frame;
