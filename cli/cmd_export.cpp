@@ -56,7 +56,9 @@ const Registrar reg{
           "Writes RUN_DIR as a ROS 1 bag for RViz, rqt_bag, PlotJuggler or Foxglove,\n"
           "stamped with the run's simulated time: /odom, /ground_truth, /tf,\n"
           "/tf_static, /dca/signals, /dca/antigen_map; with the raw sensors of a run\n"
-          "made with --record-sensors also /scan, /sonar, /camera/image/compressed.\n"
+          "made with --record-sensors also /scan, /sonar, /camera/image/compressed;\n"
+          "the camera's JPEGs of run --record-camera, when the folder has them, are\n"
+          "/camera/image/compressed as recorded (preferred to camera.avi's images).\n"
           "What the folder lacks is named on stderr.");
       sub->add_option("run_dir", opts->run_dir, "a run folder")->required()->check(kNonEmpty);
       sub->add_option("--rosbag", opts->rosbag, "the bag to write")

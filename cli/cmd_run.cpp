@@ -28,6 +28,7 @@ struct RunCli {
   int run{0};
   std::string out;
   bool record_sensors{false};
+  bool record_camera{false};
   bool force{false};
 };
 
@@ -60,6 +61,7 @@ void run_command(const RunCli& o) {
   const auto start = std::chrono::steady_clock::now();
   experiment::RunOptions options;
   options.record_sensors = o.record_sensors;
+  options.record_camera = o.record_camera;
   experiment::RunHooks hooks;
   // While a simulated run's loop goes, SIGINT and SIGTERM stop it at the next
   // cycle and its recording is kept; once the loop has ended a signal ends
@@ -121,6 +123,10 @@ const Registrar reg{
           "--record-sensors", opts->record_sensors,
           "also keep the raw sensors (sensors.bin, camera.avi) so `dcabot replay` can re-run "
           "vision and signals");
+      sub->add_flag("--record-camera", opts->record_camera,
+                    "also keep every camera image as a JPEG, in one file with an index "
+                    "(camera.mjpeg, camera_frames.csv), for `dcabot video` and `dcabot export "
+                    "--rosbag`; a simulated or a real robot, with or without --record-sensors");
       sub->add_flag("--force", opts->force,
                     "replace a complete run of another configuration in OUT and remove what is "
                     "not a run's file there (each removal is named)");

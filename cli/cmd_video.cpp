@@ -84,7 +84,15 @@ void video_command(const VideoCli& o) {
              s.stills.empty() ? "" : fmt::format(", {} PNG stills beside it", s.stills.size()));
   using Camera = draw::VideoSummary::Camera;
   if (s.camera == Camera::none) {
-    fmt::print("no camera images: a real robot's run keeps them with run --record-sensors\n");
+    fmt::print(
+        "no camera images: a real robot's run keeps them with run --record-camera or "
+        "--record-sensors\n");
+    return;
+  }
+  if (s.camera == Camera::jpeg) {
+    fmt::print(
+        "camera images as recorded JPEG (camera.mjpeg): pink area not checked against the "
+        "recorded area_px (JPEG is lossy)\n");
     return;
   }
   fmt::print("{}: pink area equal to the recorded area_px in {} of {} checked frames\n",
@@ -108,9 +116,11 @@ const Registrar reg{
           "Draw a run as an H.264 MP4: the top view of the pen (true, dead-reckoned and\n"
           "estimated poses, path, every antigen segment in its class against the\n"
           "theoretical class), the camera image with the largest pink region outlined\n"
-          "(as recorded with run --record-sensors; else a simulated run's images are\n"
+          "(as recorded with run --record-sensors; else the JPEGs of run --record-camera,\n"
+          "the latest at or before each frame's time; else a simulated run's images are\n"
           "rendered again from the recorded true pose), its pink area checked against\n"
-          "the recorded area_px, and a strip chart of PAMP, danger, safe, the behaviour\n"
+          "the recorded area_px (not on JPEG frames: lossy), and a strip chart of PAMP, danger, "
+          "safe, the behaviour\n"
           "and the FP and FN rates so far. Frame k shows run time\n"
           "FROM + (k + 1) x SPEED / FPS.");
       sub->add_option("run_dir", o->run_dir, "a run folder (dcabot run's --out)")->required();

@@ -18,6 +18,7 @@
 #include "dcabot/media/media.hpp"
 #include "dcabot/robot/vision.hpp"
 #include "dcabot/sim/camera.hpp"
+#include "dcabot/stream/camera_jpeg.hpp"
 #include "dcabot/stream/cycle_stream.hpp"
 #include "dcabot/stream/stream_sensors.hpp"
 
@@ -104,6 +105,9 @@ class FrameCamera {
     if (!h.sensors_hash.empty() && fs::is_regular_file(run_dir / "sensors.bin")) {
       recorded_.emplace(run_dir, h.sensors_hash);
       kind_ = VideoSummary::Camera::recorded;
+    } else if (experiment::JpegFrames::present(run_dir)) {
+      jpegs_.emplace(run_dir);
+      kind_ = VideoSummary::Camera::jpeg;
     } else if (h.ground_truth && h.source == "sim") {
       rendered_.emplace(in.config.scenario, in.config.sensors.camera);
       kind_ = VideoSummary::Camera::rerendered;
@@ -126,6 +130,7 @@ class FrameCamera {
     if (rendered_ && changing_)  // the scene as the run's camera drew it at this time
       rendered_->set_scene(sim::scene_from_scenario(config::scenario_at(*changing_, r.t_s)));
     if (rendered_) image_ = rendered_->capture({r.true_x_m, r.true_y_m, r.true_heading_deg}, r.t_s);
+    if (jpegs_) show_jpeg(r.t_s);
     area_px_ = image_.rgb.empty() ? 0.0 : vision_->analyse(image_).area_px;
     region_ = area_px_ > 0 ? largest_region(vision_->mask(image_)) : cv::Mat();
     if (recorded_) return !image_.rgb.empty();
@@ -136,7 +141,28 @@ class FrameCamera {
   double area_px() const { return area_px_; }
 
  private:
+  /// The latest JPEG at or before t_s (none before the first), decoded once.
+  void show_jpeg(double t_s) {
+    const long i = jpegs_->at_or_before(t_s + kTimeSlackS);
+    if (i == shown_) return;
+    shown_ = i;
+    image_ = {};
+    if (i < 0) return;
+    const cv::Mat bgr = media::decode_image(jpegs_->bytes(static_cast<std::size_t>(i)));
+    if (bgr.empty())
+      throw InputError(std::string(experiment::kJpegFile) + ": frame " + std::to_string(i) +
+                       " (camera_frames.csv line " + std::to_string(i + 2) + ") is not a JPEG");
+    cv::Mat rgb;
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    image_.stamp_s = jpegs_->index()[static_cast<std::size_t>(i)].t_s;
+    image_.width_px = rgb.cols;
+    image_.height_px = rgb.rows;
+    image_.rgb.assign(rgb.data, rgb.data + rgb.total() * rgb.elemSize());
+  }
+
   VideoSummary::Camera kind_{VideoSummary::Camera::none};
+  std::optional<experiment::JpegFrames> jpegs_;
+  long shown_{-1};
   std::optional<robot::Vision> vision_;
   std::optional<experiment::RecordedDevice> recorded_;
   std::optional<sim::SimCamera> rendered_;

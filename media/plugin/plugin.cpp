@@ -44,8 +44,15 @@ __attribute__((visibility("default"))) bool dcabot_media_read_image(const char* 
 }
 
 __attribute__((visibility("default"))) bool dcabot_media_encode_image(
-    const char* extension, const cv::Mat& image, std::vector<std::uint8_t>& out) {
-  return cv::imencode(extension, image, out);
+    const char* extension, const cv::Mat& image, const std::vector<int>& params,
+    std::vector<std::uint8_t>& out) {
+  return cv::imencode(extension, image, out, params);
+}
+
+__attribute__((visibility("default"))) bool dcabot_media_decode_image(
+    const std::vector<std::uint8_t>& bytes, cv::Mat& out) {
+  out = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  return !out.empty();
 }
 
 __attribute__((visibility("default"))) dcabot::media::FrameSource* dcabot_media_open_source(

@@ -16,6 +16,7 @@ namespace {
 struct Plugin {
   DcabotReadImage read_image{nullptr};
   DcabotEncodeImage encode_image{nullptr};
+  DcabotDecodeImage decode_image{nullptr};
   DcabotOpenSource open_source{nullptr};
   DcabotOpenFfv1Sink open_ffv1_sink{nullptr};
   DcabotOpenMp4Sink open_mp4_sink{nullptr};
@@ -42,6 +43,7 @@ Plugin load_plugin() {
   }
   return {symbol<DcabotReadImage>(handle, "dcabot_media_read_image", path),
           symbol<DcabotEncodeImage>(handle, "dcabot_media_encode_image", path),
+          symbol<DcabotDecodeImage>(handle, "dcabot_media_decode_image", path),
           symbol<DcabotOpenSource>(handle, "dcabot_media_open_source", path),
           symbol<DcabotOpenFfv1Sink>(handle, "dcabot_media_open_ffv1_sink", path),
           symbol<DcabotOpenMp4Sink>(handle, "dcabot_media_open_mp4_sink", path)};
@@ -74,11 +76,19 @@ cv::Mat read_image_bgr(const std::filesystem::path& path) {
   return image;
 }
 
-std::vector<std::uint8_t> encode_image(const std::string& extension, const cv::Mat& image) {
+std::vector<std::uint8_t> encode_image(const std::string& extension, const cv::Mat& image,
+                                       const std::vector<int>& params) {
   std::vector<std::uint8_t> out;
-  if (!plugin().encode_image(extension.c_str(), image, out))
+  if (!plugin().encode_image(extension.c_str(), image, params, out))
     throw std::runtime_error(extension + " encoding failed");
   return out;
+}
+
+cv::Mat decode_image(const std::vector<std::uint8_t>& bytes) {
+  cv::Mat image;
+  if (bytes.empty()) return image;
+  plugin().decode_image(bytes, image);
+  return image;
 }
 
 std::unique_ptr<FrameSource> open_frame_source(const std::string& source, bool ffmpeg) {

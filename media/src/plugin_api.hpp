@@ -6,7 +6,8 @@
 extern "C" {
 using DcabotReadImage = bool (*)(const char* path, cv::Mat& out);
 using DcabotEncodeImage = bool (*)(const char* extension, const cv::Mat& image,
-                                   std::vector<std::uint8_t>& out);
+                                   const std::vector<int>& params, std::vector<std::uint8_t>& out);
+using DcabotDecodeImage = bool (*)(const std::vector<std::uint8_t>& bytes, cv::Mat& out);
 using DcabotOpenSource = dcabot::media::FrameSource* (*)(const char* source, bool ffmpeg);
 using DcabotOpenFfv1Sink = dcabot::media::FrameSink* (*)(const char* file, double fps, int width_px,
                                                          int height_px);

@@ -11,8 +11,8 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/draw/video.hpp"
 #include "dcabot/media/media.hpp"
-#include "dcabot/run/model.hpp"
 #include "dcabot/robot/vision.hpp"
+#include "dcabot/run/model.hpp"
 #include "dcabot/run/run.hpp"
 #include "dcabot/sim/camera.hpp"
 #include "dcabot/stream/cycle_stream.hpp"
@@ -35,15 +35,18 @@ class ShortRun : public ::testing::Test {
     delete dir_;
   }
   /// A run of `duration_s` (median 30, run 0), made on first use.
-  static fs::path run(int duration_s, bool record_sensors) {
-    const fs::path dir =
-        *dir_ / ((record_sensors ? "sensors" : "run") + std::to_string(duration_s));
+  static fs::path run(int duration_s, bool record_sensors, bool record_camera = false) {
+    const fs::path dir = *dir_ / ((record_sensors  ? "sensors"
+                                   : record_camera ? "jpeg"
+                                                   : "run") +
+                                  std::to_string(duration_s));
     if (fs::exists(dir / "run.done")) return dir;
     const experiment::RunModel model(
         config::load_config(fs::path(DCABOT_SOURCE_DIR) / "experiments.yaml",
                             {"experiment.duration_s=" + std::to_string(duration_s)}));
     experiment::RunOptions options;
     options.record_sensors = record_sensors;
+    options.record_camera = record_camera;
     experiment::run_one(model, {30, 0}, dir, options);
     return dir;
   }
@@ -120,6 +123,25 @@ TEST_F(ShortRun, RecordedImagesAreShownAndChecked) {
   EXPECT_EQ(s.mismatched, 0);
 }
 
+// A run that kept only JPEGs (run --record-camera, no sensors.bin) is drawn
+// with them, none checked (lossy): 40 frames at speed 1, and 16 at 4 fps
+// (each frame the latest JPEG at or before its time, here skipping images).
+TEST_F(ShortRun, JpegFramesAreShownAndNotChecked) {
+  const fs::path dir = run(4, false, true);
+  ASSERT_FALSE(fs::exists(dir / "sensors.bin"));
+  const VideoSummary s = make_video(dir, small("jpeg.mp4"));
+  EXPECT_EQ(s.camera, VideoSummary::Camera::jpeg);
+  EXPECT_EQ(s.frames, 40);
+  EXPECT_EQ(s.checked, 0);
+  EXPECT_EQ(frames_in(*dir_ / "jpeg.mp4"), 40);
+  VideoOptions o = small("jpeg4.mp4");
+  o.fps = 4;
+  o.png_every = 1;
+  const VideoSummary q = make_video(dir, o);
+  EXPECT_EQ(q.frames, 16);
+  ASSERT_EQ(q.stills.size(), 16u);
+}
+
 // The re-render is the run's very scene: every image the run recorded equals,
 // byte for byte, the one rendered again from its cycle's recorded true pose.
 TEST_F(ShortRun, ReRenderEqualsEveryRecordedImage) {
@@ -157,9 +179,9 @@ TEST_F(ShortRun, AWorldThatChangesIsReRenderedAtEachFramesTime) {
          "  - {t_s: 6, object: I, action: disappear}\n";
   write_file_atomic(scenario, text);
   const fs::path dir = *dir_ / "events8";
-  const experiment::RunModel model(config::load_config(
-      fs::path(DCABOT_SOURCE_DIR) / "experiments.yaml",
-      {"experiment.duration_s=8", "scenario=" + scenario.string()}));
+  const experiment::RunModel model(
+      config::load_config(fs::path(DCABOT_SOURCE_DIR) / "experiments.yaml",
+                          {"experiment.duration_s=8", "scenario=" + scenario.string()}));
   experiment::run_one(model, {30, 0}, dir, {});
   const VideoSummary s = make_video(dir, small("events.mp4"));
   EXPECT_EQ(s.checked, 80);

@@ -11,6 +11,7 @@
 #include "dcabot/dca/mcav.hpp"
 #include "dcabot/media/media.hpp"
 #include "dcabot/robot_io/antigen.hpp"
+#include "dcabot/stream/camera_jpeg.hpp"
 #include "dcabot/stream/cycle_stream.hpp"
 #include "dcabot/stream/stream_sensors.hpp"
 #include "ros1_writer.hpp"
@@ -94,9 +95,10 @@ std::vector<std::uint8_t> jpeg(const robot::CameraImage& image) {
   return media::encode_image(".jpg", bgr);
 }
 
-/// /scan, /sonar and /camera/image/compressed from sensors.bin and camera.avi.
+/// /scan, /sonar and (unless `images` is false) /camera/image/compressed from
+/// sensors.bin and camera.avi.
 void write_sensors(const fs::path& run_dir, const config::Config& c, const std::string& hash,
-                   Ros1Writer& bag) {
+                   bool images, Ros1Writer& bag) {
   experiment::RecordedDevice device(run_dir, hash);
   const config::SonarSpec& sonar = c.sensors.sonar;
   for (std::uint64_t i = 0; i < device.frames(); ++i) {
@@ -107,8 +109,16 @@ void write_sensors(const fs::path& run_dir, const config::Config& c, const std::
     for (const robot::SonarEcho& e : f.sonar)
       bag.sonar("/sonar", {e.stamp_s, e.index, e.range_m, sonar.range_min_m, sonar.range_max_m,
                            deg_to_rad(sonar.cone_deg)});
-    if (f.camera) bag.image("/camera/image/compressed", f.camera->stamp_s, "jpeg", jpeg(*f.camera));
+    if (images && f.camera)
+      bag.image("/camera/image/compressed", f.camera->stamp_s, "jpeg", jpeg(*f.camera));
   }
+}
+
+/// /camera/image/compressed from run --record-camera's JPEGs, their bytes as recorded.
+void write_jpegs(const fs::path& run_dir, Ros1Writer& bag) {
+  const experiment::JpegFrames frames(run_dir);
+  for (std::size_t i = 0; i < frames.index().size(); ++i)
+    bag.image("/camera/image/compressed", frames.index()[i].t_s, "jpeg", frames.bytes(i));
 }
 
 /// Each antigen type of the theoretical model coloured by the run's final class
@@ -155,10 +165,17 @@ ExportResult export_rosbag(const fs::path& run_dir, const fs::path& bag_file) {
     bag.transforms("/tf_static", pass.first_s, mount_transforms(c.sensors));
     const bool sensors =
         !pass.sensors_hash.empty() && fs::is_regular_file(run_dir / experiment::kSensorsFile);
+    // The recorded JPEGs when there are some (the camera's own bytes, not encoded again).
+    const bool jpegs = experiment::JpegFrames::present(run_dir);
+    if (jpegs) write_jpegs(run_dir, bag);
     if (sensors) {
-      write_sensors(run_dir, c, pass.sensors_hash, bag);
+      write_sensors(run_dir, c, pass.sensors_hash, !jpegs, bag);
       if (bag.counts().count("/camera/image/compressed") == 0)
         result.missing.push_back("the run recorded no camera images: no /camera/image/compressed");
+    } else if (jpegs) {
+      result.missing.push_back(
+          "no raw sensors (sensors.bin: record with dcabot run --record-sensors): no /scan or "
+          "/sonar");
     } else {
       result.missing.push_back(
           "no raw sensors (sensors.bin: record with dcabot run --record-sensors): no /scan, "

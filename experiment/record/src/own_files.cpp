@@ -20,6 +20,7 @@
 #include "dcabot/record/localisation_log.hpp"
 #include "dcabot/record/recorder.hpp"
 #include "dcabot/record/run_done.hpp"
+#include "dcabot/stream/camera_jpeg.hpp"
 #include "dcabot/stream/cycle_stream.hpp"
 #include "dcabot/stream/stream_sensors.hpp"
 
@@ -100,7 +101,8 @@ const std::vector<std::string>& run_file_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n{"config.yaml",     "fpfn.csv",   "fpfn_truepose.csv", "events.csv",
                                kLocalisationFile, kSensorsFile, kCameraFile,         kRunDoneFile,
-                               kRunPartialFile,   kErrorFile,   "camera.part.avi"};
+                               kRunPartialFile,   kErrorFile,   "camera.part.avi",   kJpegFile,
+                               kJpegIndexFile};
     for (const char* f : kRecordedFiles) n.emplace_back(f);
     return n;
   }();

@@ -16,6 +16,7 @@
 #include "dcabot/common/hash.hpp"
 #include "dcabot/record/own_files.hpp"
 #include "dcabot/record/run_coverage.hpp"
+#include "dcabot/stream/camera_jpeg.hpp"
 #include "dcabot/stream/part_file.hpp"
 #include "dcabot/stream/stream_sensors.hpp"
 
@@ -166,6 +167,10 @@ RunSummary mark_run(const fs::path& dir, const analysis::TheoreticalModel& theor
   if (sensors) {
     files.emplace_back(kSensorsFile);
     if (fs::exists(dir / kCameraFile)) files.emplace_back(kCameraFile);
+  }
+  if (fs::exists(dir / kJpegFile)) {  // --record-camera; a default run's run.done is as before
+    files.emplace_back(kJpegFile);
+    files.emplace_back(kJpegIndexFile);
   }
   std::string head;
   if (partial) {

@@ -19,6 +19,7 @@
 #include "dcabot/run/model.hpp"
 #include "dcabot/run/run_loop.hpp"
 #include "dcabot/sim/sim_device.hpp"
+#include "dcabot/stream/camera_jpeg.hpp"
 #include "dcabot/stream/stream_sensors.hpp"
 
 namespace dcabot::experiment {
@@ -81,6 +82,8 @@ RunSummary record(const RunModel& model, const config::Config& c, const RunKey& 
     header.sensors_hash = stream_config_hash(c, ReplayLevel::sensors);
     sensors.emplace(dir, header.sensors_hash);
   }
+  std::optional<JpegRecorder> jpegs;
+  if (options.record_camera) jpegs.emplace(dir);
   Recorder recorder(c, dir, header, model.theory(c), model.truth_epochs(c), model.event_truths(c));
   const std::uint64_t cycles = run_cycles(c);
   try {
@@ -88,11 +91,13 @@ RunSummary record(const RunModel& model, const config::Config& c, const RunKey& 
         *handle.device, controller_step(controller), cycles,
         [&](const robot::SensorFrame& frame, const robot::CycleRecord& record) {
           if (sensors) sensors->frame(frame);
+          if (jpegs && frame.camera) jpegs->image(*frame.camera);
           recorder.cycle(frame, record);
         },
         hooks);
   } catch (const std::exception& e) {
     if (sensors) sensors->abandon();
+    if (jpegs) jpegs->abandon();
     recorder.abandon();
     write_error(dir, e.what(), recorder.recording(), cycles);
     throw;
@@ -102,6 +107,7 @@ RunSummary record(const RunModel& model, const config::Config& c, const RunKey& 
   Recording recording = recorder.finish(collisions);
   recording.device = device_lines(handle);
   if (sensors) sensors->finish();
+  if (jpegs) jpegs->finish();
   return mark_run(dir, model.theory(c), c, recording, collisions, seeds, header.ground_truth,
                   options.record_sensors);
 }

@@ -237,3 +237,56 @@ TEST(RosbagExport, ARunWithoutRawSensorsExportsWhatItHasAndSaysWhatIsMissing) {
 
 }  // namespace
 }  // namespace dcabot::bag
+
+namespace dcabot::bag {
+namespace {
+
+// A run with --record-camera and no raw sensors: /camera/image/compressed has
+// one message per row of camera_frames.csv (read here by hand), stamped with
+// its t_s, format "jpeg", its data the recorded bytes exactly; /scan and
+// /sonar are named missing.
+TEST(RosbagExport, RecordedJpegsAreTheCompressedImagesAsRecorded) {
+  const ExportedRun& run = exported_run(3.0, false, true);
+  std::ifstream index(run.dir + "/camera_frames.csv");
+  std::ifstream data_file(run.dir + "/camera.mjpeg", std::ios::binary);
+  const std::string data((std::istreambuf_iterator<char>(data_file)),
+                         std::istreambuf_iterator<char>());
+  std::string line;
+  std::getline(index, line);
+  ASSERT_EQ(line, "t_s,offset,bytes");
+  struct Row {
+    double t_s;
+    std::size_t offset, bytes;
+  };
+  std::vector<Row> rows;
+  while (std::getline(index, line)) {
+    Row r{};
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%zu,%zu", &r.t_s, &r.offset, &r.bytes), 3);
+    rows.push_back(r);
+  }
+  ASSERT_EQ(rows.size(), 30u);  // 10 Hz for 3 s
+  rosbag::Bag bag(run.bag, rosbag::bagmode::Read);
+  std::size_t i = 0;
+  for (const rosbag::MessageInstance& m :
+       rosbag::View(bag, rosbag::TopicQuery("/camera/image/compressed"))) {
+    const auto image = m.instantiate<sensor_msgs::CompressedImage>();
+    ASSERT_TRUE(image);
+    ASSERT_LT(i, rows.size());
+    EXPECT_EQ(image->format, "jpeg");
+    EXPECT_EQ(image->header.frame_id, "camera");
+    EXPECT_NEAR(image->header.stamp.toSec(), rows[i].t_s, 1e-9);
+    const std::string expected = data.substr(rows[i].offset, rows[i].bytes);
+    ASSERT_EQ(image->data.size(), expected.size()) << "message " << i;
+    EXPECT_TRUE(std::equal(image->data.begin(), image->data.end(), expected.begin(),
+                           [](std::uint8_t a, char b) { return a == std::uint8_t(b); }))
+        << "message " << i;
+    ++i;
+  }
+  EXPECT_EQ(i, rows.size());
+  EXPECT_EQ(run.messages.at("/camera/image/compressed"), rows.size());
+  ASSERT_EQ(run.missing.size(), 1u);
+  EXPECT_NE(run.missing[0].find("no /scan or /sonar"), std::string::npos) << run.missing[0];
+}
+
+}  // namespace
+}  // namespace dcabot::bag

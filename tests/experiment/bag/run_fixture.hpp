@@ -18,7 +18,8 @@ struct ExportedRun {
 };
 
 /// A `duration_s` run of experiments.yaml (M030, run 0), with or without its raw
-/// sensors, exported to DIR/run.bag. Made once per process and argument pair.
-const ExportedRun& exported_run(double duration_s, bool record_sensors);
+/// sensors and its JPEGs (--record-camera), exported to DIR/run.bag. Made once
+/// per process and arguments.
+const ExportedRun& exported_run(double duration_s, bool record_sensors, bool record_camera = false);
 
 }  // namespace dcabot::bag::testing

@@ -4,10 +4,12 @@
 // The run's cycles come from stream.bin (its exact doubles), the classes from
 // presentations.csv and the theoretical model of the run's config.yaml. The
 // camera images: a run made with `run --record-sensors` (a simulated or a
-// real robot's) kept them in camera.avi, and those are shown; otherwise a
-// simulated run's images are rendered again from the recorded true pose in the
-// run's own scene. Either way vision's pink area of the image shown is
-// compared with the area_px the run recorded.
+// real robot's) kept them in camera.avi, and those are shown; else a run made
+// with `run --record-camera` kept them as JPEGs (camera.mjpeg), and each cycle
+// shows the latest one at or before its time; otherwise a simulated run's
+// images are rendered again from the recorded true pose in the run's own
+// scene. Vision's pink area of the image shown is compared with the area_px
+// the run recorded, except on JPEG frames (lossy: not the pixels vision saw).
 //
 // Frames: step = speed / fps seconds of run time per frame; frame k (0-based)
 // shows the first cycle at or after from + (k + 1) * step, for k + 1 up to
@@ -54,7 +56,9 @@ struct VideoSummary {
   long mismatched{0};
   std::optional<double> first_mismatch_t_s;
   /// Where the images came from.
-  enum class Camera { none, rerendered, recorded } camera{Camera::none};
+  /// jpeg: run --record-camera's camera.mjpeg (no sensors.bin), never
+  /// checked (JPEG is lossy: its pink area is not the one vision measured).
+  enum class Camera { none, rerendered, recorded, jpeg } camera{Camera::none};
   std::vector<std::filesystem::path> stills;
 };
 

@@ -31,8 +31,15 @@ inline constexpr double kMaxImagePixels = 16777216;
 /// ..."), or "" (a PNG within the bounds, or not a PNG).
 std::string image_size_problem(const std::filesystem::path& path);
 
-/// cv::imencode(extension, image): ".png", ".jpg"...; std::runtime_error if it fails.
-std::vector<std::uint8_t> encode_image(const std::string& extension, const cv::Mat& image);
+/// cv::imencode(extension, image, params): ".png", ".jpg"...; `params` are
+/// cv::ImwriteFlags pairs (e.g. {cv::IMWRITE_JPEG_QUALITY, 100}, whose value is 1);
+/// std::runtime_error if it fails.
+std::vector<std::uint8_t> encode_image(const std::string& extension, const cv::Mat& image,
+                                       const std::vector<int>& params = {});
+
+/// cv::imdecode(bytes, cv::IMREAD_COLOR): 8-bit BGR, or an empty Mat if the
+/// bytes are not an image.
+cv::Mat decode_image(const std::vector<std::uint8_t>& bytes);
 
 /// Frames from a cv::VideoCapture: a device index ("0"), a file or a URL.
 class FrameSource {

@@ -4,7 +4,9 @@
 // Topics (README, "A run in ROS tools"): /odom, /ground_truth, /tf, /tf_static,
 // /dca/signals, /dca/antigen_map from stream.bin, presentations.csv and the
 // theoretical model; /scan, /sonar and /camera/image/compressed from the raw
-// sensors of a run made with --record-sensors (sensors.bin, camera.avi).
+// sensors of a run made with --record-sensors (sensors.bin, camera.avi); the
+// camera's from the JPEGs of --record-camera instead whenever the folder has
+// them (camera.mjpeg: the bytes as recorded, not encoded again).
 #include <cstdint>
 #include <filesystem>
 #include <map>

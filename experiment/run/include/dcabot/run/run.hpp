@@ -40,6 +40,9 @@ struct RunOptions {
   /// `dcabot run --record-sensors`: also keep the raw sensors (sensors.bin,
   /// camera.avi) so vision and signals can be replayed (experiment/stream/STREAM-FORMAT.md).
   bool record_sensors{false};
+  /// `dcabot run --record-camera`: also keep every camera image as a JPEG
+  /// (camera.mjpeg and its index camera_frames.csv; experiment/stream camera_jpeg.hpp).
+  bool record_camera{false};
   /// The run's seeds instead of run_seeds(config, key) (training runs: train.hpp).
   std::optional<RunSeeds> seeds;
 };
