@@ -73,6 +73,20 @@ TEST(Media, EncodedPngDecodesToTheSamePixels) {
   EXPECT_THROW(encode_image(".no-such-format", image), std::exception);
 }
 
+// decode_image gives imdecode's pixels (through the plugin), an empty Mat for
+// bytes that are no image; a lower JPEG quality (the params) gives fewer bytes.
+TEST(Media, DecodeImageIsImdecodeAndJpegQualityIsPassedOn) {
+  const cv::Mat image = pattern(CV_8U, 3);
+  const std::vector<std::uint8_t> png = encode_image(".png", image);
+  EXPECT_TRUE(same_pixels(decode_image(png), image));
+  const std::vector<std::uint8_t> jpeg = encode_image(".jpg", image);
+  EXPECT_TRUE(same_pixels(decode_image(jpeg), cv::imdecode(jpeg, cv::IMREAD_COLOR)));
+  EXPECT_EQ(encode_image(".jpg", image, {cv::IMWRITE_JPEG_QUALITY, 95}), jpeg);  // the default
+  EXPECT_LT(encode_image(".jpg", image, {cv::IMWRITE_JPEG_QUALITY, 20}).size(), jpeg.size());
+  EXPECT_TRUE(decode_image({1, 2, 3, 4}).empty());
+  EXPECT_TRUE(decode_image({}).empty());
+}
+
 TEST(Media, AnFfv1VideoGivesBackTheFramesItWasGiven) {
   const fs::path file = temp_file("frames.avi");
   std::vector<cv::Mat> frames;
