@@ -32,7 +32,7 @@ stream="$root/experiment/stream/src"
     "$here/mlp_model_fuzz.cpp" "$classify/mlp.cpp" "$classify/mlp_file.cpp" "$classify/mlp_text.cpp" \
     "$here/fuzzy_rules_fuzz.cpp" "$classify/fuzzy.cpp" \
     "$here/stream_header_fuzz.cpp" "$stream/cycle_stream.cpp" "$stream/blocks.cpp" \
-    "$stream/part_file.cpp" "$root/robot/src/cycle_record.cpp"; do
+    "$stream/part_file.cpp" "$root/robot/src/cycle_record.cpp" "$root/robot/src/schedule.cpp"; do
     echo "$f"
   done
 } | xargs -P "$jobs" -I{} sh -c 'f="$1"; o="$2/obj/$(echo "$f" | tr / _).o"
@@ -54,7 +54,8 @@ clang++ $flags "$(obj "$here/fuzzy_rules_fuzz.cpp")" "$(obj "$classify/fuzzy.cpp
   -o "$out/fuzzy_rules_fuzz"
 clang++ $flags "$(obj "$here/stream_header_fuzz.cpp")" "$(obj "$stream/cycle_stream.cpp")" \
   "$(obj "$stream/blocks.cpp")" "$(obj "$stream/part_file.cpp")" \
-  "$(obj "$root/robot/src/cycle_record.cpp")" $loader -lyaml-cpp -lfmt \
+  "$(obj "$root/robot/src/cycle_record.cpp")" "$(obj "$root/robot/src/schedule.cpp")" $loader \
+  -lyaml-cpp -lfmt \
   -o "$out/stream_header_fuzz"
 
 # Seeds: the worked examples of ARCOS.md (SYNC0/PULSE, ENABLE 1, VEL -100),
