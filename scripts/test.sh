@@ -12,8 +12,11 @@ stage() { echo; echo "=== $* ($(( $(date +%s) - started )) s)"; }
 stage "installing packages"
 "$root/scripts/install-deps.sh" --tests
 
-stage "building (Release, -Werror)"
-"$root/scripts/build.sh" "$root/build-ci" -DDCABOT_WERROR=ON -DDCABOT_BUILD_BENCH=ON
+stage "building (Release, -Werror, unity batches as the main job builds)"
+# The libraries in unity batches (cmake/Unity.cmake), as scripts/run-paper.sh
+# builds them, so the suite tests what users run; the sanitizer build below
+# stays file by file, so both ways are compiled with -Werror.
+"$root/scripts/build.sh" "$root/build-ci" -DDCABOT_WERROR=ON -DDCABOT_BUILD_BENCH=ON -DDCABOT_UNITY=ON
 
 stage "running the test suite"
 ctest --test-dir "$root/build-ci" --output-on-failure -j 2 --timeout 600
