@@ -3,10 +3,10 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
 #include <sstream>
 
 #include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
 
 namespace dcabot::classify::detail {
 namespace {
@@ -58,11 +58,11 @@ std::string read_model_file(const std::filesystem::path& file) {
     throw InputError(file.string() + ": " + std::to_string(bytes) +
                      " bytes is larger than any MLP model (at most " +
                      std::to_string(kMaxModelBytes) + ")");
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw InputError(file.string() + ": cannot read the MLP model");
-  return text.str();
+  try {
+    return read_file(file);
+  } catch (const std::runtime_error&) {
+    throw InputError(file.string() + ": cannot read the MLP model");
+  }
 }
 
 void check_model_text(const std::string& text, const std::string& name) {
