@@ -33,8 +33,8 @@ class Shape final : public YAML::EventHandler {
     node(false);
   }
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/,
-                  YAML::anchor_t /*anchor*/, YAML::EmitterStyle::value /*style*/) override {
+  void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                  YAML::EmitterStyle::value /*style*/) override {
     node(true);
   }
   void OnMapEnd() override {}
@@ -72,9 +72,9 @@ void check_model_text(const std::string& text, const std::string& name) {
   std::string first = text.substr(0, eol);
   if (!first.empty() && first.back() == '\r') first.pop_back();
   if (first != header)
-    throw InputError(located(name, 1, 1, "",
-                             "an MLP model opens with the line " + header +
-                                 " (the file dcabot train writes)"));
+    throw InputError(
+        located(name, 1, 1, "",
+                "an MLP model opens with the line " + header + " (the file dcabot train writes)"));
   if (text.find('\0') != std::string::npos)
     throw InputError(located(name, 0, 0, "", "a NUL byte: an MLP model is a YAML text file"));
   // The header line blanked, so that yaml-cpp's lines are the file's lines.
@@ -90,8 +90,8 @@ void check_model_text(const std::string& text, const std::string& name) {
       throw InputError(located(name, shape.second_line, 0, "",
                                "expected one YAML document, the model's fields"));
   } catch (const YAML::Exception& e) {
-    throw InputError(located(name, e.mark.line + 1, e.mark.column + 1, "",
-                             "not well-formed YAML: " + e.msg));
+    throw InputError(
+        located(name, e.mark.line + 1, e.mark.column + 1, "", "not well-formed YAML: " + e.msg));
   }
   if (!shape.mapping)
     throw InputError(located(name, 0, 0, "", "expected a mapping of the model's fields"));

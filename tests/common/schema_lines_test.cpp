@@ -73,8 +73,8 @@ TEST(SchemaLines, WritesEveryKeyInVisitOrderAndNestedKeysFlat) {
 }
 
 TEST(SchemaLines, ReadsBackWhatItWroteExactly) {
-  const Sample s{.name = "", .period_s = 0.30000000000000004, .inner = {10, 42}, .flag = true,
-                 .extra = 9};
+  const Sample s{
+      .name = "", .period_s = 0.30000000000000004, .inner = {10, 42}, .flag = true, .extra = 9};
   const Sample back = read(written(s));
   EXPECT_EQ(back.name, "");
   EXPECT_EQ(back.period_s, 0.30000000000000004);  // the shortest exact text, not rounded
@@ -89,14 +89,16 @@ TEST(SchemaLines, ReadsBackWhatItWroteExactly) {
 
 TEST(SchemaLines, EachRefusalNamesTheFileAndTheKey) {
   const std::string ok = "name: a\nperiod_s: 1\ncount: 2\nseed: 5\n";
-  EXPECT_EQ(refusal("name: a\nperiod_s: 1\nseed: 5\n"), "x.bin: test header: header has no 'count'");
+  EXPECT_EQ(refusal("name: a\nperiod_s: 1\nseed: 5\n"),
+            "x.bin: test header: header has no 'count'");
   EXPECT_EQ(refusal("name: a\nperiod_s: 0\ncount: 2\nseed: 5\n"),
             "x.bin: test header: period_s: expected a number above 0 s, got 0");
   EXPECT_EQ(refusal("name: a\nperiod_s: 1\ncount: 11\nseed: 5\n"),
             "x.bin: test header: count: expected an integer in 0..10, got 11");
   EXPECT_EQ(refusal("name: a\nperiod_s: 1\ncount: 2\nseed: -5\n"),
             "x.bin: test header: seed: not an integer: -5");
-  EXPECT_EQ(refusal(ok + "flag: yes\n"), "x.bin: test header: flag: expected true or false, got yes");
+  EXPECT_EQ(refusal(ok + "flag: yes\n"),
+            "x.bin: test header: flag: expected true or false, got yes");
   EXPECT_EQ(refusal(ok + "flag: true\n"), "x.bin: test header: header has no 'extra'");
   EXPECT_EQ(read(ok + "extra: 3\n").extra, 0U);  // not read without flag: true
   EXPECT_EQ(refusal("name: a\nperiod_s: 100\ncount: 2\nseed: 5\n"),

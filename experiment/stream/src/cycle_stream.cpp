@@ -10,12 +10,12 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/hash.hpp"
+#include "dcabot/common/schema_lines.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/robot/behaviours.hpp"
 #include "dcabot/stream/blocks.hpp"
 #include "dcabot/stream/part_file.hpp"
 #include "stream_binary.hpp"
-#include "dcabot/common/schema_lines.hpp"
 #include "stream_header.hpp"
 
 namespace dcabot::experiment {

@@ -140,7 +140,8 @@ class LineReader : public ArchiveBase<LineReader> {
       v = lines_.f64(key);
       in_range(v, key, f);
     } else {
-      static_assert(std::is_same_v<T, std::uint64_t>, "a line file holds bool, int, u64, double, text");
+      static_assert(std::is_same_v<T, std::uint64_t>,
+                    "a line file holds bool, int, u64, double, text");
       v = lines_.u64(key);
     }
   }

@@ -94,7 +94,8 @@ void visit(A& a, StreamHeader& h) {
   a(h.source, "source", {.help = "sim or p3dx"});
   a(h.scenario, "scenario", {.help = "the scenario's name"});
   a(h.config_hash, "config_hash", {.help = "stream_config_hash of the run"});
-  a(h.sensors_hash, "sensors_hash", {.help = "the sensors-level hash (--record-sensors), or empty"});
+  a(h.sensors_hash, "sensors_hash",
+    {.help = "the sensors-level hash (--record-sensors), or empty"});
   a(h.experiment_seed, "experiment_seed", {});
   a(h.key.median, "median", {.range = {0, 2147483647}});
   a(h.key.run, "run", {.range = {0, 2147483647}});
