@@ -61,19 +61,21 @@ void LocalisationLog::cycle(const config::Pose2& truth, const robot::CycleRecord
 }
 
 namespace {
-std::string pose_errors_text(const PoseErrors& e) {
-  return fmt::format(
-      "{{position_rmse_m: {}, position_max_m: {}, heading_rmse_deg: {}, final_position_error_m: "
-      "{}, final_heading_error_deg: {}}}",
-      format_fixed(e.position_rmse_m, 5), format_fixed(e.position_max_m, 5),
-      format_fixed(e.heading_rmse_deg, 3), format_fixed(e.final_position_m, 5),
-      format_fixed(e.final_heading_deg, 3));
+DonePoseErrors done_errors(const PoseErrors& e) {
+  return {e.position_rmse_m, e.position_max_m, e.heading_rmse_deg, e.final_position_m,
+          e.final_heading_deg};
 }
 }  // namespace
 
+DoneLocalisationErrors done_localisation(const char* method, const LocalisationErrors& errors) {
+  return {method, done_errors(errors.estimate), done_errors(errors.dead_reckoning)};
+}
+
 std::string localisation_done_lines(const char* method, const LocalisationErrors& errors) {
-  return fmt::format("localisation_method: {}\nlocalisation: {}\ndead_reckoning: {}\n", method,
-                     pose_errors_text(errors.estimate), pose_errors_text(errors.dead_reckoning));
+  DoneLocalisationErrors done = done_localisation(method, errors);
+  schema::MapWriter out;
+  visit(out, done);
+  return out.text;
 }
 
 }  // namespace dcabot::experiment

@@ -29,7 +29,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The names listed under `files:` in dir/marker (run.done, run.partial), if any.
+/// The names listed under `files:` in dir/marker (run.done, run.partial), if
+/// any. Not read_run_done on purpose: a damaged marker's names still count as
+/// the run's, so --force never removes a file a run.done listed.
 std::vector<std::string> listed_files(const fs::path& marker) {
   std::vector<std::string> out;
   std::error_code ec;

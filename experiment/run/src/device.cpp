@@ -1,7 +1,5 @@
 #include "dcabot/run/device.hpp"
 
-#include <fmt/format.h>
-
 #include "dcabot/p3dx/p3dx_device.hpp"
 #include "dcabot/sim/sim_device.hpp"
 
@@ -21,10 +19,10 @@ DeviceHandle make_device(const config::Config& c, std::uint64_t world_seed) {
   return handle;
 }
 
-std::string device_lines(const DeviceHandle& handle) {
-  if (!handle.p3dx) return {};
-  return fmt::format("robot_model: {}\nrobot_model_from: {}\n", handle.p3dx->model().name,
-                     handle.p3dx->model_from_robot() ? "SYNC2" : "p3dx.model");
+std::optional<DoneDevice> device_done(const DeviceHandle& handle) {
+  if (!handle.p3dx) return std::nullopt;
+  return DoneDevice{std::string(handle.p3dx->model().name),
+                    handle.p3dx->model_from_robot() ? "SYNC2" : "p3dx.model"};
 }
 
 }  // namespace dcabot::experiment

@@ -105,7 +105,7 @@ RunSummary record(const RunModel& model, const config::Config& c, const RunKey& 
   recorder.final_presentations(controller.finish(c.experiment.duration_s));
   const int collisions = handle.sim ? handle.sim->collision_count() : 0;
   Recording recording = recorder.finish(collisions);
-  recording.device = device_lines(handle);
+  recording.device = device_done(handle);
   if (sensors) sensors->finish();
   if (jpegs) jpegs->finish();
   return mark_run(dir, model.theory(c), c, recording, collisions, seeds, header.ground_truth,

@@ -48,7 +48,10 @@ std::string merge_problem(const fs::path& dir, const fs::path& folder,
   }
   const fs::path run_dir = dir / folder;
   if (!fs::exists(run_dir)) return "missing";
-  if (const RunCheck check = verify_run(run_dir); !check) return check.problem;
+  if (const RunCheck check = verify_run(run_dir); !check) {
+    if (check.malformed) throw InputError(run_dir.string() + "/" + check.problem);
+    return check.problem;
+  }
   if (read_file(run_dir / "config.yaml") != config_yaml)
     return "config.yaml: made with a different configuration";
   return run_identity_problem(run_dir, config, key);  // not a copy of another run

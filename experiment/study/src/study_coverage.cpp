@@ -43,8 +43,7 @@ class FromFiles {
  private:
   std::optional<analysis::AreaCoverage> area(const Cell& cell, const fs::path& run_dir) {
     const fs::path done = run_dir / kRunDoneFile;
-    if (fs::is_regular_file(done) &&
-        read_file(done).find("\nground_truth: true\n") == std::string::npos)
+    if (fs::is_regular_file(done) && !read_run_done(done).ground_truth)
       return std::nullopt;  // a real robot's "true" pose is its dead-reckoned one
     if (!worlds_.count(cell.model))
       worlds_.emplace(cell.model, analysis::make_world(cell.config.scenario));

@@ -5,10 +5,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <sstream>
+#include <cstdint>
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
+#include "dcabot/record/run_done_file.hpp"
 #include "dcabot/tools/train.hpp"
 
 namespace dcabot::experiment {
@@ -77,17 +78,6 @@ void check_stream_header(const StreamHeader& h, const config::Config& c, const s
 
 namespace {
 
-/// run.done's `seeds:` and `ground_truth:` lines, as they were written.
-std::string done_lines(const fs::path& done, std::string& ground_truth) {
-  std::istringstream lines(read_file(done));
-  std::string line, seeds;
-  while (std::getline(lines, line)) {
-    if (line.rfind("seeds: ", 0) == 0) seeds = line.substr(7);
-    if (line.rfind("ground_truth: ", 0) == 0) ground_truth = line.substr(14);
-  }
-  return seeds;
-}
-
 std::string identity_problem(const fs::path& dir, const config::Config& c, const RunKey& key) {
   const fs::path stream = dir / kStreamFile;
   const StreamHeader h = CycleStreamReader(stream).header();
@@ -105,18 +95,19 @@ std::string identity_problem(const fs::path& dir, const config::Config& c, const
         "median {} has {}, {}, {}",
         stream.string(), h.seeds.world, h.seeds.behaviour, h.seeds.dca, key.run, key.median,
         want.world, want.behaviour, want.dca);
-  std::string ground_truth;
-  const std::string seeds = done_lines(dir / kRunDoneFile, ground_truth);
-  const std::string stream_seeds = fmt::format("{{world: {}, behaviour: {}, dca: {}}}",
-                                               h.seeds.world, h.seeds.behaviour, h.seeds.dca);
-  // Either line may be absent from an older dcabot's run.done: then the stream decides.
-  if (!seeds.empty() && seeds != stream_seeds)
-    return fmt::format("{}: seeds: {}, but {} was recorded with {}", (dir / kRunDoneFile).string(),
-                       seeds, kStreamFile, stream_seeds);
-  if (!ground_truth.empty() && ground_truth != (h.ground_truth ? "true" : "false"))
-    return fmt::format("{}: ground_truth: {}, but {}'s header says {}",
-                       (dir / kRunDoneFile).string(), ground_truth, kStreamFile,
-                       h.ground_truth ? "true" : "false");
+  const fs::path done_file = dir / kRunDoneFile;
+  const RunDone done = read_run_done(done_file);
+  const auto seeds_text = [](std::uint64_t world, std::uint64_t behaviour, std::uint64_t dca) {
+    return fmt::format("{{world: {}, behaviour: {}, dca: {}}}", world, behaviour, dca);
+  };
+  const DoneSeeds& s = done.seeds;
+  if (s.world != h.seeds.world || s.behaviour != h.seeds.behaviour || s.dca != h.seeds.dca)
+    return fmt::format("{}: seeds: {}, but {} was recorded with {}", done_file.string(),
+                       seeds_text(s.world, s.behaviour, s.dca), kStreamFile,
+                       seeds_text(h.seeds.world, h.seeds.behaviour, h.seeds.dca));
+  if (done.ground_truth != h.ground_truth)
+    return fmt::format("{}: ground_truth: {}, but {}'s header says {}", done_file.string(),
+                       done.ground_truth, kStreamFile, h.ground_truth);
   return {};
 }
 

@@ -130,58 +130,75 @@ TEST(RunCoverage, WithoutATruePoseTheAreaIsNotKnown) {
   fs::remove_all(dir);
 }
 
+/// A whole run.done (today's layout) with `coverage` as its coverage lines (line 9 on).
+std::string run_done_with(const std::string& coverage) {
+  return "cycles: 1\npresentations: 0\nantigen_types: 0\ncollisions: 0\nground_truth: true\n"
+         "final_fp_rate: undefined\nfinal_fn_rate: undefined\n"
+         "seeds: {world: 1, behaviour: 2, dca: 3}\n" +
+         coverage + "files:\n  config.yaml: {bytes: 0, fnv1a64: cbf29ce484222325}\n";
+}
+
 TEST(RunCoverage, LinesRoundTrip) {
   RunDoneCoverage c;
   c.area = analysis::AreaCoverage{27889, 17600, 0.025};
   c.types = {427, 123, 2, 84, 30};
-  const auto back = parse_coverage_lines("cycles: 1\n" + coverage_lines(c) + "files:\n", "x");
-  ASSERT_TRUE(back && back->area);
-  EXPECT_EQ(back->area->free_cells, 27889U);
-  EXPECT_EQ(back->area->visited_cells, 17600U);
-  EXPECT_EQ(back->area->cell_m, 0.025);
-  EXPECT_EQ(back->types.model_types, 427U);
-  EXPECT_EQ(back->types.presented_types, 123U);
-  EXPECT_EQ(back->types.outside_types, 2U);
-  EXPECT_EQ(back->types.anomalous_types, 84U);
-  EXPECT_EQ(back->types.presented_anomalous, 30U);
+  // An older run.done has neither line.
+  RunDone done = parse_run_done(run_done_with(""), "x");
+  EXPECT_FALSE(done.coverage);
+  done.coverage = done_coverage(c);
+  const RunDone read = parse_run_done(run_done_text(done), "x");
+  ASSERT_TRUE(read.coverage);
+  const RunDoneCoverage back = run_done_coverage(*read.coverage);
+  ASSERT_TRUE(back.area);
+  EXPECT_EQ(back.area->free_cells, 27889U);
+  EXPECT_EQ(back.area->visited_cells, 17600U);
+  EXPECT_EQ(back.area->cell_m, 0.025);
+  EXPECT_EQ(back.types.model_types, 427U);
+  EXPECT_EQ(back.types.presented_types, 123U);
+  EXPECT_EQ(back.types.outside_types, 2U);
+  EXPECT_EQ(back.types.anomalous_types, 84U);
+  EXPECT_EQ(back.types.presented_anomalous, 30U);
   c.area.reset();
-  const auto none = parse_coverage_lines(coverage_lines(c), "x");
-  ASSERT_TRUE(none);
-  EXPECT_FALSE(none->area);
-  EXPECT_EQ(none->types.presented_types, 123U);
-  // An older run.done has neither line; the manifest's lines are not read.
-  EXPECT_FALSE(parse_coverage_lines("cycles: 1\nfiles:\n  coverage_area: {x}\n", "x"));
+  done.coverage = done_coverage(c);
+  const RunDone none = parse_run_done(run_done_text(done), "x");
+  ASSERT_TRUE(none.coverage);
+  EXPECT_FALSE(none.coverage->area);
+  EXPECT_EQ(none.coverage->types.presented, 123U);
 }
 
 TEST(RunCoverage, MalformedLinesNameTheLineAndKey) {
   const std::string types =
       "coverage_types: {presented: 3, outside: 1, model: 5, anomalous_presented: 2, anomalous: "
       "3}\n";
-  auto error = [](const std::string& text) {
+  auto error = [](const std::string& coverage) {
     try {
-      parse_coverage_lines(text, "r/run.done");
+      parse_run_done(run_done_with(coverage), "r/run.done");
     } catch (const InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
-  EXPECT_EQ(error("a: 1\n" + types), "r/run.done: coverage_area: missing (it has coverage_types)");
-  EXPECT_EQ(error("a: 1\ncoverage_area: {visited_cells: 7, free_cells: x, cell_m: 0.03, "
+  EXPECT_EQ(error(types), "r/run.done:10:1: coverage_area: missing (it has coverage_types)");
+  EXPECT_EQ(error("coverage_area: {visited_cells: 7, free_cells: x, cell_m: 0.03, "
                   "fraction: 0.700000}\n" +
                   types),
-            "r/run.done:2:47: coverage_area.free_cells: expected a number, got 'x'");
+            "r/run.done:9:47: coverage_area.free_cells: expected an integer, got 'x'");
   EXPECT_EQ(error("coverage_area: {visited_cells: 7, free_cells: 10, cell_m: 0.03, "
                   "fraction: 0.500000}\n" +
                   types),
-            "r/run.done:1:75: coverage_area.fraction: 0.500000 is not visited_cells / free_cells "
+            "r/run.done:9:75: coverage_area.fraction: 0.500000 is not visited_cells / free_cells "
             "(0.700000)");
+  EXPECT_EQ(error("coverage_area: {visited_cells: 11, free_cells: 10, cell_m: 0.03, "
+                  "fraction: 1.100000}\n" +
+                  types),
+            "r/run.done:9:16: coverage_area: more cells visited than free");
   EXPECT_EQ(error("coverage_area: {visited: 7}\n" + types),
-            "r/run.done:1:17: coverage_area: expected 'visited_cells' here");
+            "r/run.done:9:17: coverage_area.visited: unknown key");
   EXPECT_EQ(error("coverage_area: none\ncoverage_types: {presented: 6, outside: 1, model: 5, "
                   "anomalous_presented: 2, anomalous: 3}\n"),
-            "r/run.done:2:17: coverage_types: a count exceeds the one it is part of");
+            "r/run.done:10:17: coverage_types: a count exceeds the one it is part of");
   EXPECT_EQ(error("coverage_area: none\n" + types + types),
-            "r/run.done:3:1: coverage_types: given twice");
+            "r/run.done:11:1: coverage_types: given twice");
 }
 
 }  // namespace

@@ -94,6 +94,13 @@ struct Field {
   /// Line files only: the key is left out (not written, not read: it keeps
   /// its value), for a key that only some files have, as the data decides.
   bool omit{false};
+  /// Mapping files (schema_mapping.hpp) only: a number written with this many
+  /// decimals (format_fixed); -1: the shortest exact text.
+  int decimals{-1};
+  /// Mapping files only: an integer written as 16 hexadecimal digits.
+  bool hex{false};
+  /// Mapping files only: an absent optional section is written `key: none  # note`.
+  const char* note{""};
 };
 
 /// One name of an enum: `a.choice(p.variant, "variant", kVariants, {...})`.

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dcabot/config/scenario.hpp"
+#include "dcabot/record/run_done_file.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/stream/part_file.hpp"
 
@@ -66,7 +67,9 @@ class LocalisationLog {
   std::string row_;
 };
 
-/// run.done's lines for `errors` ("localisation: {...}", "dead_reckoning: {...}").
+/// run.done's localisation_method and errors (run_done_file.hpp).
+DoneLocalisationErrors done_localisation(const char* method, const LocalisationErrors& errors);
+/// Their lines ("localisation_method: mcl", "localisation: {...}", "dead_reckoning: {...}").
 std::string localisation_done_lines(const char* method, const LocalisationErrors& errors);
 
 }  // namespace dcabot::experiment

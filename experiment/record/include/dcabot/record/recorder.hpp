@@ -24,6 +24,7 @@
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/record/localisation_log.hpp"
+#include "dcabot/record/run_done_file.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/robot_io/device.hpp"
 #include "dcabot/stream/cycle_stream.hpp"
@@ -43,9 +44,9 @@ inline constexpr const char* kRecordedFiles[] = {"signals.csv", "trajectory.csv"
 struct Recording {
   std::uint64_t cycles{0};
   std::uint64_t presentations{0};
-  std::uint64_t antigen_types{0};  ///< distinct antigen presented (the robot's)
-  double last_t_s{0};              ///< time of the last cycle recorded
-  std::string device;              ///< run.done's device lines (device_lines), or ""
+  std::uint64_t antigen_types{0};    ///< distinct antigen presented (the robot's)
+  double last_t_s{0};                ///< time of the last cycle recorded
+  std::optional<DoneDevice> device;  ///< run.done's device lines (device_done): a real robot's
   /// Localisation errors (localisation.csv written): a localiser other than
   /// dead reckoning, and ground truth.
   std::optional<LocalisationErrors> localisation;

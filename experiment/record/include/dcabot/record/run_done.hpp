@@ -11,6 +11,7 @@
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
 #include "dcabot/record/recorder.hpp"
+#include "dcabot/record/run_done_file.hpp"
 #include "dcabot/stream/run_key.hpp"
 
 namespace dcabot::experiment {
@@ -27,6 +28,9 @@ inline constexpr const char* kErrorFile = "error.txt";
 /// Whether a folder's files are the ones its run.done lists.
 struct RunCheck {
   std::string problem;  ///< empty: whole and finished; else what is wrong, naming the file
+  /// run.done is not one dcabot writes (read_run_done refused a line; the
+  /// problem names its line and column): merge stops there (exit 2).
+  bool malformed{false};
   explicit operator bool() const { return problem.empty(); }
 };
 /// Reads dir/run.done and checks that every file it lists is there with the
@@ -46,16 +50,14 @@ struct RunSummary {
   std::optional<double> final_fn_rate;  ///< none when undefined (FN + TP = 0)
 };
 
-struct FileDigest {
-  std::uint64_t bytes{0};
-  std::uint64_t fnv1a64{0};
-};
 /// Reads the file in chunks (std::runtime_error if it cannot).
 FileDigest digest_file(const std::filesystem::path& file);
 
-/// Writes dir/`marker` (run.done or run.partial) atomically: `head`, then
-/// `files:` and one line per file of `files` (in that order) with its digest.
-void write_run_marker(const std::filesystem::path& dir, const char* marker, const std::string& head,
+/// Writes dir/`marker` (run.done or run.partial) atomically: `comment`, then
+/// `done` (run_done_file.hpp) with its manifest: each of `files`, in that
+/// order, with its digest.
+void write_run_marker(const std::filesystem::path& dir, const char* marker,
+                      const std::string& comment, RunDone done,
                       const std::vector<std::string>& files);
 
 /// Removes what an earlier run left in `dir`: each file a run writes (and its

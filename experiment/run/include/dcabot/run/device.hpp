@@ -2,9 +2,11 @@
 // The robot a run or a calibration talks to: the simulated P3-DX or the real one.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "dcabot/config/spec.hpp"
+#include "dcabot/record/run_done_file.hpp"
 #include "dcabot/robot_io/device.hpp"
 
 namespace dcabot::sim {
@@ -23,8 +25,8 @@ struct DeviceHandle {
 };
 
 /// run.done's lines about the device: for the real robot the model whose units
-/// were read and where that came from; "" for the simulation.
-std::string device_lines(const DeviceHandle& handle);
+/// were read and where that came from; none for the simulation.
+std::optional<DoneDevice> device_done(const DeviceHandle& handle);
 
 /// config.device: a SimDevice seeded with world_seed, or a P3dxDevice.
 DeviceHandle make_device(const config::Config& c, std::uint64_t world_seed);

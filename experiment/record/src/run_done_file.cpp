@@ -1,0 +1,43 @@
+// run.done's text through its schema (run_done_file.hpp).
+#include "dcabot/record/run_done_file.hpp"
+
+#include "dcabot/analysis/coverage.hpp"
+#include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
+
+namespace dcabot::experiment {
+
+std::string manifest_name_problem(const std::string& name) {
+  if (name.find('/') != std::string::npos || name == "." || name == "..")
+    return "not a file of this folder (a plain name: no '/', not . or ..)";
+  return {};
+}
+
+std::optional<double> area_fraction(std::uint64_t visited_cells, std::uint64_t free_cells) {
+  return analysis::AreaCoverage{.free_cells = free_cells, .visited_cells = visited_cells}
+      .fraction();
+}
+
+std::string run_done_text(const RunDone& done) {
+  RunDone copy = done;
+  schema::MapWriter out;
+  visit(out, copy);
+  return out.text;
+}
+
+RunDone parse_run_done(std::string_view text, const std::string& name) {
+  const schema::MapText map(text, name);
+  const schema::MapNode* files = map.root().find("files");
+  if (!files || files->children.empty())
+    throw NoManifest(name + ": no manifest (empty, or written by an older dcabot)");
+  RunDone done;
+  schema::MapReader in(map);
+  in.read(done);
+  return done;
+}
+
+RunDone read_run_done(const std::filesystem::path& file) {
+  return parse_run_done(read_file(file), file.string());
+}
+
+}  // namespace dcabot::experiment
