@@ -1,7 +1,7 @@
 #!/bin/sh
 # Build the fuzz targets with clang's libFuzzer and run each for a bounded
 # time: the ARCOS/LMS200 decoders, the YAML loader, and the files dcabot reads
-# back (an MLP model, a fuzzy rule base, a recorded stream and its header).
+# back (an MLP model, a fuzzy rule base, a recorded stream and its header, run.done).
 # Usage: fuzz/run.sh [seconds per target, default 20]
 # The sources compile one per core, and the fuzzers run side by side (a
 # crash, leak or timeout in any of them fails the script).
@@ -18,7 +18,7 @@ flags="-std=c++20 -O1 -g1 -fsanitize=fuzzer,address,undefined -fno-sanitize-reco
 includes="-I$root/robot/devices/p3dx/include -I$root/config/include -I$config \
 -I$root/common/include -I$root/dca/include -I$root/classify/include -I/usr/include/opencv4 \
 -I$root/experiment/stream/include -I$root/experiment/stream/src -I$root/robot/include -I$root/robot/io/include \
--I$root/robot/motion/include"
+-I$root/robot/motion/include -I$root/experiment/record/include"
 classify="$root/classify/src"
 stream="$root/experiment/stream/src"
 
@@ -32,7 +32,8 @@ stream="$root/experiment/stream/src"
     "$here/mlp_model_fuzz.cpp" "$classify/mlp.cpp" "$classify/mlp_file.cpp" "$classify/mlp_text.cpp" \
     "$here/fuzzy_rules_fuzz.cpp" "$classify/fuzzy.cpp" \
     "$here/stream_header_fuzz.cpp" "$stream/cycle_stream.cpp" "$stream/blocks.cpp" \
-    "$stream/part_file.cpp" "$root/robot/src/cycle_record.cpp" "$root/robot/src/schedule.cpp"; do
+    "$stream/part_file.cpp" "$root/robot/src/cycle_record.cpp" "$root/robot/src/schedule.cpp" \
+    "$here/run_done_fuzz.cpp" "$root/experiment/record/src/run_done_file.cpp"; do
     echo "$f"
   done
 } | xargs -P "$jobs" -I{} sh -c 'f="$1"; o="$2/obj/$(echo "$f" | tr / _).o"
@@ -57,6 +58,8 @@ clang++ $flags "$(obj "$here/stream_header_fuzz.cpp")" "$(obj "$stream/cycle_str
   "$(obj "$root/robot/src/cycle_record.cpp")" "$(obj "$root/robot/src/schedule.cpp")" $loader \
   -lyaml-cpp -lfmt \
   -o "$out/stream_header_fuzz"
+clang++ $flags "$(obj "$here/run_done_fuzz.cpp")" \
+  "$(obj "$root/experiment/record/src/run_done_file.cpp")" -o "$out/run_done_fuzz"
 
 # Seeds: the worked examples of ARCOS.md (SYNC0/PULSE, ENABLE 1, VEL -100),
 # so both decoders start from well-framed packets. Octal escapes: POSIX printf.
@@ -87,6 +90,14 @@ printf "\001$header\000" >"$out/corpus_stream_header/seed_empty"
 { printf "\001$header\000"; printf '\232\231\231\231\231\231\271\077'
   head -c 104 /dev/zero; printf '\002\000\000\000'; head -c 12 /dev/zero; } \
   >"$out/corpus_stream_header/seed_record"
+# run.done: a complete run's, as tests/experiment/record/run_done_file_test.cpp has it.
+mkdir -p "$out/corpus_run_done"
+printf '%s\n' "# a complete run" "cycles: 600" "presentations: 14115" "antigen_types: 74" \
+  "collisions: 0" "ground_truth: true" "final_fp_rate: 0.171429" "final_fn_rate: undefined" \
+  "seeds: {world: 6424521521763162507, behaviour: 9435049544169420723, dca: 1}" \
+  "coverage_area: {visited_cells: 4574, free_cells: 9936, cell_m: 0.03, fraction: 0.460346}" \
+  "coverage_types: {presented: 74, outside: 0, model: 1200, anomalous_presented: 4, anomalous: 84}" \
+  "files:" "  config.yaml: {bytes: 4833, fnv1a64: 64043b6615dc4bd2}" >"$out/corpus_run_done/seed_run"
 
 # target max_len: each fuzzer in the background, then every status checked.
 fuzz() {
@@ -107,12 +118,14 @@ fuzz fuzzy_rules 8192 &
 fuzzy=$!
 fuzz stream_header 8192 &
 stream_pid=$!
+fuzz run_done 8192 &
+done_pid=$!
 failed=0
 for t in client_decoder:$client server_decoder:$server config_loader:$loader_pid \
-  mlp_model:$mlp fuzzy_rules:$fuzzy stream_header:$stream_pid; do
+  mlp_model:$mlp fuzzy_rules:$fuzzy stream_header:$stream_pid run_done:$done_pid; do
   name=${t%%:*}
   if wait "${t##*:}"; then
-    grep -E "stat::number_of_executed_units|Done" "$out/$name.log" | head -2 | sed "s/^/$name: /"
+    grep -E "stat::number_of_executed_units|^Done [0-9]+ runs" "$out/$name.log" | head -2 | sed "s/^/$name: /"
   else
     echo "fuzz: $name FAILED"
     tail -40 "$out/$name.log"

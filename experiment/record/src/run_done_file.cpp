@@ -1,7 +1,7 @@
-// run.done's text through its schema (run_done_file.hpp).
+// run.done's text through its schema (run_done_file.hpp). Needs only common/
+// (fuzz/run_done_fuzz.cpp links it alone).
 #include "dcabot/record/run_done_file.hpp"
 
-#include "dcabot/analysis/coverage.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 
@@ -14,8 +14,8 @@ std::string manifest_name_problem(const std::string& name) {
 }
 
 std::optional<double> area_fraction(std::uint64_t visited_cells, std::uint64_t free_cells) {
-  return analysis::AreaCoverage{.free_cells = free_cells, .visited_cells = visited_cells}
-      .fraction();
+  if (free_cells == 0) return std::nullopt;  // as analysis::AreaCoverage::fraction()
+  return static_cast<double>(visited_cells) / static_cast<double>(free_cells);
 }
 
 std::string run_done_text(const RunDone& done) {

@@ -13,8 +13,10 @@
 // the strict YAML reader and the emitter (config/src/yaml_read.hpp,
 // yaml_write.hpp), validation (schema_validate.hpp: the DCA's own check),
 // the replay classification (schema_replay.hpp: the stream's configuration
-// hash), the list of keys (schema_keys.hpp: --set and command-line options)
-// and the README's reference table (config/src/reference.cpp).
+// hash), the list of keys (schema_keys.hpp: --set and command-line options),
+// the README's reference table (config/src/reference.cpp), and the files a
+// run writes: the stream header (schema_lines.hpp) and run.done
+// (schema_mapping.hpp, with `a.entries(map, "key", meta, name_rule)`).
 //
 // What `a(field, key, meta)` accepts: double, int, std::uint64_t, bool,
 // std::string, std::vector<double|int>, std::array<double, N>, a struct with
