@@ -17,6 +17,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -46,11 +48,16 @@ struct MapNode {
   bool mapping{false};
   std::string scalar;
   std::vector<MapNode> children;
+  std::map<std::string, std::size_t, std::less<>>
+      index;  ///< key -> child: a long manifest reads in O(n log n)
 
   const MapNode* find(std::string_view k) const {
-    for (const MapNode& c : children)
-      if (c.key == k) return &c;
-    return nullptr;
+    const auto it = index.find(k);
+    return it == index.end() ? nullptr : &children[it->second];
+  }
+  void add(MapNode child) {
+    index.emplace(child.key, children.size());
+    children.push_back(std::move(child));
   }
 };
 
@@ -114,7 +121,7 @@ class MapText {
     }
     if (node.key.empty()) fail(line, column, "", "a line with an empty key");
     if (parent.find(node.key)) fail(line, column, node.key, "given twice");
-    parent.children.push_back(std::move(node));
+    parent.add(std::move(node));
   }
 
   /// "{k1: v1, k2: v2}" -> node's children.
@@ -136,7 +143,7 @@ class MapText {
       child.column = at + static_cast<int>(colon) + 2;
       child.scalar = std::string(item.substr(colon + 2));
       if (node.find(child.key)) fail(node.line, at, join(node.key, child.key), "given twice");
-      node.children.push_back(std::move(child));
+      node.add(std::move(child));
       if (comma == std::string_view::npos) break;
       rest.remove_prefix(comma + 2);
       at += static_cast<int>(comma) + 2;
