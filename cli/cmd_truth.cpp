@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "dcabot/analysis/epochs.hpp"
 #include "dcabot/analysis/plot.hpp"
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/common/error.hpp"
@@ -20,6 +21,18 @@ struct TruthCli {
   std::string config;
   std::string out;
 };
+
+/// A changing scenario: its truth per epoch over experiment.duration_s.
+void write_epochs(const std::filesystem::path& dir, const config::Config& cfg) {
+  const double duration_s = cfg.experiment.duration_s;
+  const analysis::TruthEpochs epochs =
+      analysis::compute_truth_epochs(cfg.scenario, cfg.robot.antigen, cfg.analysis, duration_s);
+  write_file_atomic(dir / "truth_epochs.csv", analysis::truth_epochs_csv(epochs, duration_s));
+  analysis::plot_truth_epochs(dir, cfg.scenario, cfg.robot.antigen, epochs, duration_s);
+  std::cout << fmt::format("truth: {} epochs over {} s; {}, {}\n", epochs.models.size(),
+                           format_fixed(duration_s, 0), (dir / "truth_epochs.csv").string(),
+                           (dir / "truth_epochs.png").string());
+}
 
 void truth_command(const TruthCli& o) {
   if (o.scenario.empty() && o.config.empty()) {
@@ -45,6 +58,7 @@ void truth_command(const TruthCli& o) {
   analysis::plot_truth(dir, cfg.scenario, cfg.robot.antigen, theory);
   std::cout << fmt::format("truth: {} (script {})\n", (dir / "truth.png").string(),
                            (dir / "truth.gp").string());
+  if (!cfg.scenario.events.empty()) write_epochs(dir, cfg);
 }
 
 const Registrar truth_reg{
@@ -57,7 +71,9 @@ const Registrar truth_reg{
           "of the scenario, the fraction of poses from which an anomalous object is the\n"
           "nearest thing in the field ahead within range (2D, sensor at the robot\n"
           "centre). Writes DIR/truth.csv and DIR/truth.png (gnuplot; the .gp script is\n"
-          "kept beside it).");
+          "kept beside it). A scenario with events gets its truth per epoch over the\n"
+          "experiment's duration too: DIR/truth_epochs.csv and DIR/truth_epochs.png (at\n"
+          "most six epochs, evenly spread).");
       sub->add_option("--scenario", o->scenario, "scenario file (YAML)");
       add_experiment_file(
           sub, o->config,

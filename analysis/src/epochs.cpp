@@ -1,11 +1,14 @@
 // The theoretical model per epoch, and what each event changes in it.
 #include "dcabot/analysis/epochs.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <iterator>
 #include <limits>
 #include <map>
 
+#include "dcabot/common/files.hpp"
 #include "dcabot/config/timeline.hpp"
 
 namespace dcabot::analysis {
@@ -43,6 +46,20 @@ TruthEpochs compute_truth_epochs(const config::ScenarioSpec& scenario,
         compute_theory(config::scenario_at(scenario, at_s), antigen, analysis, options);
     for (auto& e : m.entries) e.anomalous = e.mcav > analysis.mcav_threshold ? 1 : 0;
     out.models.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::string truth_epochs_csv(const TruthEpochs& epochs, double duration_s) {
+  std::string out = "epoch,start_s,end_s,sample_s,types,anomalous\n";
+  for (std::size_t i = 0; i < epochs.models.size(); ++i) {
+    const double end_s = i + 1 < epochs.start_s.size() ? epochs.start_s[i + 1] : duration_s;
+    std::size_t anomalous = 0;
+    for (const auto& e : epochs.models[i].entries) anomalous += e.anomalous == 1 ? 1 : 0;
+    out += fmt::format("{},{},{},{},{},{}\n", i, format_fixed(epochs.start_s[i], 3),
+                       format_fixed(end_s, 3),
+                       format_fixed(config::epoch_sample_s(epochs.start_s, i, duration_s), 3),
+                       epochs.models[i].entries.size(), anomalous);
   }
   return out;
 }

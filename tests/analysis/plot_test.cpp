@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/analysis/epochs.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/load.hpp"
@@ -142,6 +143,56 @@ TEST(AnalysisPlot, ObjectNamesInFiguresAreEscaped) {
   if (gnuplot_available()) {
     plot_truth(dir, scenario, antigen, truth);
     EXPECT_TRUE(is_png(dir / "truth.png"));
+  }
+}
+
+// A box moved at 5 s of a 10 s run: two epochs, each panel drawing the box
+// where it stands then (its corners by hand), and truth_epochs.csv's rows.
+TEST(AnalysisPlot, TruthEpochsDrawEachEpochsObjectsWhereTheyStand) {
+  const auto dir = testing::fresh_dir("plot_epochs");
+  config::ScenarioSpec s = testing::pen(3, 3);
+  config::BoxSpec k;
+  k.name = "K";
+  k.x_m = 2.0;
+  k.y_m = 2.0;
+  k.size_x_m = 0.4;
+  k.size_y_m = 0.2;
+  k.height_m = 0.5;
+  s.boxes.push_back(k);
+  config::EventSpec move{};
+  move.t_s = 5;
+  move.object = "K";
+  move.action = config::EventAction::move;
+  move.at = {1.0, 0.5};
+  s.events.push_back(move);
+  config::AnalysisSpec a = coarse();
+  a.truth_epoch_s = 10;
+  const config::AntigenSpec antigen;
+  const TruthEpochs epochs = compute_truth_epochs(s, antigen, a, 10);
+  ASSERT_EQ(epochs.start_s, (std::vector<double>{0, 5}));
+  const std::string csv = truth_epochs_csv(epochs, 10);
+  const std::string types = std::to_string(epochs.models[0].entries.size());
+  EXPECT_EQ(csv, "epoch,start_s,end_s,sample_s,types,anomalous\n0,0.000,5.000,2.500," + types +
+                     ",0\n1,5.000,10.000,7.500," + types + ",0\n");
+  plot_truth_epochs(dir, s, antigen, epochs, 10, Gnuplot{"true"});
+  const std::string gp = read_file(dir / "truth_epochs.gp");
+  EXPECT_NE(gp.find("set multiplot layout 1,2 "), std::string::npos) << gp;
+  EXPECT_NE(gp.find("epoch 1: 5.0-10.0 s (as at 7.5 s)"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("'truth_epochs_obstacles.dat' index 1 using 1:2:3"), std::string::npos);
+  EXPECT_NE(gp.find("'truth_epochs_sectors.dat' index 3 using 1:2 "), std::string::npos);
+  // Index k of the obstacles is epoch k: the box's corner (x + 0.2, y + 0.1).
+  const std::string obstacles = read_file(dir / "truth_epochs_obstacles.dat");
+  const auto split = obstacles.find("\n\n\n");
+  ASSERT_NE(split, std::string::npos);
+  EXPECT_EQ(obstacles.find("\n\n\n", split + 3), std::string::npos);  // two indices, no more
+  const std::string before = obstacles.substr(0, split), after = obstacles.substr(split);
+  EXPECT_NE(before.find("2.2000,2.1000,"), std::string::npos) << before;
+  EXPECT_EQ(before.find("1.2000,0.6000,"), std::string::npos);
+  EXPECT_NE(after.find("1.2000,0.6000,"), std::string::npos) << after;
+  EXPECT_EQ(after.find("2.2000,2.1000,"), std::string::npos);
+  if (gnuplot_available()) {
+    plot_truth_epochs(dir, s, antigen, epochs, 10);
+    EXPECT_TRUE(is_png(dir / "truth_epochs.png"));
   }
 }
 

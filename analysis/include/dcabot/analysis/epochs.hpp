@@ -6,6 +6,7 @@
 // per RunModel, never per run. A scenario without events has one epoch.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "dcabot/analysis/theory.hpp"
@@ -28,6 +29,11 @@ TruthEpochs compute_truth_epochs(const config::ScenarioSpec& scenario,
                                  const config::AntigenSpec& antigen,
                                  const config::AnalysisSpec& analysis, double duration_s,
                                  const TheoryOptions& options = {});
+
+/// truth_epochs.csv: `epoch,start_s,end_s,sample_s,types,anomalous`, one row
+/// per epoch (end_s: the next start, or duration_s; sample_s: the time its
+/// scenario is taken at; types and anomalous: its model's counts).
+std::string truth_epochs_csv(const TruthEpochs& epochs, double duration_s);
 
 /// What an event changes in the truth: the types whose theoretical class
 /// differs from the one they had just before it, at some epoch from the

@@ -2,12 +2,14 @@
 // Figures drawn by gnuplot (pngcairo). Each figure's .gp script is kept beside
 // its PNG, and reads data files in the same folder by relative names, so a user
 // can restyle it and run `gnuplot name.gp` there again.
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/analysis/epochs.hpp"
 #include "dcabot/analysis/run_files.hpp"
 #include "dcabot/analysis/theory.hpp"
 #include "dcabot/config/spec.hpp"
@@ -61,6 +63,18 @@ void draw_figure(const std::filesystem::path& dir, const std::string& name,
 void plot_truth(const std::filesystem::path& dir, const config::ScenarioSpec& scenario,
                 const config::AntigenSpec& antigen, const TheoreticalModel& theory,
                 const Gnuplot& gnuplot = {});
+
+/// Panels of truth_epochs.png: at most this many epochs are drawn.
+inline constexpr std::size_t kTruthEpochPanels = 6;
+
+/// dir/truth_epochs.png (+ .gp, truth_epochs_sectors.dat,
+/// truth_epochs_obstacles.dat): the theoretical model of a changing scenario
+/// at several truth epochs (all of them up to kTruthEpochPanels, else that
+/// many evenly spread, the first and last included), one panel each, with
+/// the objects where they stand in the middle of the epoch.
+void plot_truth_epochs(const std::filesystem::path& dir, const config::ScenarioSpec& scenario,
+                       const config::AntigenSpec& antigen, const TruthEpochs& epochs,
+                       double duration_s, const Gnuplot& gnuplot = {});
 
 /// One median's map: the arena, a run's true and dead-reckoned paths, and each
 /// segment coloured by the run's final class (MCAV over all its presentations
