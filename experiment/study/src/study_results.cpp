@@ -142,6 +142,10 @@ void write_study_tables(const fs::path& dir, const Design& design, const StudyRe
   write_file_atomic(dir / "comparisons.csv", comparisons_table(compare_levels(design, results)));
   write_file_atomic(dir / "coverage.csv", coverage_table(design, results));
   write_file_atomic(dir / "claims.csv", claims_table(study_claims(design, results)));
+  if (has_events(design)) {
+    write_file_atomic(dir / "epochs.csv", epoch_rates_table(design, results, 0));
+    write_file_atomic(dir / "epochs_truepose.csv", epoch_rates_table(design, results, 1));
+  }
 }
 
 }  // namespace dcabot::experiment

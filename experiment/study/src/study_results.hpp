@@ -67,7 +67,15 @@ void collect_coverage(const std::filesystem::path& dir, const Design& design,
 /// coverage.csv: one row per complete run.
 std::string coverage_table(const Design& design, const StudyResults& results);
 
-/// summary.csv, summary_truepose.csv, comparisons.csv, coverage.csv.
+/// Whether some cell's scenario has events (a world that changes).
+bool has_events(const Design& design);
+/// epochs.csv (source 0) and epochs_truepose.csv (1): per cell, truth epoch
+/// and rate (fp, fn), each complete run's mean rate over its reports in the
+/// epoch (start_s, end_s], summarised as summary.csv's rates are.
+std::string epoch_rates_table(const Design& design, const StudyResults& results, int source);
+
+/// summary.csv, summary_truepose.csv, comparisons.csv, coverage.csv (and,
+/// when the scenario has events, epochs.csv and epochs_truepose.csv).
 void write_study_tables(const std::filesystem::path& dir, const Design& design,
                         const StudyResults& results);
 

@@ -73,6 +73,39 @@ TEST(StudyResults, SummaryAndComparisonsMatchHandComputation) {
   fs::remove_all(dir);
 }
 
+TEST(StudyResults, EpochsCsvSummarisesEachEpochsRatesByHand) {
+  Design design =
+      make_design(config::load_config(kRoot / "experiments.yaml",
+                                      {"experiment.medians=[15]", "experiment.runs_per_median=5"}),
+                  false);
+  const fs::path dir = testing::temp_dir("study", "epochs");
+  for (int r = 0; r < 5; ++r)  // FP 0.5 at 1 s; 0.1 .. 0.5 at 2 s; FN 0.25, undefined in run 4
+    write_run(dir / "M015" / ("run" + std::to_string(r)), 0.5, 0.1 * (r + 1),
+              r == 4 ? std::nullopt : std::optional(0.25));
+  const StudyResults results = collect_results(dir, design, job_list(design));
+  EXPECT_FALSE(has_events(design));
+  write_study_tables(dir, design, results);
+  EXPECT_FALSE(fs::exists(dir / "epochs.csv"));  // an unchanging world: no new file
+  // A change of A's mark at 1.5 s: epochs (0, 1.5] (the report at 1 s) and (1.5, 600].
+  config::EventSpec unmark{};
+  unmark.t_s = 1.5;
+  unmark.object = "A";
+  unmark.action = config::EventAction::anomalous;
+  unmark.anomalous = false;
+  design.cells[0].config.scenario.events.push_back(unmark);
+  ASSERT_TRUE(has_events(design));
+  write_study_tables(dir, design, results);
+  const std::string epochs = read_file(dir / "epochs.csv");
+  EXPECT_EQ(line(epochs, 0),
+            "dca.migration.median,epoch,start_s,end_s,metric,n,undefined,mean,sd,ci_low,ci_high");
+  EXPECT_EQ(line(epochs, 1), "15,0,0.000,1.500,fp,5,0,0.500000,0.000000,0.500000,0.500000");
+  // Summary.csv's final FP: mean 0.3, t(0.975, 4) sqrt(0.025) / sqrt(5) = 0.196324.
+  EXPECT_EQ(line(epochs, 3), "15,1,1.500,600.000,fp,5,0,0.300000,0.158114,0.103676,0.496324");
+  EXPECT_EQ(line(epochs, 4), "15,1,1.500,600.000,fn,4,1,0.250000,0.000000,0.250000,0.250000");
+  EXPECT_TRUE(fs::exists(dir / "epochs_truepose.csv"));
+  fs::remove_all(dir);
+}
+
 TEST(StudyResults, ClaimsCsvAndReportCarryThePapersStatements) {
   // Three runs per median, every run of a median alike: FP 0.15 at M240 and
   // 0.05-0.09 below, so "highest FP at M240" holds with D = 0.15 - 0.09, in
