@@ -7,6 +7,7 @@
 #include <deque>
 #include <stdexcept>
 
+#include "dcabot/analysis/epochs.hpp"
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/analysis/run_files.hpp"
 #include "dcabot/analysis/theory.hpp"
@@ -34,6 +35,8 @@ struct RunInputs {
   experiment::CycleStream stream;
   std::vector<analysis::PresentationRecord> presentations;
   analysis::TheoreticalModel theory;
+  analysis::TruthEpochs epochs;  ///< with scenario events: the run's truth epochs
+  bool changing{false};          ///< the scenario has events
 };
 
 RunInputs load_run(const fs::path& run_dir) {
@@ -55,6 +58,10 @@ void load_classes(const fs::path& run_dir, RunInputs& in) {
   in.theory =
       analysis::compute_theory(in.config.scenario, in.config.robot.antigen, in.config.analysis);
   for (auto& e : in.theory.entries) e.anomalous = e.mcav > in.config.analysis.mcav_threshold;
+  in.changing = !in.config.scenario.events.empty();
+  if (in.changing)  // the epochs the run was scored against (RunModel's)
+    in.epochs = analysis::compute_truth_epochs(in.config.scenario, in.config.robot.antigen,
+                                               in.config.analysis, in.config.experiment.duration_s);
 }
 
 void check_options(const VideoOptions& o, double last_t_s) {
@@ -178,11 +185,15 @@ class FrameCamera {
 class Timeline {
  public:
   Timeline(const RunInputs& in, double window_s)
-      : in_(&in), tracker_(in.theory, in.config.analysis.mcav_threshold), window_s_(window_s) {}
+      : in_(&in),
+        tracker_(in.theory, in.config.analysis.mcav_threshold,
+                 in.changing && in.epochs.models.size() > 1 ? &in.epochs : nullptr),
+        window_s_(window_s) {}
   void advance(const experiment::StreamRecord& r) {
     const auto& presentations = in_->presentations;
     for (; next_ < presentations.size() && presentations[next_].t_s <= r.t_s + kTimeSlackS; ++next_)
-      tracker_.add(presentations[next_].antigen, presentations[next_].context);
+      tracker_.add(presentations[next_].antigen, presentations[next_].context,
+                   presentations[next_].t_s);
     const analysis::FpfnRow row = tracker_.row(r.t_s);
     chart_.push_back({r.t_s,
                       {r.true_x_m, r.true_y_m},
@@ -196,7 +207,7 @@ class Timeline {
     while (chart_.front().t_s < r.t_s - window_s_) chart_.pop_front();
   }
   /// The frame of cycle `r` (no camera yet).
-  FrameState frame(const experiment::StreamRecord& r) const {
+  FrameState frame(const experiment::StreamRecord& r) {
     const auto& header = in_->stream.header;
     FrameState s;
     s.t_s = r.t_s;
@@ -207,6 +218,11 @@ class Timeline {
     s.mcav = &tracker_.mcav();
     s.chart = &chart_;
     s.chart_window_s = window_s_;
+    if (in_->changing) {  // the truth and the objects of t_s
+      s.theory = &in_->epochs.models[in_->epochs.epoch_at(r.t_s)];
+      now_ = config::scenario_at(in_->config.scenario, r.t_s);
+      s.scenario = &now_;
+    }
     return s;
   }
 
@@ -216,6 +232,7 @@ class Timeline {
   double window_s_;
   std::size_t next_{0};
   std::deque<ChartSample> chart_;
+  config::ScenarioSpec now_;  ///< the scenario at the last frame's time
 };
 
 /// The camera panel of the frame of cycle `r`, and its check against r.area_px.
@@ -262,6 +279,7 @@ VideoSummary make_video(const fs::path& run_dir, const VideoOptions& o) {
   VideoSummary summary;
   FrameCamera camera(run_dir, in);
   summary.camera = camera.kind();
+  if (!o.out.parent_path().empty()) fs::create_directories(o.out.parent_path());
   const fs::path part = o.out.parent_path() / (o.out.stem().string() + ".part.mp4");
   auto sink = media::open_mp4_sink(part, fps, o.width_px, o.height_px);
   if (!sink) throw std::runtime_error(part.string() + ": cannot open an H.264 MP4 writer");

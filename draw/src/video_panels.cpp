@@ -132,12 +132,15 @@ void VideoCanvas::draw_top_view(const FrameState& s) {
   if (s.mcav != nullptr) {
     const double threshold = config_->analysis.mcav_threshold;
     for (std::size_t i = 0; i < sectors_.size(); ++i) {
-      const long rgb = analysis::outcome_colour(*s.mcav, theory_->entries[i], threshold);
+      const analysis::TheoreticalEntry* epoch =
+          s.theory ? s.theory->find(theory_->entries[i].antigen) : nullptr;
+      const long rgb =
+          analysis::outcome_colour(*s.mcav, epoch ? *epoch : theory_->entries[i], threshold);
       // Without anti-aliasing: a sector's inside has exactly its class's colour.
       cv::fillConvexPoly(frame_, sectors_[i], to_bgr(rgb), cv::LINE_8, kShift);
     }
   }
-  obstacles(frame_, *this, config_->scenario);
+  obstacles(frame_, *this, s.scenario ? *s.scenario : config_->scenario);
   trail(frame_, *this, s.chart, &ChartSample::dead_reckoned_m, kDeadReckoned);
   if (s.ground_truth) trail(frame_, *this, s.chart, &ChartSample::true_m, kInkBgr);
   const auto& body = config_->robot.body;

@@ -77,6 +77,38 @@ TEST(VideoFrame, AKnownTpSquareHasTheTpColourAtItsPixel) {
   EXPECT_EQ(pixel(again, 24 + (x + 0.1) * 210, 24 + (3.1 - y) * 210), bgr_of(analysis::kTnColour));
 }
 
+// A changing world: the frame's epoch model decides the class (the square of
+// the test above, normal in the canvas's model, anomalous in the epoch's: FP
+// becomes TP), and the frame's scenario decides what is drawn (a cylinder
+// that has appeared at (2.25, 2.25) covers the square (7, 7) point above).
+TEST(VideoFrame, AFramesEpochModelAndScenarioOverrideTheRunsFirst) {
+  config::Config c = shipped();
+  analysis::TheoreticalModel theory;
+  const auto id = robot::encode_antigen({2, 3, 0});
+  theory.entries.push_back({id, 2, 3, 0, 0.1, 0, 100});
+  analysis::TheoreticalModel epoch = theory;
+  epoch.entries[0].mcav = 0.9;
+  epoch.entries[0].anomalous = 1;
+  dca::McavTable mcav;
+  mcav.add(id, 1);
+  VideoCanvas canvas(c, theory, 1280, 720);
+  FrameState s;
+  s.true_pose = s.dead_reckoned = {0.5, 2.6, 90};
+  s.mcav = &mcav;
+  EXPECT_EQ(pixel(canvas.draw(s), 216.5, 450.7), bgr_of(analysis::kFpColour));
+  s.theory = &epoch;
+  EXPECT_EQ(pixel(canvas.draw(s), 216.5, 450.7), bgr_of(analysis::kTpColour));
+  config::ScenarioSpec now = c.scenario;
+  config::CylinderSpec intruder = now.cylinders[0];
+  intruder.x_m = intruder.y_m = 2.25;
+  intruder.colour = {0, 0, 1};  // pure blue, drawn as BGR (255, 0, 0)
+  now.cylinders.push_back(intruder);
+  const cv::Point2d centre(24 + 2.35 * 210, 24 + 0.85 * 210);
+  EXPECT_NE(pixel(canvas.draw(s), centre.x, centre.y), cv::Vec3b(255, 0, 0));
+  s.scenario = &now;
+  EXPECT_EQ(pixel(canvas.draw(s), centre.x, centre.y), cv::Vec3b(255, 0, 0));
+}
+
 // Without a camera image the camera panel says so (grey), and the frame has its size.
 TEST(VideoFrame, FrameHasItsSizeWithoutACamera) {
   const config::Config c = shipped();

@@ -92,9 +92,9 @@ TEST_F(ShortRun, EveryReRenderedFrameHasTheRecordedPinkArea) {
 
 // frames = floor((to - from) / (speed / fps)): 6 s at speed 2 and 10 fps is
 // 30 frames; with --png-every 10 the stills are frames 0, 10 and 20; a second
-// video of the same run is the same file.
+// video of the same run is the same file. The MP4's folder need not exist.
 TEST_F(ShortRun, FramesFollowSpeedAndFps) {
-  VideoOptions o = small("part.mp4");
+  VideoOptions o = small("new_folder/part.mp4");
   o.from_s = 2;
   o.to_s = 8;
   o.speed = 2;

@@ -44,6 +44,11 @@ struct FrameState {
   /// The last chart_window_s of cycles, oldest first: the strip chart and the trails.
   const std::deque<ChartSample>* chart{nullptr};
   double chart_window_s{60};
+  /// A changing world (scenario events): the model of the truth epoch of t_s
+  /// and the scenario as it stands at t_s; null: the canvas's model and the
+  /// configuration's scenario.
+  const analysis::TheoreticalModel* theory{nullptr};
+  const config::ScenarioSpec* scenario{nullptr};
 };
 
 /// Where the panels are in a frame of width x height pixels.
