@@ -1,0 +1,41 @@
+# The security robot (README "A world that changes"): how fast, and at what
+# false-positive cost, does the DCA notice an intruder? The paper's pen and
+# robot with scenarios/intruder.yaml (a short pink cylinder that enters at
+# 300 s and crosses the pen), the paper's medians crossed with the two
+# windows of the analysis: the paper's cumulative MCAV, and 30 s segments.
+# Both the median and the window are stream-level keys: with sweep.pairing
+# auto every cell of a run index replays that index's one simulation.
+experiment:
+  name: security_intruder
+  medians: [15, 30, 60, 120, 240]
+  duration_s: 600
+  seed: 2007
+  output: results/security_intruder
+
+sweep:
+  pairing: auto
+
+scenario: ../scenarios/intruder.yaml
+
+robot:
+  vision:
+    pamp_scale: 0.00326             # experiments.yaml's calibration
+
+dca:
+  cells: 100
+  migration:
+    spread: 0.5
+  weights:
+    csm: [2, 1, 2]
+    semi: [0, 0, 3]
+    mature: [2, 1, -3]
+
+analysis:
+  mcav_threshold: 0.6
+  segment_s: 30
+
+study:
+  factors:
+    dca.migration.median: [15, 30, 60, 120, 240]
+    analysis.window: [cumulative, segment]
+  runs: 10
