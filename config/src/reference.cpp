@@ -96,14 +96,15 @@ class Rows : public schema::ArchiveBase<Rows> {
       all += (all.empty() ? "" : ", ") + code(c.name);
       if (c.value == v) chosen = c.name;
     }
-    row(key, "name", code(chosen), all, f, level_of(f.replay, level_));
+    row(key, "name", f.required ? "required" : code(chosen), all, f, level_of(f.replay, level_));
   }
 
   template <class T, class V, std::size_t N>
   void one_of(T& v, const char* key, const V (&values)[N], const schema::Field& f) {
     std::string all;
     for (const auto& value : values) all += (all.empty() ? "" : ", ") + code(value_text(T(value)));
-    row(key, kind<T>(), code(value_text(v)), all, f, level_of(f.replay, level_));
+    row(key, kind<T>(), f.required ? "required" : code(value_text(v)), all, f,
+        level_of(f.replay, level_));
   }
 
   void path(std::string& v, const char* key, const schema::Field& f) {

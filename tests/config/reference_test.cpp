@@ -52,6 +52,9 @@ TEST(Reference, EveryKeyHasARowWithItsRangeAndLevel) {
       std::string::npos);
   EXPECT_NE(table.find("| `cylinders[].x_m` | number | required | -100..100 | m | world |"),
             std::string::npos);
+  // A required choice has no default to show.
+  EXPECT_NE(table.find("| `events[].action` | name | required | `appear`, `disappear`,"),
+            std::string::npos);
 }
 
 }  // namespace
