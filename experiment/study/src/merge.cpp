@@ -137,6 +137,11 @@ MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const De
       write_file_atomic(dir / "config.yaml", config::to_yaml(d.cells[0].config));
   }
   write_file_atomic(dir / "truth.csv", analysis::theory_csv(d.models[0]->theory()));
+  const config::Config& first = d.cells[0].config;  // a changing world: its truth per epoch
+  const analysis::TruthEpochs* epochs = d.models[0]->truth_epochs(first);
+  if (epochs)
+    write_file_atomic(dir / "truth_epochs.csv",
+                      analysis::truth_epochs_csv(*epochs, first.experiment.duration_s));
   const std::vector<Job> complete = complete_jobs(dir, d, result.missing, log);
   for (const std::string& entry : foreign_entries(dir, d))
     log << fmt::format(
@@ -164,6 +169,9 @@ MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const De
       if (!runs.empty()) analysis::plot_sweep_maps(dir, runs);
     }
     plot_study(dir, d, results);
+    if (epochs)
+      analysis::plot_truth_epochs(dir, first.scenario, first.robot.antigen, *epochs,
+                                  first.experiment.duration_s);
   }
   write_report(dir, d, results, figures);
   record_top_files(dir, foreign, d);

@@ -4,15 +4,18 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "../folders.hpp"
+#include "dcabot/analysis/plot.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/record/run_coverage.hpp"
 #include "dcabot/study/sweep.hpp"
+#include "dcabot/study/top_files.hpp"
 
 namespace dcabot::experiment {
 namespace {
@@ -257,6 +260,40 @@ TEST(StudySweep, EachLevelOfAFactorGetsItsOwnFigure4InTheReport) {
     EXPECT_EQ(gp.find("title \"M15 classifier"), std::string::npos) << gp;
   }
   EXPECT_FALSE(fs::exists(dir / "figure4_dca.migration.median_15.gp"));  // the median has Figure 4
+  fs::remove_all(dir);
+}
+
+TEST(StudySweep, AChangingWorldGetsItsTruthAndRatesPerEpoch) {
+  // A's mark taken away at 4 s of 8: two epochs, in truth_epochs.csv and
+  // epochs.csv (one row per epoch and rate), both listed in sweep.files.
+  const fs::path dir = temp_dir("study_epochs");
+  fs::create_directories(dir);
+  std::string scenario = read_file(kRoot / "scenarios/oates2007.yaml");
+  scenario += "events: [{t_s: 4, object: A, action: anomalous, anomalous: false}]\n";
+  write_file_atomic(dir / "unmarked.yaml", scenario);
+  std::ostringstream log;
+  SweepOptions o;
+  o.out = dir / "sweep", o.jobs = 2, o.log = &log, o.progress = ProgressStyle::lines;
+  o.figures = analysis::gnuplot_available();
+  const SweepResult result =
+      sweep(config::load_config(kRoot / "experiments.yaml",
+                                {"experiment.medians=[30]", "experiment.duration_s=8",
+                                 "study.runs=2", "scenario=" + (dir / "unmarked.yaml").string()}),
+            o);
+  EXPECT_TRUE(result.failures.empty()) << log.str();
+  const std::string epochs = read_file(dir / "sweep/truth_epochs.csv");
+  EXPECT_EQ(epochs.substr(0, epochs.find('\n', epochs.find('\n') + 1)),
+            "epoch,start_s,end_s,sample_s,types,anomalous\n0,0.000,4.000,2.000,1200,84");
+  EXPECT_NE(epochs.find("\n1,4.000,8.000,6.000,1200,0\n"), std::string::npos) << epochs;
+  const std::string rates = read_file(dir / "sweep/epochs.csv");
+  EXPECT_EQ(std::count(rates.begin(), rates.end(), '\n'), 5);  // header + 2 epochs x fp, fn
+  EXPECT_NE(rates.find("\n30,1,4.000,8.000,fp,"), std::string::npos) << rates;
+  const std::string own = read_file(dir / "sweep" / kSweepFilesFile);
+  for (const char* name : {"truth_epochs.csv", "epochs.csv", "epochs_truepose.csv"})
+    EXPECT_NE(own.find(std::string("\n") + name + "\n"), std::string::npos) << name;
+  if (o.figures) {
+    EXPECT_TRUE(fs::is_regular_file(dir / "sweep/truth_epochs.png"));
+  }
   fs::remove_all(dir);
 }
 
