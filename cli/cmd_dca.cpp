@@ -93,7 +93,8 @@ void run_dca(const DcaOptions& options) {
     presentations.add(cycle);
   });
   presentations.commit();
-  write_file_atomic(out / "mcav.csv", dca::mcav_csv(result.mcav));
+  write_file_atomic(out / "mcav.csv",
+                    dca::mcav_csv(result.mcav, config.dca.variant == dca::Variant::deterministic));
   write_file_atomic(out / "config.yaml", config::to_yaml(config));
   print_summary(result, config.analysis.mcav_threshold, out);
 }

@@ -65,13 +65,13 @@ std::pair<bool, bool> FpfnTracker::theory_class(std::uint64_t antigen, double t_
   return {before, truth.anomalous};
 }
 
-void FpfnTracker::add(std::uint64_t antigen, int context, double t_s) {
+void FpfnTracker::add(std::uint64_t antigen, int context, double t_s, double k) {
   ++presentations_;
   const auto [theory_before, theory_after] = theory_class(antigen, t_s);
   // The type moves from the cell of its MCAV before this presentation to the one after.
   if (const dca::McavEntry* before = mcav_.find(antigen))
     --confusion_count(theory_before, before->mcav() > threshold_);
-  ++confusion_count(theory_after, mcav_.add(antigen, context).mcav() > threshold_);
+  ++confusion_count(theory_after, mcav_.add(antigen, context, k).mcav() > threshold_);
 }
 
 FpfnRow FpfnTracker::row(double t_s) const {
@@ -137,12 +137,12 @@ void FpfnScorer::advance(double t_s) {
   for (; clock_.next_index() <= reports_ && clock_.passed(t_s); clock_.advance()) report();
 }
 
-void FpfnScorer::add(double t_s, std::uint64_t antigen, int context) {
+void FpfnScorer::add(double t_s, std::uint64_t antigen, int context, double k) {
   if (t_s < last_t_s_) throw std::invalid_argument("presentations out of time order");
   last_t_s_ = t_s;
   advance(t_s);
-  tracker_.add(antigen, context, t_s);
-  if (options_.segment) all_.add(antigen, context);
+  tracker_.add(antigen, context, t_s, k);
+  if (options_.segment) all_.add(antigen, context, k);
   if (const auto it = last_presented_s_.find(antigen); it != last_presented_s_.end())
     it->second = t_s;
 }

@@ -109,7 +109,7 @@ struct Dca::State {
     const int ctx = context(cell);
     for (const Held& held : cell.antigen) {
       for (std::uint64_t i = 0; i < held.copies; ++i) {
-        out.push_back({t_s, static_cast<int>(index), held.type, held.origin, ctx});
+        out.push_back({t_s, static_cast<int>(index), held.type, held.origin, ctx, cell.k});
       }
     }
     cell = Cell{};

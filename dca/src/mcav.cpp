@@ -7,9 +7,14 @@ double McavEntry::mcav() const {
                             : static_cast<double>(mature) / static_cast<double>(presentations);
 }
 
-const McavEntry& McavTable::add(AntigenType antigen, int context) {
+double McavEntry::k_alpha() const {
+  return presentations == 0 ? 0.0 : k_sum / static_cast<double>(presentations);
+}
+
+const McavEntry& McavTable::add(AntigenType antigen, int context, double k) {
   McavEntry& entry = entries_[antigen];
   ++entry.presentations;
+  entry.k_sum += k;
   if (context == 1) ++entry.mature;
   return entry;
 }

@@ -52,11 +52,13 @@ std::string presentations_csv(const std::vector<Presentation>& presentations) {
   return out;
 }
 
-std::string mcav_csv(const McavTable& table) {
-  std::string out = "antigen,presentations,mature,mcav\n";
+std::string mcav_csv(const McavTable& table, bool k_alpha) {
+  std::string out = k_alpha ? "antigen,presentations,mature,mcav,k_alpha\n"
+                            : "antigen,presentations,mature,mcav\n";
   for (const auto& [antigen, entry] : table.entries()) {
     out += std::to_string(antigen) + ',' + std::to_string(entry.presentations) + ',' +
-           std::to_string(entry.mature) + ',' + format_double(entry.mcav()) + '\n';
+           std::to_string(entry.mature) + ',' + format_double(entry.mcav());
+    out += k_alpha ? ',' + format_double(entry.k_alpha()) + '\n' : std::string("\n");
   }
   return out;
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dcabot/dca/dca.hpp"
+#include "dcabot/dca/mcav.hpp"
 
 namespace dcabot::dca {
 namespace {
@@ -49,6 +50,33 @@ TEST(Ddca, WorkedExample) {
   EXPECT_EQ(out[2].antigen, 6u);
   EXPECT_EQ(out[2].context, 1);
   EXPECT_EQ(out[2].origin, 2u);
+  // Each copy carries its cell's k total: -1 for both copies of 5, 8 for 6.
+  EXPECT_DOUBLE_EQ(out[0].k, -1.0);
+  EXPECT_DOUBLE_EQ(out[1].k, -1.0);
+  EXPECT_DOUBLE_EQ(out[2].k, 8.0);
+}
+
+TEST(Ddca, KAlphaIsTheMeanKOfThePresentingCells) {
+  // Type 7 presented by a cell of k -1 (cycles 1-2 of the worked example) and one of 8.
+  Dca dca(ddca(10.0), 1);
+  std::vector<Presentation> out;
+  const AntigenInput a7{7, 1, 0};
+  dca.cycle(0.1, {1, 2, 3}, &a7, out);
+  dca.cycle(0.2, {4, 0, 1}, nullptr, out);
+  dca.cycle(0.3, {5, 5, 1}, &a7, out);
+  ASSERT_EQ(out.size(), 2u);
+  McavTable table;
+  for (const Presentation& p : out) table.add(p);
+  EXPECT_DOUBLE_EQ(table.find(7)->k_alpha(), 3.5);  // (-1 + 8) / 2
+  EXPECT_DOUBLE_EQ(table.find(7)->mcav(), 0.5);
+  // The classic DCA keeps no k: its presentations carry 0.
+  Params classic = ddca(1.0);
+  classic.variant = Variant::classic;
+  Dca c(classic, 1);
+  std::vector<Presentation> classic_out;
+  c.cycle(0.1, {50, 50, 0}, &a7, classic_out);
+  ASSERT_EQ(classic_out.size(), 1u);
+  EXPECT_EQ(classic_out[0].k, 0.0);
 }
 
 TEST(Ddca, ZeroKIsNormalAndEqualCsmDoesNotMigrate) {

@@ -26,6 +26,12 @@ double score_period_s(const config::Config& c) {
 
 }  // namespace
 
+bool deterministic_dca(const config::Config& c) {
+  return c.classifier.kind == config::ClassifierKind::ddca ||
+         (c.classifier.kind == config::ClassifierKind::dca &&
+          c.dca.variant == dca::Variant::deterministic);
+}
+
 Recorder::Recorder(const config::Config& config, const fs::path& dir, const StreamHeader& header,
                    const analysis::TheoreticalModel& theory, const analysis::TruthEpochs* epochs,
                    const std::vector<analysis::EventTruth>* events)
@@ -38,6 +44,7 @@ Recorder::Recorder(const config::Config& config, const fs::path& dir, const Stre
       fpfn_(dir / "fpfn.csv"),
       stream_(dir / kStreamFile, header),
       estimate_(header.estimate),
+      k_alpha_(deterministic_dca(config)),
       score_(theory, config.analysis.mcav_threshold, score_period_s(config),
              config.experiment.duration_s, [this](const analysis::FpfnRow& row) { report(row); },
              {.epochs = epochs, .segment = segmented(config), .events = events}) {
@@ -62,7 +69,7 @@ Recorder::Recorder(const config::Config& config, const fs::path& dir, const Stre
       std::string(estimate_ ? analysis::kTrajectoryEstimateHeader : analysis::kTrajectoryHeader) +
       "\n");
   presentations_.append(std::string(analysis::kPresentationsHeader) + "\n");
-  mcav_.append(std::string(kMcavHeader) + "\n");
+  mcav_.append(std::string(k_alpha_ ? kMcavKAlphaHeader : kMcavHeader) + "\n");
   for (PartFile* f : {&fpfn_, fpfn_true_ ? &*fpfn_true_ : nullptr})
     if (f) f->append(std::string(analysis::kFpfnHeader) + "\n");
 }
@@ -117,8 +124,8 @@ void Recorder::add_presentations(const std::vector<dca::Presentation>& presentat
     analysis::append_presentation_row(row_, {p.t_s, p.cell, p.antigen, p.context, true_antigen});
     presentations_.append(row_);
     row_.clear();
-    score_.add(p.t_s, p.antigen, p.context);
-    if (score_true_) score_true_->add(p.t_s, true_antigen, p.context);
+    score_.add(p.t_s, p.antigen, p.context, p.k);
+    if (score_true_) score_true_->add(p.t_s, true_antigen, p.context, p.k);
     changed_.push_back(p.antigen);
   }
   recording_.presentations += presentations.size();
@@ -142,6 +149,10 @@ void Recorder::report(const analysis::FpfnRow& fpfn) {
     row_ += format_fixed(entry.mcav(), 6);
     row_ += ',';
     row_ += std::to_string(entry.presentations);
+    if (k_alpha_) {
+      row_ += ',';
+      row_ += format_fixed(entry.k_alpha(), 6);
+    }
     row_ += '\n';
   }
   mcav_.append(row_);

@@ -48,24 +48,26 @@ config::Config three_seconds() {
 
 /// 30 cycles at 10 Hz (t = 0.1 .. 3.0): A = type(0) presents mature at 0.5 and
 /// semi-mature at 1.5, B = type(3) mature at 1.5 and semi-mature at the end (3.0).
-Recorder& record(Recorder& recorder, bool stop_early = false) {
-  for (int k = 1; k <= 30; ++k) {
+/// With `k`, the presenting cells' dDCA k: A 4 then -2, B 6 then -4.
+Recorder& record(Recorder& recorder, bool stop_early = false, bool k = false) {
+  const auto k_of = [k](double value) { return k ? value : 0.0; };
+  for (int n = 1; n <= 30; ++n) {
     robot::SensorFrame frame;
-    frame.stamp_s = 0.1 * k;
+    frame.stamp_s = 0.1 * n;
     robot::CycleRecord r;
-    r.cycle = static_cast<std::uint64_t>(k - 1);
+    r.cycle = static_cast<std::uint64_t>(n - 1);
     r.t_s = frame.stamp_s;
     r.x_m = 1.5, r.y_m = 1.5;
     frame.true_pose = config::Pose2{r.x_m, r.y_m, 0};
-    if (k == 5) r.presentations.push_back({r.t_s, 0, type(0), 0, 1});
-    if (k == 15) {
-      r.presentations.push_back({r.t_s, 1, type(3), 0, 1});
-      r.presentations.push_back({r.t_s, 2, type(0), 0, 0});
+    if (n == 5) r.presentations.push_back({r.t_s, 0, type(0), 0, 1, k_of(4)});
+    if (n == 15) {
+      r.presentations.push_back({r.t_s, 1, type(3), 0, 1, k_of(6)});
+      r.presentations.push_back({r.t_s, 2, type(0), 0, 0, k_of(-2)});
     }
     recorder.cycle(frame, r);
-    if (stop_early && k == 25) return recorder;
+    if (stop_early && n == 25) return recorder;
   }
-  recorder.final_presentations({{3.0, 3, type(3), 0, 0}});
+  recorder.final_presentations({{3.0, 3, type(3), 0, 0, k_of(-4)}});
   return recorder;
 }
 
@@ -97,6 +99,32 @@ TEST(Recorder, ScoresAsItRecordsOnTheReportClockMcavCsvShares) {
   EXPECT_EQ(recording.score->presentations, 4U);
   EXPECT_EQ(recording.presented_types, (std::vector<std::uint64_t>{type(0), type(3)}));
   fs::remove_all(dir);
+}
+
+TEST(Recorder, ADdcaRunsMcavCsvCarriesKAlphaSoFarOrPerSegment) {
+  const analysis::TheoreticalModel theory = two_types();
+  const std::string a = std::to_string(type(0)), b = std::to_string(type(3));
+  for (const bool segment : {false, true}) {
+    const fs::path dir = testing::temp_dir("recorder", segment ? "kalpha_seg" : "kalpha");
+    fs::create_directories(dir);
+    config::Config c = three_seconds();
+    c.classifier.kind = config::ClassifierKind::ddca;
+    if (segment) c.analysis.window = config::Window::segment, c.analysis.segment_s = 1;
+    Recorder recorder(c, dir, stream_header(c, {30, 0}, {1, 2, 3, 4}, true), theory);
+    record(recorder, false, true).finish(0);
+    // K-alpha = the mean k of the type's presentations: so far, A (4 - 2) / 2 at 2 s and
+    // B (6 - 4) / 2 at 3 s; by segments, each segment's own: A -2 in (1, 2], B -4 in (2, 3].
+    const std::string expected =
+        segment ? "1.000," + a + ",1.000000,1,4.000000\n2.000," + a + ",0.000000,1,-2.000000\n" +
+                      "2.000," + b + ",1.000000,1,6.000000\n3.000," + b + ",0.000000,1,-4.000000\n"
+                : "1.000," + a + ",1.000000,1,4.000000\n2.000," + a + ",0.500000,2,1.000000\n" +
+                      "2.000," + b + ",1.000000,1,6.000000\n3.000," + b + ",0.500000,2,1.000000\n";
+    EXPECT_EQ(read_file(dir / "mcav.csv"), "t_s,antigen,mcav,presentations,k_alpha\n" + expected);
+    // presentations.csv is a classic run's: k is not in it.
+    EXPECT_EQ(read_file(dir / "presentations.csv").substr(0, 39),
+              "t_s,cell,antigen,context,true_antigen\n0");
+    fs::remove_all(dir);
+  }
 }
 
 TEST(Recorder, APartialFinishScoresUpToTheLastCycleAndAnAbandonLeavesNoScore) {

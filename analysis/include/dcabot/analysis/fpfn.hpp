@@ -71,7 +71,8 @@ class FpfnTracker {
  public:
   FpfnTracker(const TheoreticalModel& theory, double mcav_threshold,
               const TruthEpochs* epochs = nullptr);
-  void add(std::uint64_t antigen, int context, double t_s = 0);
+  /// `k`: the dDCA's k of the presenting cell, for the table's K-alpha (0 otherwise).
+  void add(std::uint64_t antigen, int context, double t_s = 0, double k = 0);
   FpfnRow row(double t_s) const;
   const dca::McavTable& mcav() const { return mcav_; }
 
@@ -129,7 +130,8 @@ class FpfnScorer {
   /// Emits the rows of the report times before t_s (a cycle at t_s began).
   void advance(double t_s);
   /// std::invalid_argument when t_s is before the previous presentation's.
-  void add(double t_s, std::uint64_t antigen, int context);
+  /// `k`: the dDCA's k of the presenting cell (dca::Presentation::k), for K-alpha.
+  void add(double t_s, std::uint64_t antigen, int context, double k = 0);
   /// Emits the rows of the report times up to end_s (at most duration_s) not emitted yet.
   void finish(double end_s = std::numeric_limits<double>::infinity());
   /// The MCAV table of every presentation added.

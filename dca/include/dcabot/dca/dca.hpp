@@ -43,6 +43,10 @@ struct Presentation {
   AntigenType antigen{0};
   std::uint64_t origin{0};
   int context{0};  ///< 1 mature (anomalous), 0 semi-mature
+  /// dDCA: the cell's k total when it migrated (its context is k > 0); 0 for
+  /// the classic DCA and the other classifiers. A type's K-alpha is the mean
+  /// of its presentations' k (McavEntry::k_alpha).
+  double k{0};
 };
 
 /// Antigen entering the tissue in one cycle: `copies` copies of one type.

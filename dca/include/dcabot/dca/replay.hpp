@@ -40,8 +40,9 @@ std::string presentation_line(const Presentation& p);
 /// `t_s,cell,antigen,context` with one line per presentation, in order.
 std::string presentations_csv(const std::vector<Presentation>& presentations);
 
-/// `antigen,presentations,mature,mcav`, sorted by antigen.
-std::string mcav_csv(const McavTable& table);
+/// `antigen,presentations,mature,mcav`, sorted by antigen (`k_alpha`: and
+/// each type's K-alpha, a last column for the dDCA).
+std::string mcav_csv(const McavTable& table, bool k_alpha = false);
 
 /// Antigen types whose MCAV is strictly greater than `threshold`.
 std::uint64_t count_anomalous(const McavTable& table, double threshold);

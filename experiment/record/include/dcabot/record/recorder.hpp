@@ -34,6 +34,13 @@ namespace dcabot::experiment {
 inline constexpr const char* kSignalsHeader =
     "t_s,pamp,danger,safe,v_mps,omega_radps,copies,antigen,true_antigen,behaviour";
 inline constexpr const char* kMcavHeader = "t_s,antigen,mcav,presentations";
+/// mcav.csv of a dDCA run (classifier.kind ddca, or dca with dca.variant
+/// deterministic): each row's K-alpha too, over the same presentations as its
+/// MCAV (so far, or the segment's).
+inline constexpr const char* kMcavKAlphaHeader = "t_s,antigen,mcav,presentations,k_alpha";
+
+/// Whether the run's classifier is the dDCA (mcav.csv has k_alpha).
+bool deterministic_dca(const config::Config& config);
 
 /// The files a recorder writes, in the order run.done lists them.
 inline constexpr const char* kRecordedFiles[] = {"signals.csv", "trajectory.csv",
@@ -110,6 +117,7 @@ class Recorder {
   std::optional<PartFile> fpfn_true_;  ///< with ground truth
   CycleStreamWriter stream_;
   bool estimate_;                                   ///< trajectory.csv and stream.bin carry est_*
+  bool k_alpha_;                                    ///< mcav.csv carries k_alpha (dDCA)
   std::optional<LocalisationLog> localisation_;     ///< with estimate_ and ground truth
   std::string row_;                                 ///< reused row buffer
   analysis::FpfnScorer score_;                      ///< the robot's antigen: fpfn.csv, mcav.csv
