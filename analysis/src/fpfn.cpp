@@ -186,6 +186,29 @@ std::string events_csv(const config::ScenarioSpec& scenario,
   return out;
 }
 
+std::vector<EventRow> parse_events(std::string_view text, const std::string& name) {
+  csv::Reader reader(text, name, kEventsHeader);
+  std::vector<EventRow> rows;
+  while (reader.next()) {
+    EventRow r;
+    r.event = reader.unsigned_int(0);
+    if (r.event != rows.size()) reader.fail("event: expected " + std::to_string(rows.size()));
+    r.t_s = reader.number(1);
+    r.action = reader.field(2);
+    r.object = reader.field(3);
+    r.types_affected = reader.unsigned_int(4);
+    r.latency_s = reader.optional_number(5);
+    r.types_detected = reader.unsigned_int(6);
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+std::vector<EventRow> read_events(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
+  return parse_events(read_file(file), file.string());
+}
+
 void append_fpfn_row(std::string& out, const FpfnRow& r) {
   out += format_fixed(r.t_s, 3) + ',' + rate_field(r.fp_rate) + ',' + rate_field(r.fn_rate) + ',' +
          std::to_string(r.tp) + ',' + std::to_string(r.fp) + ',' + std::to_string(r.tn) + ',' +

@@ -79,7 +79,31 @@ std::string data_ref(const std::string& name, std::size_t index) {
   return gnuplot_file_name(name + ".dat") + " index " + std::to_string(index);
 }
 
+// The x tics and the marks' lines and labels of a band figure ("" when it has neither).
+std::string marks_script(const BandFigure& figure) {
+  std::string gp;
+  if (figure.x_tic && *figure.x_tic > 0) gp += "set xtics " + format_double(*figure.x_tic) + "\n";
+  for (const VerticalMark& m : figure.marks) {
+    const std::string x = format_double(m.x);
+    gp += "set arrow from " + x + ", graph 0 to " + x +
+          ", graph 1 nohead dashtype 2 lw 1.5 lc rgb 'gray30' front\n";
+    gp += "set label " + gnuplot_label(m.label) + " at " + x +
+          ", graph 0.98 rotate by 90 right offset -0.8,0 font ',8' front\n";
+  }
+  return gp;
+}
+
 }  // namespace
+
+std::vector<BandPoint> segment_steps(std::span<const BandPoint> ends, double segment_s) {
+  std::vector<BandPoint> out;
+  out.reserve(2 * ends.size());
+  for (const BandPoint& p : ends) {
+    out.push_back({p.x - segment_s, p.mean, p.band});
+    out.push_back(p);
+  }
+  return out;
+}
 
 void plot_bands(const std::filesystem::path& dir, const BandFigure& figure,
                 std::span<const BandSeries> series, const Gnuplot& gnuplot) {
@@ -108,6 +132,7 @@ void plot_bands(const std::filesystem::path& dir, const BandFigure& figure,
   gp += "set xlabel " + gnuplot_label(figure.x_label) + "\nset xrange [" + format_fixed(x_lo, 3) +
         ":" + format_fixed(std::max(span.max_x, x_lo + 1.0), 3) + "]\n";
   gp += "set style fill transparent solid 0.2 noborder\n";
+  gp += marks_script(figure);
   for (std::size_t p = 0; p < panels; ++p) {
     gp += "set ylabel " + gnuplot_label(figure.y_labels[p]) + "\nplot ";
     std::string bands, lines;

@@ -42,13 +42,6 @@ analysis::ClaimData slice_data(const Design& design, const StudyResults& results
 
 std::string number(const std::optional<double>& v) { return v ? format_fixed(*v, 6) : ""; }
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 std::string chance_text(const ClaimResult& r) {
   if (!r.chance) return "-";
   return fmt::format("{}%", format_fixed(100 * *r.chance, 1));

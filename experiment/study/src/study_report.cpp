@@ -11,6 +11,7 @@
 #include "dcabot/config/load.hpp"
 #include "study_claims.hpp"
 #include "study_compare.hpp"
+#include "study_latency.hpp"
 #include "study_results.hpp"
 
 #ifndef DCABOT_VERSION
@@ -252,7 +253,7 @@ std::string comparisons_section(const std::vector<ComparisonRow>& rows) {
   return out + "\n";
 }
 
-std::string figures_section(const Design& design) {
+std::string figures_section(const Design& design, const StudyResults& results) {
   std::string out =
       "## Figures\n\nFP rate (left) and FN rate (right) over time, mean and shaded 95% interval "
       "per cell:\n\n![Figure 4 with 95% bands](figure4.png)\n\nAgainst the true pose:\n\n"
@@ -272,7 +273,7 @@ std::string figures_section(const Design& design) {
     if (f.levels.size() > 1)
       out += fmt::format("Final rates by `{}`:\n\n![main effect of {}]({}.png)\n\n", f.key, f.key,
                          effect_name(f.key));
-  return out;
+  return out + latency_figures_section(design, results);
 }
 
 }  // namespace
@@ -287,6 +288,7 @@ void plot_study(const fs::path& dir, const Design& design, const StudyResults& r
   }
   for (std::size_t f = 0; f < design.factors.size(); ++f)
     if (design.factors[f].levels.size() > 1) plot_effect(dir, design, results, f);
+  plot_latency_figures(dir, design, results);
 }
 
 void write_report(const fs::path& dir, const Design& design, const StudyResults& results,
@@ -294,10 +296,11 @@ void write_report(const fs::path& dir, const Design& design, const StudyResults&
   std::string out = fmt::format("# Study {}\n\n", design.cells.front().config.experiment.name);
   out += design_section(design);
   out += summary_section(design, results);
+  out += latency_section(design, results);
   out += coverage_section(design, results);
   out += comparisons_section(compare_levels(design, results));
   out += claims_section(study_claims(design, results), design.runs);
-  if (figures) out += figures_section(design);
+  if (figures) out += figures_section(design, results);
   out += "Written by `dcabot sweep`, `merge` and `plot` from the complete run folders.\n";
   write_file_atomic(dir / "report.md", out);
 }

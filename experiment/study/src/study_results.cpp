@@ -9,6 +9,7 @@
 #include "dcabot/common/rng.hpp"
 #include "study_claims.hpp"
 #include "study_compare.hpp"
+#include "study_latency.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -31,14 +32,6 @@ Rate time_averaged(const std::vector<analysis::FpfnRow>& rows, bool fn) {
 }
 
 std::string number(const std::optional<double>& v) { return v ? format_fixed(*v, 6) : ""; }
-
-/// A CSV field: quoted when it holds a comma or a quote.
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 std::string summary_table(const Design& design, const StudyResults& results, int source) {
   std::string out;
@@ -102,6 +95,13 @@ std::string comparisons_table(const std::vector<ComparisonRow>& rows) {
 
 }  // namespace
 
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 StudyResults collect_results(const fs::path& dir, const Design& design,
                              const std::vector<Job>& complete) {
   StudyResults out;
@@ -111,6 +111,7 @@ StudyResults collect_results(const fs::path& dir, const Design& design,
     for (auto& metric : cell.coverage)
       metric.assign(static_cast<std::size_t>(design.runs), std::nullopt);
     cell.run_coverage.assign(static_cast<std::size_t>(design.runs), std::nullopt);
+    cell.events.assign(static_cast<std::size_t>(design.runs), std::nullopt);
     for (auto& source : cell.values)
       for (auto& metric : source)
         metric.assign(static_cast<std::size_t>(design.runs), std::nullopt);
@@ -131,6 +132,9 @@ StudyResults collect_results(const fs::path& dir, const Design& design,
       v[avg_fn][r] = time_averaged(series.rows, true);
       cell.runs[source].push_back(std::move(series));
     }
+    const fs::path events = dir / job_folder(design, job) / "events.csv";
+    if (!design.cells[job.cell].config.scenario.events.empty() && fs::is_regular_file(events))
+      cell.events[r] = analysis::read_events(events);
   }
   collect_coverage(dir, design, complete, out);
   return out;
@@ -142,6 +146,7 @@ void write_study_tables(const fs::path& dir, const Design& design, const StudyRe
   write_file_atomic(dir / "comparisons.csv", comparisons_table(compare_levels(design, results)));
   write_file_atomic(dir / "coverage.csv", coverage_table(design, results));
   write_file_atomic(dir / "claims.csv", claims_table(study_claims(design, results)));
+  if (has_events(design)) write_file_atomic(dir / "latency.csv", latency_table(design, results));
 }
 
 }  // namespace dcabot::experiment

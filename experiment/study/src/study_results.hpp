@@ -10,9 +10,11 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/study/design.hpp"
 
 namespace dcabot::experiment {
@@ -46,6 +48,8 @@ struct CellResults {
   /// [source][metric][run index]: none when the run is missing or the rate undefined.
   std::array<std::array<std::vector<std::optional<double>>, 4>, 2> values;
   std::vector<bool> complete;  ///< per run index
+  /// [run index]: its events.csv (none: the run is missing, or its scenario has no events).
+  std::vector<std::optional<std::vector<analysis::EventRow>>> events;
 };
 
 struct StudyResults {
@@ -67,7 +71,11 @@ void collect_coverage(const std::filesystem::path& dir, const Design& design,
 /// coverage.csv: one row per complete run.
 std::string coverage_table(const Design& design, const StudyResults& results);
 
-/// summary.csv, summary_truepose.csv, comparisons.csv, coverage.csv.
+/// A CSV field: quoted when it holds a comma, a quote or a newline.
+std::string csv_field(const std::string& text);
+
+/// summary.csv, summary_truepose.csv, comparisons.csv, coverage.csv, claims.csv, and
+/// latency.csv when some cell's scenario has events.
 void write_study_tables(const std::filesystem::path& dir, const Design& design,
                         const StudyResults& results);
 

@@ -179,6 +179,21 @@ inline constexpr std::string_view kEventsHeader =
 std::string events_csv(const config::ScenarioSpec& scenario,
                        std::span<const EventLatency> latencies);
 
+/// One row of events.csv as read back (the study's latency summary).
+struct EventRow {
+  std::size_t event{0};  ///< index in the scenario's events
+  double t_s{0};
+  std::string action, object;
+  std::size_t types_affected{0};
+  std::optional<double> latency_s;  ///< none: not detected
+  std::size_t types_detected{0};
+};
+
+/// InputError (`name:line: ...`) unless the header is kEventsHeader, each row has
+/// its 7 fields and the events are numbered 0, 1, ... in order.
+std::vector<EventRow> parse_events(std::string_view text, const std::string& name);
+std::vector<EventRow> read_events(const std::filesystem::path& file);
+
 /// Rates with 6 decimals, t_s with 3; empty field for an undefined rate.
 void append_fpfn_row(std::string& out, const FpfnRow& row);
 std::string fpfn_csv(std::span<const FpfnRow> rows);

@@ -33,6 +33,12 @@ struct BandSeries {
   std::vector<std::vector<BandPoint>> panels;
 };
 
+/// A vertical dashed line across every panel (an event's time), labelled at its top.
+struct VerticalMark {
+  double x{0};
+  std::string label;
+};
+
 struct BandFigure {
   std::string name{"figure4_bands"};  ///< file stem: letters, digits, . _ - + only
   std::string title;                  ///< above the panels
@@ -43,7 +49,15 @@ struct BandFigure {
   /// Default: 1.1 x the largest mean or upper bound, at least 0.05 (as Figure 4),
   /// but upper bounds raise it to 1.05 at most: rates' intervals beyond are clipped.
   std::optional<double> y_max;
+  std::vector<VerticalMark> marks;  ///< none: the script is the one without marks
+  std::optional<double> x_tic;      ///< tic (and grid) spacing on x; none: gnuplot's choice
 };
+
+/// A band sampled at the ends of segments of `segment_s` (a segment's value
+/// holds over the whole segment) as steps: each point becomes two, at its
+/// segment's start (x - segment_s) and end, so plot_bands draws flat lines and
+/// flat bands per segment with a vertical jump at each boundary.
+std::vector<BandPoint> segment_steps(std::span<const BandPoint> ends, double segment_s);
 
 /// std::invalid_argument when the name is not a plain file stem or a series
 /// has not one point list per panel; std::runtime_error when gnuplot fails.
