@@ -88,6 +88,47 @@ TEST(AnalysisPlotStats, BandsScriptAndData) {
   }
 }
 
+TEST(AnalysisPlotStats, SegmentStepsHoldEachSegmentsValueWithEventsMarked) {
+  // Segments of 30 s ending at 30 and 60: 0.2 [0.1, 0.3] over (0, 30], undefined over (30, 60].
+  const std::vector<BandPoint> ends{{30, 0.2, Interval{0.1, 0.3}},
+                                    {60, std::nullopt, std::nullopt}};
+  const std::vector<BandPoint> steps = segment_steps(ends, 30);
+  ASSERT_EQ(steps.size(), 4U);
+  EXPECT_EQ(steps[0].x, 0.0);
+  EXPECT_EQ(steps[1].x, 30.0);
+  EXPECT_EQ(steps[2].x, 30.0);
+  EXPECT_EQ(steps[3].x, 60.0);
+  EXPECT_EQ(*steps[0].mean, 0.2);
+  EXPECT_EQ(steps[0].band->upper, 0.3);
+  EXPECT_FALSE(steps[2].mean);
+  const auto dir = testing::fresh_dir("plot_steps");
+  BandFigure figure;
+  figure.name = "steps";
+  figure.x_tic = 30;
+  figure.marks = {{45, "appear P_1"}};
+  const std::vector<BandSeries> series{{"segment", {steps, steps}}};
+  plot_bands(dir, figure, series, kScriptOnly);
+  EXPECT_EQ(read_file(dir / "steps.dat"),
+            "# x,mean,lower,upper; index s*2+p: series s, panel p; NaN: undefined\n"
+            "0,0.2,0.1,0.3\n30,0.2,0.1,0.3\n30,NaN,NaN,NaN\n60,NaN,NaN,NaN\n\n\n"
+            "0,0.2,0.1,0.3\n30,0.2,0.1,0.3\n30,NaN,NaN,NaN\n60,NaN,NaN,NaN\n\n\n");
+  const std::string gp = read_file(dir / "steps.gp");
+  EXPECT_TRUE(contains(gp, "set xtics 30\n"));
+  EXPECT_TRUE(contains(gp, "set arrow from 45, graph 0 to 45, graph 1 nohead"));
+  EXPECT_TRUE(contains(gp, "set label \"appear P\\\\_1\" at 45, graph 0.98"));  // escaped _
+  // Without marks or tics the script has neither (a figure of before keeps its bytes).
+  figure.marks.clear();
+  figure.x_tic.reset();
+  plot_bands(dir, figure, series, kScriptOnly);
+  EXPECT_FALSE(contains(read_file(dir / "steps.gp"), "arrow"));
+  EXPECT_FALSE(contains(read_file(dir / "steps.gp"), "xtics"));
+  if (gnuplot_available()) {
+    figure.marks = {{45, "appear I"}};
+    plot_bands(dir, figure, series);
+    EXPECT_TRUE(is_png(dir / "steps.png"));
+  }
+}
+
 TEST(AnalysisPlotStats, WideIntervalsDoNotSquashTheLines) {
   // Means up to 0.5 (top 0.55 from them); an interval to 6 lifts the top to 1.05 only.
   const auto dir = testing::fresh_dir("plot_range");

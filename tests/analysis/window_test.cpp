@@ -5,6 +5,7 @@
 
 #include "dcabot/analysis/epochs.hpp"
 #include "dcabot/analysis/fpfn.hpp"
+#include "dcabot/common/error.hpp"
 #include "dcabot/robot_io/antigen.hpp"
 #include "scenarios.hpp"
 
@@ -139,6 +140,38 @@ TEST(WindowedScore, AnUndetectedEventHasAnEmptyLatency) {
   EXPECT_EQ(events_csv(scenario, seg),
             "event,t_s,action,object,types_affected,latency_s,types_detected\n"
             "0,10.000,appear,I,1,,0\n");
+}
+
+TEST(WindowedScore, EventsCsvReadsBackAndRejectsBadRows) {
+  const std::string text =
+      "event,t_s,action,object,types_affected,latency_s,types_detected\n"
+      "0,300.000,appear,I,275,30.000,2\n1,354.000,disappear,I,45,,0\n";
+  const auto rows = parse_events(text, "events.csv");
+  ASSERT_EQ(rows.size(), 2U);
+  EXPECT_EQ(rows[0].t_s, 300.0);
+  EXPECT_EQ(rows[0].action, "appear");
+  EXPECT_EQ(rows[0].object, "I");
+  EXPECT_EQ(rows[0].types_affected, 275U);
+  EXPECT_EQ(*rows[0].latency_s, 30.0);
+  EXPECT_EQ(rows[0].types_detected, 2U);
+  EXPECT_FALSE(rows[1].latency_s);
+  // The file events_csv writes reads back as it was.
+  Scripted s;
+  std::vector<FpfnRow> fpfn;
+  config::ScenarioSpec scenario;
+  scenario.events.push_back({10, "I", config::EventAction::appear, {}, {}, 0.1, true});
+  const auto back = parse_events(events_csv(scenario, s.latencies(true, 5, &fpfn)), "e.csv");
+  ASSERT_EQ(back.size(), 1U);
+  EXPECT_EQ(*back[0].latency_s, 5.0);
+  try {
+    parse_events(
+        "event,t_s,action,object,types_affected,latency_s,types_detected\n"
+        "1,300.000,appear,I,275,30.000,2\n",
+        "events.csv");
+    FAIL() << "an event numbered out of order was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "events.csv:2: event: expected 0");
+  }
 }
 
 }  // namespace

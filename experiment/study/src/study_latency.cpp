@@ -112,10 +112,10 @@ void plot_segment_figure4(const fs::path& dir, const Design& design, const Study
     const auto& runs = results.cells[c].runs[0];
     series.push_back(
         {design.cells[c].label,
-         {analysis::segment_steps(
-              analysis::band_over_runs(runs, &analysis::FpfnRow::fp_rate), segment_s),
-          analysis::segment_steps(
-              analysis::band_over_runs(runs, &analysis::FpfnRow::fn_rate), segment_s)}});
+         {analysis::segment_steps(analysis::band_over_runs(runs, &analysis::FpfnRow::fp_rate),
+                                  segment_s),
+          analysis::segment_steps(analysis::band_over_runs(runs, &analysis::FpfnRow::fn_rate),
+                                  segment_s)}});
     for (const config::EventSpec& e : config.scenario.events) {
       std::string& label = marks[e.t_s];
       const std::string what = action_name(e.action) + " " + e.object;
@@ -222,8 +222,7 @@ std::vector<std::size_t> latency_panels(const Design& design, const StudyResults
   return out;
 }
 
-void plot_latency_figures(const fs::path& dir, const Design& design,
-                          const StudyResults& results) {
+void plot_latency_figures(const fs::path& dir, const Design& design, const StudyResults& results) {
   if (has_events(design))
     if (const auto panels = latency_panels(design, results); !panels.empty())
       plot_latency(dir, design, results, panels);

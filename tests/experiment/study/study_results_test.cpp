@@ -68,6 +68,7 @@ TEST(StudyResults, SummaryAndComparisonsMatchHandComputation) {
   EXPECT_EQ(line(comparisons, 1),
             "dca.migration.median,15,60,,final_fp,5,0,0.100000,0.000000,0.100000,0.100000,"
             "0.062500,exact");
+  EXPECT_FALSE(fs::exists(dir / "latency.csv"));  // no events in the scenario
   EXPECT_EQ(line(comparisons, 2).substr(0, 52),
             "dca.migration.median,15,60,,final_fn,4,1,0.000000,0.");
   fs::remove_all(dir);

@@ -12,8 +12,8 @@ namespace dcabot::dca {
 struct McavEntry {
   std::uint64_t presentations{0};
   std::uint64_t mature{0};
-  double k_sum{0};      ///< the presentations' k (Presentation::k)
-  double mcav() const;  ///< mature / presentations; 0 when none
+  double k_sum{0};         ///< the presentations' k (Presentation::k)
+  double mcav() const;     ///< mature / presentations; 0 when none
   double k_alpha() const;  ///< k_sum / presentations; 0 when none
 };
 
