@@ -93,7 +93,7 @@ void plot_latency(const fs::path& dir, const Design& design, const StudyResults&
     }
     series.push_back(std::move(s));
   }
-  figure.y_max = 1.1 * top;  // seconds: the rates' default range would clip the intervals
+  figure.y_max = 1.3 * top;  // seconds, room for the key: the rates' default would clip
   analysis::plot_main_effect(dir, figure, series);
 }
 
