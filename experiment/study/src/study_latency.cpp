@@ -131,11 +131,6 @@ void plot_segment_figure4(const fs::path& dir, const Design& design, const Study
 
 }  // namespace
 
-bool has_events(const Design& design) {
-  return std::any_of(design.cells.begin(), design.cells.end(),
-                     [](const Cell& c) { return !c.config.scenario.events.empty(); });
-}
-
 bool has_segments(const Design& design) {
   return std::any_of(design.cells.begin(), design.cells.end(), [](const Cell& c) {
     return c.config.analysis.window == config::Window::segment;

@@ -18,8 +18,6 @@
 
 namespace dcabot::experiment {
 
-/// Some cell's scenario has events.
-bool has_events(const Design& design);
 /// Some cell is scored by segments (analysis.window: segment).
 bool has_segments(const Design& design);
 

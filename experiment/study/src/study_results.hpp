@@ -74,8 +74,15 @@ std::string coverage_table(const Design& design, const StudyResults& results);
 /// A CSV field: quoted when it holds a comma, a quote or a newline.
 std::string csv_field(const std::string& text);
 
-/// summary.csv, summary_truepose.csv, comparisons.csv, coverage.csv, claims.csv, and
-/// latency.csv when some cell's scenario has events.
+/// Whether some cell's scenario has events (a world that changes).
+bool has_events(const Design& design);
+/// epochs.csv (source 0) and epochs_truepose.csv (1): per cell, truth epoch
+/// and rate (fp, fn), each complete run's mean rate over its reports in the
+/// epoch (start_s, end_s], summarised as summary.csv's rates are.
+std::string epoch_rates_table(const Design& design, const StudyResults& results, int source);
+
+/// summary.csv, summary_truepose.csv, comparisons.csv, coverage.csv, claims.csv (and,
+/// when the scenario has events, epochs.csv, epochs_truepose.csv and latency.csv).
 void write_study_tables(const std::filesystem::path& dir, const Design& design,
                         const StudyResults& results);
 
