@@ -98,5 +98,18 @@ TEST(Events, AnEventIntoAWallOrAnObjectOrTheStartIsRefusedAtItsLine) {
               HasSubstr("expected one of appear, disappear, move, follow, anomalous"));
 }
 
+TEST(Events, AnObjectsNameNeedsNoCsvQuoting) {
+  // Its name is a field of events.csv and latency.csv.
+  const std::string head =
+      "name: t\npen: {width_m: 3, depth_m: 3}\nstart: {x_m: 1.5, y_m: 0.4}\nboxes:\n";
+  EXPECT_THAT(rejection(head + "  - {name: \"K,2\", x_m: 1.5, y_m: 2.5}\n"),
+              HasSubstr("pen.yaml:5:12: boxes[0].name: a name may not hold a comma"));
+  EXPECT_THAT(rejection("name: t\npen: {width_m: 3, depth_m: 3}\n"
+                        "start: {x_m: 1.5, y_m: 0.4}\n"
+                        "cylinders: [{name: 'say \"hi\"', x_m: 1, y_m: 1}]\n"),
+              HasSubstr("cylinders[0].name: a name may not hold a comma, a double quote"));
+  EXPECT_EQ(rejection(head + "  - {name: K-2_b, x_m: 1.5, y_m: 2.5}\n"), "accepted");
+}
+
 }  // namespace
 }  // namespace dcabot::config

@@ -24,14 +24,6 @@ std::optional<double> epoch_mean(const std::vector<analysis::FpfnRow>& rows, dou
 
 std::string epoch_field(const std::optional<double>& v) { return v ? format_fixed(*v, 6) : ""; }
 
-/// A level as a CSV field: quoted when it holds a comma, a quote or a newline.
-std::string epoch_csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 }  // namespace
 
 bool has_events(const Design& design) {
@@ -42,7 +34,7 @@ bool has_events(const Design& design) {
 
 std::string epoch_rates_table(const Design& design, const StudyResults& results, int source) {
   std::string out;
-  for (const auto& f : design.factors) out += epoch_csv_field(f.key) + ",";
+  for (const auto& f : design.factors) out += csv_field(f.key) + ",";
   out += "epoch,start_s,end_s,metric,n,undefined,mean,sd,ci_low,ci_high\n";
   for (std::size_t c = 0; c < design.cells.size(); ++c) {
     const config::Config& config = design.cells[c].config;
@@ -50,7 +42,7 @@ std::string epoch_rates_table(const Design& design, const StudyResults& results,
     const std::vector<double> starts =
         config::epoch_starts(config.scenario, config.analysis.truth_epoch_s, duration_s);
     std::string levels;
-    for (const auto& level : design.cells[c].levels) levels += epoch_csv_field(level) + ",";
+    for (const auto& level : design.cells[c].levels) levels += csv_field(level) + ",";
     for (std::size_t e = 0; e < starts.size(); ++e) {
       const double end_s = e + 1 < starts.size() ? starts[e + 1] : duration_s;
       for (const bool fn : {false, true}) {

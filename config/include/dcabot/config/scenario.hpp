@@ -99,10 +99,18 @@ inline constexpr schema::Range kChannel{0, 255};        ///< a colour channel in
 inline constexpr schema::Size kObjects{0, 1000};        ///< items of a list of objects
 }  // namespace scenario_ranges
 
+/// An object's name is a field of events.csv and latency.csv: no CSV quoting.
+inline bool plain_name(const std::string& name) {
+  return name.find_first_of(",\"\n\r") == std::string::npos;
+}
+inline constexpr const char* kPlainNameRule =
+    "a name may not hold a comma, a double quote or a line break (it is a field of events.csv)";
+
 template <class Archive>
 void visit(Archive& a, CylinderSpec& c) {
   using namespace scenario_ranges;
   a(c.name, "name", {.size = {1, 200}, .required = true, .help = "unique among cylinders"});
+  a.check(plain_name(c.name), "name", kPlainNameRule);
   a(c.x_m, "x_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "centre"});
   a(c.y_m, "y_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "centre"});
   a(c.radius_m, "radius_m", {.unit = "m", .range = {0.01, 10}, .help = "radius"});
@@ -117,6 +125,7 @@ template <class Archive>
 void visit(Archive& a, BoxSpec& b) {
   using namespace scenario_ranges;
   a(b.name, "name", {.size = {1, 200}, .required = true, .help = "unique among boxes"});
+  a.check(plain_name(b.name), "name", kPlainNameRule);
   a(b.x_m, "x_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "centre"});
   a(b.y_m, "y_m", {.unit = "m", .range = kCoordinate, .required = true, .help = "centre"});
   a(b.size_x_m, "size_x_m", {.unit = "m", .range = kSize, .help = "extent along its own x"});
