@@ -10,9 +10,11 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "dcabot/analysis/aggregate.hpp"
+#include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/study/design.hpp"
 
 namespace dcabot::experiment {
@@ -46,6 +48,8 @@ struct CellResults {
   /// [source][metric][run index]: none when the run is missing or the rate undefined.
   std::array<std::array<std::vector<std::optional<double>>, 4>, 2> values;
   std::vector<bool> complete;  ///< per run index
+  /// [run index]: its events.csv (none: the run is missing, or its scenario has no events).
+  std::vector<std::optional<std::vector<analysis::EventRow>>> events;
 };
 
 struct StudyResults {
@@ -67,6 +71,9 @@ void collect_coverage(const std::filesystem::path& dir, const Design& design,
 /// coverage.csv: one row per complete run.
 std::string coverage_table(const Design& design, const StudyResults& results);
 
+/// A CSV field: quoted when it holds a comma, a quote or a newline.
+std::string csv_field(const std::string& text);
+
 /// Whether some cell's scenario has events (a world that changes).
 bool has_events(const Design& design);
 /// epochs.csv (source 0) and epochs_truepose.csv (1): per cell, truth epoch
@@ -74,8 +81,8 @@ bool has_events(const Design& design);
 /// epoch (start_s, end_s], summarised as summary.csv's rates are.
 std::string epoch_rates_table(const Design& design, const StudyResults& results, int source);
 
-/// summary.csv, summary_truepose.csv, comparisons.csv, coverage.csv (and,
-/// when the scenario has events, epochs.csv and epochs_truepose.csv).
+/// summary.csv, summary_truepose.csv, comparisons.csv, coverage.csv, claims.csv (and,
+/// when the scenario has events, epochs.csv, epochs_truepose.csv and latency.csv).
 void write_study_tables(const std::filesystem::path& dir, const Design& design,
                         const StudyResults& results);
 

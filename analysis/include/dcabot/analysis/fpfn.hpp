@@ -71,7 +71,8 @@ class FpfnTracker {
  public:
   FpfnTracker(const TheoreticalModel& theory, double mcav_threshold,
               const TruthEpochs* epochs = nullptr);
-  void add(std::uint64_t antigen, int context, double t_s = 0);
+  /// `k`: the dDCA's k of the presenting cell, for the table's K-alpha (0 otherwise).
+  void add(std::uint64_t antigen, int context, double t_s = 0, double k = 0);
   FpfnRow row(double t_s) const;
   const dca::McavTable& mcav() const { return mcav_; }
 
@@ -129,7 +130,8 @@ class FpfnScorer {
   /// Emits the rows of the report times before t_s (a cycle at t_s began).
   void advance(double t_s);
   /// std::invalid_argument when t_s is before the previous presentation's.
-  void add(double t_s, std::uint64_t antigen, int context);
+  /// `k`: the dDCA's k of the presenting cell (dca::Presentation::k), for K-alpha.
+  void add(double t_s, std::uint64_t antigen, int context, double k = 0);
   /// Emits the rows of the report times up to end_s (at most duration_s) not emitted yet.
   void finish(double end_s = std::numeric_limits<double>::infinity());
   /// The MCAV table of every presentation added.
@@ -176,6 +178,21 @@ inline constexpr std::string_view kEventsHeader =
 /// report's time minus the event's, 3 decimals; empty: not detected).
 std::string events_csv(const config::ScenarioSpec& scenario,
                        std::span<const EventLatency> latencies);
+
+/// One row of events.csv as read back (the study's latency summary).
+struct EventRow {
+  std::size_t event{0};  ///< index in the scenario's events
+  double t_s{0};
+  std::string action, object;
+  std::size_t types_affected{0};
+  std::optional<double> latency_s;  ///< none: not detected
+  std::size_t types_detected{0};
+};
+
+/// InputError (`name:line: ...`) unless the header is kEventsHeader, each row has
+/// its 7 fields and the events are numbered 0, 1, ... in order.
+std::vector<EventRow> parse_events(std::string_view text, const std::string& name);
+std::vector<EventRow> read_events(const std::filesystem::path& file);
 
 /// Rates with 6 decimals, t_s with 3; empty field for an undefined rate.
 void append_fpfn_row(std::string& out, const FpfnRow& row);
