@@ -91,6 +91,12 @@ ClassifierModels ClassifierModels::load(const config::Config& c) {
   } catch (const InputError& e) {
     throw config::located_error(c, "classifier.mlp.model", e.what());
   }
+  try {
+    if (c.robot.pamp.source == config::PampSource::normal_model)
+      m.normal.emplace(NormalModel::load(c.robot.pamp.model));
+  } catch (const InputError& e) {
+    throw config::located_error(c, "robot.pamp.model", e.what());
+  }
   return m;
 }
 

@@ -127,6 +127,10 @@ void check_network(const cv::FileNode& net, int history, const std::string& name
 
 }  // namespace
 
+std::vector<std::uint64_t> training_seeds_field(const cv::FileNode& node, const std::string& name) {
+  return seeds_field(node, name);
+}
+
 ModelFields check_model_file(const cv::FileNode& root, const std::string& name) {
   if (!root.isMap()) fail(name, "", "not a dcabot MLP model (a YAML map with format dcabot-mlp-1)");
   const cv::FileNode format = root["format"];

@@ -19,6 +19,10 @@ struct ModelFields {
   std::vector<std::uint64_t> training_seeds;
 };
 
+/// A model's `training_seeds` (at least one unsigned 64-bit seed, each
+/// written as text); InputError naming `name` and the field otherwise.
+std::vector<std::uint64_t> training_seeds_field(const cv::FileNode& node, const std::string& name);
+
 /// Checks `root` (the whole file) field by field; InputError naming `name`
 /// and the field otherwise.
 ModelFields check_model_file(const cv::FileNode& root, const std::string& name);

@@ -48,35 +48,39 @@ class Shape final : public YAML::EventHandler {
   bool seen_root_{false};
 };
 
+/// "an MLP model", "a model of normal" ("MLP" is said em-el-pee).
+std::string indefinite(const std::string& what) {
+  return (what.rfind("MLP", 0) == 0 ? "an " : "a ") + what;
+}
+
 }  // namespace
 
-std::string read_model_file(const std::filesystem::path& file) {
+std::string read_model_file(const std::filesystem::path& file, const std::string& what) {
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
-  if (ec) throw InputError(file.string() + ": cannot read the MLP model: " + ec.message());
+  if (ec) throw InputError(file.string() + ": cannot read the " + what + ": " + ec.message());
   if (bytes > kMaxModelBytes)
-    throw InputError(file.string() + ": " + std::to_string(bytes) +
-                     " bytes is larger than any MLP model (at most " +
-                     std::to_string(kMaxModelBytes) + ")");
+    throw InputError(file.string() + ": " + std::to_string(bytes) + " bytes is larger than any " +
+                     what + " (at most " + std::to_string(kMaxModelBytes) + ")");
   try {
     return read_file(file);
   } catch (const std::runtime_error&) {
-    throw InputError(file.string() + ": cannot read the MLP model");
+    throw InputError(file.string() + ": cannot read the " + what);
   }
 }
 
-void check_model_text(const std::string& text, const std::string& name) {
+void check_model_text(const std::string& text, const std::string& name, const std::string& what) {
   // OpenCV writes "%YAML:1.0", which standard YAML spells "%YAML 1.0".
   const std::string header = "%YAML:1.0";
   const std::size_t eol = text.find('\n');
   std::string first = text.substr(0, eol);
   if (!first.empty() && first.back() == '\r') first.pop_back();
   if (first != header)
-    throw InputError(
-        located(name, 1, 1, "",
-                "an MLP model opens with the line " + header + " (the file dcabot train writes)"));
+    throw InputError(located(
+        name, 1, 1, "",
+        indefinite(what) + " opens with the line " + header + " (the file dcabot train writes)"));
   if (text.find('\0') != std::string::npos)
-    throw InputError(located(name, 0, 0, "", "a NUL byte: an MLP model is a YAML text file"));
+    throw InputError(located(name, 0, 0, "", "a NUL byte: a model is a YAML text file"));
   // The header line blanked, so that yaml-cpp's lines are the file's lines.
   std::istringstream body(eol == std::string::npos ? std::string() : text.substr(eol));
   Shape shape;

@@ -1,6 +1,9 @@
 #include "dcabot/robot/controller.hpp"
 
+#include <stdexcept>
 #include <utility>
+
+#include "dcabot/robot/normal.hpp"
 
 namespace dcabot::robot {
 
@@ -24,6 +27,10 @@ Controller::Controller(const config::Config& config, Vision vision, std::uint64_
     models = own_models_.get();
   }
   classifier_ = classify::make_classifier(config, dca_seed, *models);
+  if (config.robot.pamp.source == config::PampSource::normal_model) {
+    if (!models->normal) throw std::logic_error("robot.pamp.source normal_model without its model");
+    normal_ = &*models->normal;
+  }
   if (config.robot.controller.behaviour == config::Behaviour::aria_wander)
     aria_.emplace(config.robot.controller, config.robot.body.radius_m);
 }
@@ -61,6 +68,11 @@ CycleRecord Controller::step(const SensorFrame& frame) {
   localiser_.update(odometry_, frame);
 
   const Estimate believed = localiser_.estimate(odometry_);
+  const config::Pose2 pose{believed.x_m, believed.y_m, believed.heading_deg};
+  const double normal_error =
+      normal_ && signals_.laser()
+          ? normal_error_at(*normal_, pose, *signals_.laser(), seen_.area_px)
+          : 0.0;  // no scan yet: nothing to compare
   CycleRecord r = cycle_record(
       robot_, {.cycle = cycle_,
                .t_s = frame.stamp_s,
@@ -70,7 +82,8 @@ CycleRecord Controller::step(const SensorFrame& frame) {
                .v_mps = odometry_.v_mps(),
                .omega_radps = odometry_.omega_radps(),
                .dead_reckoned = {odometry_.x_m(), odometry_.y_m(), odometry_.heading_deg()},
-               .believed = {believed.x_m, believed.y_m, believed.heading_deg}});
+               .believed = pose,
+               .normal_error = normal_error});
 
   // Classify (never steers), then decide.
   classifier_->cycle({r.t_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, r.cycle},

@@ -174,7 +174,7 @@ RunSummary replay_stream(const RunModel& model, const config::Config& config,
   std::optional<classify::ClassifierModels> own;  // before any output: a bad file leaves nothing
   if (!models) models = models_for(model, config);
   if (!models) models = &own.emplace(classify::ClassifierModels::load(config));
-  check_not_trained_on(config, models->mlp ? &*models->mlp : nullptr, seeds);
+  check_not_trained_on(config, *models, seeds);
   prepare_output(out, config);
   CycleStreamReader reader(stream_file, partial);
   StreamDevice device(reader);

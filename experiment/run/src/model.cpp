@@ -25,8 +25,11 @@ std::string timeline_key(const config::Config& c) {
 }
 
 /// What ClassifierModels::load reads.
-std::string classifier_key(const config::ClassifierSpec& c) {
-  return std::to_string(static_cast<int>(c.kind)) + '\n' + c.fuzzy.rules + '\n' + c.mlp.model;
+std::string classifier_key(const config::Config& config) {
+  const config::ClassifierSpec& c = config.classifier;
+  const config::PampSpec& p = config.robot.pamp;
+  return std::to_string(static_cast<int>(c.kind)) + '\n' + c.fuzzy.rules + '\n' + c.mlp.model +
+         '\n' + std::to_string(static_cast<int>(p.source)) + '\n' + p.model;
 }
 
 }  // namespace
@@ -62,7 +65,7 @@ RunModel::RunModel(config::Config config, ModelOptions options,
     timelines_.emplace(timeline_key(*c), std::move(t));
   }
   for (const config::Config* c : all)
-    if (const std::string key = classifier_key(c->classifier); !classifier_models_.count(key))
+    if (const std::string key = classifier_key(*c); !classifier_models_.count(key))
       classifier_models_.emplace(key, classify::ClassifierModels::load(*c));
   // The real robot's settings fail here, before any run folder exists.
   if (config_.device == config::DeviceKind::p3dx) p3dx::check_p3dx_config(config_);
@@ -88,7 +91,7 @@ const std::vector<analysis::EventTruth>* RunModel::event_truths(const config::Co
 }
 
 const classify::ClassifierModels* RunModel::classifier_models(const config::Config& c) const {
-  const auto it = classifier_models_.find(classifier_key(c.classifier));
+  const auto it = classifier_models_.find(classifier_key(c));
   return it == classifier_models_.end() ? nullptr : &it->second;
 }
 

@@ -53,6 +53,19 @@ void check_not_trained_on(const config::Config& config, const classify::MlpModel
                     seeds.world));
 }
 
+void check_not_trained_on(const config::Config& config, const classify::ClassifierModels& models,
+                          const RunSeeds& seeds) {
+  check_not_trained_on(config, models.mlp ? &*models.mlp : nullptr, seeds);
+  if (!models.normal) return;
+  const auto& trained = models.normal->training_seeds();
+  if (std::find(trained.begin(), trained.end(), seeds.world) != trained.end())
+    throw config::located_error(
+        config, "robot.pamp.model",
+        fmt::format("the model of normal was trained on this run's world (seed {}): not an "
+                    "evaluation",
+                    seeds.world));
+}
+
 config::Config run_config(const config::Config& base, int median) {
   config::Config c = base;
   c.dca.migration_median = median;
@@ -72,7 +85,7 @@ RunSummary record(const RunModel& model, const config::Config& c, const RunKey& 
   std::optional<classify::ClassifierModels> own;  // c's classifier files, unless the model has them
   const classify::ClassifierModels* models = model.classifier_models(c);
   if (!models) models = &own.emplace(classify::ClassifierModels::load(c));
-  check_not_trained_on(c, models->mlp ? &*models->mlp : nullptr, seeds);
+  check_not_trained_on(c, *models, seeds);
   DeviceHandle handle = make_device(c, seeds.world);
   robot::Controller controller(c, model.vision(), seeds.behaviour, seeds.dca, models,
                                model.localisation_map(), seeds.localisation);

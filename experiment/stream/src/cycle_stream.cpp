@@ -49,16 +49,20 @@ StreamRecord stream_record(const robot::CycleRecord& r, const config::Pose2& tru
 
 robot::CycleRecord stream_cycle(const StreamRecord& s, std::uint64_t cycle,
                                 const config::RobotSpec& robot) {
-  robot::CycleRecord r =
-      robot::cycle_record(robot, {.cycle = cycle,
-                                  .t_s = s.t_s,
-                                  .area_px = s.area_px,
-                                  .danger = s.danger,
-                                  .safe = s.safe,
-                                  .v_mps = s.v_mps,
-                                  .omega_radps = s.omega_radps,
-                                  .dead_reckoned = {s.dr_x_m, s.dr_y_m, s.dr_heading_deg},
-                                  .believed = {s.est_x_m, s.est_y_m, s.est_heading_deg}});
+  robot::CycleRecord r = robot::cycle_record(
+      robot, {.cycle = cycle,
+              .t_s = s.t_s,
+              .area_px = s.area_px,
+              .danger = s.danger,
+              .safe = s.safe,
+              .v_mps = s.v_mps,
+              .omega_radps = s.omega_radps,
+              .dead_reckoned = {s.dr_x_m, s.dr_y_m, s.dr_heading_deg},
+              .believed = {s.est_x_m, s.est_y_m, s.est_heading_deg},
+              .normal_error = 0,
+              .recorded_pamp = robot.pamp.source == config::PampSource::normal_model
+                                   ? std::optional(s.pamp)
+                                   : std::nullopt});
   r.behaviour = static_cast<robot::BehaviourId>(s.behaviour);
   return r;
 }

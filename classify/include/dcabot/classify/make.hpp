@@ -13,6 +13,7 @@
 #include "dcabot/classify/classifier.hpp"
 #include "dcabot/classify/fuzzy.hpp"
 #include "dcabot/classify/mlp.hpp"
+#include "dcabot/classify/normal_model.hpp"
 #include "dcabot/config/spec.hpp"
 
 namespace dcabot::classify {
@@ -20,9 +21,10 @@ namespace dcabot::classify {
 /// The files a kind reads (the fuzzy rule base, the trained network), loaded
 /// once and shared read-only by every run of a configuration.
 struct ClassifierModels {
-  std::optional<FuzzyModel> fuzzy;  ///< kind fuzzy
-  std::optional<MlpModel> mlp;      ///< kind mlp
-  /// What config.classifier.kind needs; InputError at the key's file:line:column
+  std::optional<FuzzyModel> fuzzy;    ///< kind fuzzy
+  std::optional<MlpModel> mlp;        ///< kind mlp
+  std::optional<NormalModel> normal;  ///< robot.pamp.source normal_model (the PAMP's, not a kind's)
+  /// What config.classifier.kind and robot.pamp need; InputError at the key's file:line:column
   /// when a file is missing or not a valid rule base or model.
   static ClassifierModels load(const config::Config& config);
 };

@@ -173,6 +173,37 @@ void visit(Archive& a, AntigenSpec& g) {
           format_double(g.segment_deg) + " does not divide 360");
 }
 
+/// Where the PAMP comes from: the camera's pink area (the paper's), or the
+/// prediction error of a model of the unchanged scenario (`dcabot train --normal`).
+enum class PampSource { vision, normal_model };
+
+inline constexpr schema::Choice<PampSource> kPampSources[] = {
+    {"vision", PampSource::vision}, {"normal_model", PampSource::normal_model}};
+
+/// robot.pamp: PAMP = error x error_scale, clipped to 0..100, where error is
+/// the root mean square difference between what the sensors read and what
+/// the model of normal predicts at the believed pose (classify/normal_model.hpp).
+struct PampSpec {
+  PampSource source{PampSource::vision};
+  std::string model;          ///< `dcabot train --normal`'s output; absolute once resolved
+  double error_scale{250.0};  ///< PAMP per unit of RMS error (readings are 0..1)
+};
+
+template <class Archive>
+void visit(Archive& a, PampSpec& p) {
+  a.choice(p.source, "source", kPampSources,
+           {.help = "vision (pink area x robot.vision.pamp_scale) or normal_model (the "
+                    "prediction error of a model of the unchanged scenario)"});
+  a.path(p.model, "model",
+         {.size = {0, 4096},
+          .help = "source normal_model: the model (dcabot train --normal), relative to this file"});
+  a(p.error_scale, "error_scale",
+    {.range = {0, 100000},
+     .help = "source normal_model: PAMP = RMS prediction error (0..1) x scale, clipped to 0..100"});
+  a.check(p.source != PampSource::normal_model || !p.model.empty(), "model",
+          "source normal_model needs a model (dcabot train --normal ... --out normal.yml)");
+}
+
 struct RobotSpec {
   BodySpec body{};
   ControllerSpec controller{};
@@ -180,6 +211,7 @@ struct RobotSpec {
   SignalSpec signals{};
   AntigenSpec antigen{};
   LocalisationSpec localisation{};
+  PampSpec pamp{};
 };
 
 template <class Archive>
@@ -192,6 +224,8 @@ void visit(Archive& a, RobotSpec& r) {
   // It never steers, so a replay of the raw sensors may localise again.
   a(r.localisation, "localisation",
     {.replay = Replay::sensors, .since = 2, .help = "where the robot believes it is"});
+  // Sensors-level: the normal model reads laser ranges, which only sensors.bin holds.
+  a(r.pamp, "pamp", {.replay = Replay::sensors, .since = 2, .help = "where the PAMP comes from"});
 }
 
 }  // namespace dcabot::config

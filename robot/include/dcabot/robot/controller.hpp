@@ -68,6 +68,8 @@ class Controller {
   std::optional<AriaWander> aria_;  ///< robot.controller.behaviour aria_wander
   std::shared_ptr<const classify::ClassifierModels> own_models_;  ///< when loaded here
   std::unique_ptr<classify::Classifier> classifier_;              ///< config.classifier.kind
+  const classify::NormalModel* normal_{
+      nullptr};              ///< robot.pamp.source normal_model (in the models)
   VisionResult seen_{};      ///< the latest image's, held between camera frames
   DriveCommand previous_{};  ///< last cycle's command (recovery compares with it)
   std::uint64_t cycle_{0};

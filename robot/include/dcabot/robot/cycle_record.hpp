@@ -1,9 +1,11 @@
 #pragma once
 // A control cycle's record, built in one place for the controller, a replay
 // and training alike: from what the cycle sensed, the PAMP (the image's pink
-// area x robot.vision.pamp_scale), the antigen of the believed pose
-// (robot.antigen) and its copies from the motion (equation 2).
+// area x robot.vision.pamp_scale, or with robot.pamp.source normal_model the
+// prediction error of the model of normal x robot.pamp.error_scale), the antigen of the believed
+// pose (robot.antigen) and its copies from the motion (equation 2).
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "dcabot/config/spec.hpp"
@@ -47,10 +49,19 @@ struct Sensed {
   double omega_radps{0};          ///< measured rotational velocity, rad/s
   config::Pose2 dead_reckoned{};  ///< pen frame, heading [0, 360)
   config::Pose2 believed{};       ///< the localiser's estimate (the antigen's pose)
+  /// robot.pamp.source normal_model: the RMS error of the cycle's reading
+  /// against the model's prediction at the believed pose (robot/normal.hpp), 0..1.
+  double normal_error{0};
+  /// A stream replay of a normal_model run: the PAMP as recorded (stream.bin
+  /// holds no laser ranges to compute it again), the schedule already applied.
+  std::optional<double> recorded_pamp{};
 };
 
 /// PAMP from an area: area_px * scale, clipped to 0..100.
 double pamp_from_area(double area_px, double pamp_scale);
+
+/// PAMP from the model of normal's error: error * scale, clipped to 0..100.
+double pamp_from_error(double error, double error_scale);
 
 /// The record of a cycle that sensed `s`: its PAMP, antigen and copies
 /// derived; no command, behaviour none and no presentations yet.

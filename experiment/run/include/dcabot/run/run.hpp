@@ -15,7 +15,8 @@
 
 namespace dcabot::classify {
 class MlpModel;
-}
+struct ClassifierModels;
+}  // namespace dcabot::classify
 
 namespace dcabot::experiment {
 
@@ -28,6 +29,10 @@ RunSeeds run_seeds(const config::Config& config, const RunKey& key);
 /// InputError when kind mlp's network was trained on `seeds`' world: its
 /// score would not be an evaluation (a run and a replay check it first).
 void check_not_trained_on(const config::Config& config, const classify::MlpModel* model,
+                          const RunSeeds& seeds);
+
+/// The same for the MLP and the model of normal (robot.pamp.model) of `models`.
+void check_not_trained_on(const config::Config& config, const classify::ClassifierModels& models,
                           const RunSeeds& seeds);
 
 /// The base configuration with dca.migration.median set to the run's median.

@@ -56,7 +56,9 @@ StreamRecord stream_record(const robot::CycleRecord& record, const config::Pose2
 /// The cycle a Controller recorded, rebuilt from the stream by
 /// robot::cycle_record with `robot`'s antigen grid and PAMP scale (the same
 /// function, so unchanged keys give the very same numbers), its behaviour as
-/// recorded; no command and no presentations.
+/// recorded; no command and no presentations. With robot.pamp.source
+/// normal_model the PAMP is the recorded one (the laser ranges it came from
+/// are not in the stream; robot.pamp is sensors-level, so it is the recording's).
 robot::CycleRecord stream_cycle(const StreamRecord& record, std::uint64_t cycle,
                                 const config::RobotSpec& robot);
 
