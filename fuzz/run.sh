@@ -1,7 +1,8 @@
 #!/bin/sh
 # Build the fuzz targets with clang's libFuzzer and run each for a bounded
 # time: the ARCOS/LMS200 decoders, the YAML loader, and the files dcabot reads
-# back (an MLP model, a fuzzy rule base, a recorded stream and its header).
+# back (an MLP model, a model of normal, a fuzzy rule base, a recorded stream
+# and its header).
 # Usage: fuzz/run.sh [seconds per target, default 20]
 # The sources compile one per core, and the fuzzers run side by side (a
 # crash, leak or timeout in any of them fails the script).
@@ -30,6 +31,7 @@ stream="$root/experiment/stream/src"
     "$here/client_decoder_fuzz.cpp" "$here/server_decoder_fuzz.cpp" \
     "$here/config_loader_fuzz.cpp" "$config"/*.cpp "$root/dca/src/params.cpp" \
     "$here/mlp_model_fuzz.cpp" "$classify/mlp.cpp" "$classify/mlp_file.cpp" "$classify/mlp_text.cpp" \
+    "$here/normal_model_fuzz.cpp" "$classify/normal_model.cpp" \
     "$here/fuzzy_rules_fuzz.cpp" "$classify/fuzzy.cpp" \
     "$here/stream_header_fuzz.cpp" "$stream/cycle_stream.cpp" "$stream/blocks.cpp" \
     "$stream/part_file.cpp" "$root/robot/src/cycle_record.cpp" "$root/robot/src/schedule.cpp"; do
@@ -50,6 +52,9 @@ clang++ $flags "$(obj "$here/config_loader_fuzz.cpp")" $loader -lyaml-cpp -lfmt 
 clang++ $flags "$(obj "$here/mlp_model_fuzz.cpp")" "$(obj "$classify/mlp.cpp")" \
   "$(obj "$classify/mlp_file.cpp")" "$(obj "$classify/mlp_text.cpp")" -lopencv_ml -lopencv_core \
   -lyaml-cpp -o "$out/mlp_model_fuzz"
+clang++ $flags "$(obj "$here/normal_model_fuzz.cpp")" "$(obj "$classify/normal_model.cpp")" \
+  "$(obj "$classify/mlp_file.cpp")" "$(obj "$classify/mlp_text.cpp")" -lopencv_ml -lopencv_core \
+  -lyaml-cpp -o "$out/normal_model_fuzz"
 clang++ $flags "$(obj "$here/fuzzy_rules_fuzz.cpp")" "$(obj "$classify/fuzzy.cpp")" -lfuzzylite \
   -o "$out/fuzzy_rules_fuzz"
 clang++ $flags "$(obj "$here/stream_header_fuzz.cpp")" "$(obj "$stream/cycle_stream.cpp")" \
@@ -73,8 +78,10 @@ find "$root/experiments.yaml" "$root/scenarios" "$root/tests/hostile/cases" -nam
 
 # The files read back: a hand-made model and the shipped rule base; a stream
 # header (first byte 1: the harness frames it) with no records, and with one.
-mkdir -p "$out/corpus_mlp_model" "$out/corpus_fuzzy_rules" "$out/corpus_stream_header"
+mkdir -p "$out/corpus_mlp_model" "$out/corpus_fuzzy_rules" "$out/corpus_stream_header" \
+  "$out/corpus_normal_model"
 cp "$here/seeds/"model*.yml "$out/corpus_mlp_model/"  # with the inputs OpenCV looped on
+cp "$here/seeds/"normal_model.yml "$here/seeds/"model_*loop*.yml "$out/corpus_normal_model/"
 cp "$root/classify/rules/"*.fll "$out/corpus_fuzzy_rules/"
 fields="t_s:f64:s pamp:f64:1 danger:f64:1 safe:f64:1 area_px:f64:px v_mps:f64:m/s \
 omega_radps:f64:rad/s dr_x_m:f64:m dr_y_m:f64:m dr_heading_deg:f64:deg true_x_m:f64:m \
@@ -103,13 +110,15 @@ fuzz config_loader 8192 &
 loader_pid=$!
 fuzz mlp_model 8192 &
 mlp=$!
+fuzz normal_model 8192 &
+normal=$!
 fuzz fuzzy_rules 8192 &
 fuzzy=$!
 fuzz stream_header 8192 &
 stream_pid=$!
 failed=0
 for t in client_decoder:$client server_decoder:$server config_loader:$loader_pid \
-  mlp_model:$mlp fuzzy_rules:$fuzzy stream_header:$stream_pid; do
+  mlp_model:$mlp normal_model:$normal fuzzy_rules:$fuzzy stream_header:$stream_pid; do
   name=${t%%:*}
   if wait "${t##*:}"; then
     grep -E "stat::number_of_executed_units|Done" "$out/$name.log" | head -2 | sed "s/^/$name: /"
