@@ -31,7 +31,7 @@ TEST(Reference, ReplayableKeysFollowTheSchemasLevels) {
   EXPECT_EQ(keys_at_level(schema::Replay::stream),
             "robot.vision.pamp_scale, robot.antigen.*, dca.*, analysis.*, classifier.*");
   EXPECT_EQ(keys_at_level(schema::Replay::sensors),
-            "robot.vision.*, robot.signals.*, robot.localisation.*");
+            "robot.vision.*, robot.signals.*, robot.localisation.*, robot.pamp.*");
 }
 
 TEST(Reference, EveryKeyHasARowWithItsRangeAndLevel) {
