@@ -96,7 +96,8 @@ fs::path samples_file(const fs::path& dir, int i) {
   return dir / fmt::format("normal-run{}.txt", i);
 }
 
-std::string description(const config::Config& c, const NormalTrainOptions& o, std::size_t n) {
+std::string normal_description(const config::Config& c, const NormalTrainOptions& o,
+                               std::size_t n) {
   return fmt::format(
       "dcabot train --normal: {} training runs of {} s on scenario {} without its events "
       "(experiment.seed {}; world seeds derive_seed(seed, \"training-world\", {{i}}) as listed "
@@ -152,7 +153,7 @@ NormalTrainResult train_normal(const config::Config& config, const NormalTrainOp
   if (set.samples.size() < static_cast<std::size_t>(options.params.neighbours))
     throw InputError(fmt::format("{} samples are fewer than --neighbours {}", set.samples.size(),
                                  options.params.neighbours));
-  set.description = description(c, options, set.samples.size());
+  set.description = normal_description(c, options, set.samples.size());
   classify::NormalModel::train(set, options.params).save(options.out);
   result.samples = set.samples.size();
   result.seeds = set.run_seeds;
