@@ -2,15 +2,18 @@
 # false-positive cost, does the DCA notice an intruder? The paper's pen and
 # robot with scenarios/intruder.yaml (a short pink cylinder that enters at
 # 300 s and crosses the pen), the paper's medians crossed with the two
-# windows of the analysis: the paper's cumulative MCAV, and 30 s segments.
-# Both the median and the window are stream-level keys: with sweep.pairing
-# auto every cell of a run index replays that index's one simulation.
+# windows of the analysis (the paper's cumulative MCAV, and 30 s segments)
+# and the two sources of PAMP (the camera's pink area, the paper's, and the
+# prediction error of a model of the unchanged pen, `dcabot train --normal`).
+# The median and the window are stream-level keys: with sweep.pairing auto
+# the cells of a run index and PAMP source replay one simulation. Run it with
+# scripts/run-security.sh, which trains the model first.
 experiment:
   name: security_intruder
   medians: [15, 30, 60, 120, 240]
   duration_s: 600
   seed: 2007
-  output: results/security_intruder
+  output: results/security/intruder
 
 sweep:
   pairing: auto
@@ -20,6 +23,8 @@ scenario: ../scenarios/intruder.yaml
 robot:
   vision:
     pamp_scale: 0.00326             # experiments.yaml's calibration
+  pamp:                             # for the normal_model cells: scripts/run-security.sh trains it
+    model: ../results/security/normal_intruder.yml
 
 dca:
   cells: 100
@@ -38,4 +43,5 @@ study:
   factors:
     dca.migration.median: [15, 30, 60, 120, 240]
     analysis.window: [cumulative, segment]
+    robot.pamp.source: [vision, normal_model]
   runs: 10
