@@ -47,6 +47,11 @@ for code in $(seq 32 126); do ascii+=$(printf "\\$(printf %03o "$code")"); done
 yaml_text=${ascii//\\/\\\\}
 yaml_text=${yaml_text//\"/\\\"}
 name="\"$yaml_text \`touch PWNED\` \\\\\`touch PWNED\`\""
+# An object's name is a field of events.csv: every character but the comma
+# and the double quote (refused below).
+object_text=${yaml_text//,/}
+object_text=${object_text//\\\"/}
+object_name="\"$object_text \`touch PWNED\` \\\\\`touch PWNED\`\""
 
 # --- 1. labels ------------------------------------------------------------
 step "truth: a scenario and a cylinder named with every character"
@@ -55,7 +60,7 @@ name: $name
 pen: {width_m: 3.0, depth_m: 3.0, wall_height_m: 0.5, wall_thickness_m: 0.05}
 start: {x_m: 1.5, y_m: 0.4, heading_deg: 90}
 cylinders:
-  - {name: $name, x_m: 0.9, y_m: 2.1, radius_m: 0.10, height_m: 0.25, anomalous: true}
+  - {name: $object_name, x_m: 0.9, y_m: 2.1, radius_m: 0.10, height_m: 0.25, anomalous: true}
   - {name: "B \`touch PWNED\`", x_m: 2.1, y_m: 0.9, radius_m: 0.10, height_m: 0.60, anomalous: false}
 EOF
 "$dcabot" truth --scenario "$work/scenario.yaml" --out "$work/truth" >/dev/null 2>"$work/err" ||
@@ -63,6 +68,10 @@ EOF
 no_command_ran truth
 [ -s "$work/truth/truth.png" ] || fail "truth.png not drawn"
 grep -qF '\140touch' "$work/truth/truth.gp" || fail "truth.gp does not hold the backquote as \\140"
+{ sed -n 1,3p "$work/scenario.yaml"; echo "cylinders:"
+  echo "  - {name: $name, x_m: 0.9, y_m: 2.1}"; } >"$work/comma.yaml"
+expect 2 "cylinders[0].name: a name may not hold a comma" -- truth --scenario "$work/comma.yaml" \
+  --out "$work/comma"
 
 step "sweep: a study level with every character"
 cat >"$work/study.yaml" <<EOF
