@@ -155,6 +155,22 @@ TEST(StudyResults, FidelityStudiesShareOneSimulationPerRunIndex) {
   }
 }
 
+TEST(StudyResults, SecurityStudiesSimulateOncePerPampSourceAndRunIndex) {
+  // README "The security robot": the median and the window replay one
+  // simulation; the PAMP source (sensors-level) is simulated for each.
+  for (const char* file : {"studies/security_intruder.yaml", "studies/security_moved_box.yaml"}) {
+    const Design design = make_design(config::load_config(kRoot / file), false);
+    ASSERT_EQ(design.cells.size(), 20u) << file;
+    EXPECT_EQ(design.runs, 10) << file;
+    EXPECT_TRUE(has_events(design)) << file;
+    for (const Cell& cell : design.cells) {
+      const bool vision = cell.config.robot.pamp.source == config::PampSource::vision;
+      EXPECT_EQ(cell.world, design.cells[vision ? 0 : 1].world) << file << " " << cell.label;
+    }
+    EXPECT_NE(design.cells[0].world, design.cells[1].world) << file;
+  }
+}
+
 TEST(StudyResults, CellIndexIsTheCartesianPositionLastFactorFastest) {
   const Design design = make_design(
       config::load_config(kRoot / "experiments.yaml",
