@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include "../folders.hpp"
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/tools/train_normal.hpp"
 #include "study_claims.hpp"
 #include "study_compare.hpp"
 
@@ -159,7 +161,20 @@ TEST(StudyResults, SecurityStudiesSimulateOncePerPampSourceAndRunIndex) {
   // README "The security robot": the median and the window replay one
   // simulation; the PAMP source (sensors-level) is simulated for each.
   for (const char* file : {"studies/security_intruder.yaml", "studies/security_moved_box.yaml"}) {
-    const Design design = make_design(config::load_config(kRoot / file), false);
+    // The study's model of normal is scripts/run-security.sh's; a 2 s one serves here.
+    const fs::path dir = testing::temp_dir("study", "security");
+    config::Config training = config::load_config(kRoot / file);
+    training.experiment.duration_s = 2;
+    NormalTrainOptions options;
+    options.runs = 1;
+    options.jobs = 1;
+    options.runs_dir = dir;
+    options.out = dir / "normal.yml";
+    std::ostringstream log;
+    options.log = &log;
+    train_normal(training, options);
+    const Design design = make_design(
+        config::load_config(kRoot / file, {"robot.pamp.model=" + options.out.string()}), false);
     ASSERT_EQ(design.cells.size(), 20u) << file;
     EXPECT_EQ(design.runs, 10) << file;
     EXPECT_TRUE(has_events(design)) << file;
@@ -168,6 +183,7 @@ TEST(StudyResults, SecurityStudiesSimulateOncePerPampSourceAndRunIndex) {
       EXPECT_EQ(cell.world, design.cells[vision ? 0 : 1].world) << file << " " << cell.label;
     }
     EXPECT_NE(design.cells[0].world, design.cells[1].world) << file;
+    fs::remove_all(dir);
   }
 }
 
