@@ -175,9 +175,7 @@ std::string events_csv(const config::ScenarioSpec& scenario,
   for (std::size_t i = 0; i < scenario.events.size() && i < latencies.size(); ++i) {
     const config::EventSpec& e = scenario.events[i];
     const EventLatency& l = latencies[i];
-    std::string action;
-    for (const auto& c : config::kEventActions)
-      if (c.value == e.action) action = c.name;
+    const std::string action(schema::choice_name(config::kEventActions, e.action));
     out += std::to_string(i) + ',' + format_fixed(e.t_s, 3) + ',' + action + ',' + e.object + ',' +
            std::to_string(l.types_affected) + ',' +
            (l.detected_s ? format_fixed(*l.detected_s - e.t_s, 3) : std::string()) + ',' +

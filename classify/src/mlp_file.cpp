@@ -10,7 +10,6 @@
 #include "dcabot/common/error.hpp"
 
 namespace dcabot::classify::detail {
-namespace {
 
 [[noreturn]] void fail(const std::string& name, const std::string& field, const std::string& why) {
   throw InputError(located(name, 0, 0, field, why));
@@ -23,6 +22,8 @@ int int_field(const cv::FileNode& node, const std::string& name, const std::stri
     fail(name, field, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
   return static_cast<int>(node);
 }
+
+namespace {
 
 std::uint64_t seed_of(const cv::FileNode& node, const std::string& name, const std::string& field) {
   // save() writes them as text: FileStorage has no 64-bit integers.

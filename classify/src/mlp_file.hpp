@@ -12,6 +12,13 @@ class FileNode;
 
 namespace dcabot::classify::detail {
 
+/// InputError naming the model file `name` and its `field`.
+[[noreturn]] void fail(const std::string& name, const std::string& field, const std::string& why);
+
+/// An integer field within lo..hi; InputError naming `name` and `field` otherwise.
+int int_field(const cv::FileNode& node, const std::string& name, const std::string& field, int lo,
+              int hi);
+
 /// The fields of a dcabot model file other than the network's weights.
 struct ModelFields {
   int history{0};

@@ -49,9 +49,8 @@ cv::Ptr<cv::ml::KNearest> make_search(const std::vector<float>& poses, double we
   return search;
 }
 
-[[noreturn]] void fail(const std::string& name, const std::string& field, const std::string& why) {
-  throw InputError(located(name, 0, 0, field, why));
-}
+using detail::fail;  // the MLP's model file checks, shared
+using detail::int_field;
 
 double real_field(const cv::FileNode& node, const std::string& name, const std::string& field,
                   double lo, double hi) {
@@ -62,13 +61,8 @@ double real_field(const cv::FileNode& node, const std::string& name, const std::
   return v;
 }
 
-int int_field(const cv::FileNode& node, const std::string& name, const std::string& field, int lo,
-              int hi) {
-  if (node.empty()) fail(name, field, "missing");
-  if (!node.isInt() || static_cast<int>(node) < lo || static_cast<int>(node) > hi)
-    fail(name, field, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return static_cast<int>(node);
-}
+using detail::fail;  // the MLP's model file checks, shared
+using detail::int_field;
 
 /// A list of exactly `count` numbers, each within lo..hi, as floats.
 std::vector<float> float_list(const cv::FileNode& node, const std::string& name,

@@ -15,9 +15,8 @@ using config::ClassifierKind;
 namespace {
 
 std::string kind_text(ClassifierKind kind) {
-  for (const auto& c : config::kClassifierKinds)
-    if (c.value == kind) return c.name;
-  return "unknown";
+  const std::string_view name = schema::choice_name(config::kClassifierKinds, kind);
+  return name.empty() ? "unknown" : std::string(name);
 }
 
 std::vector<ClassifierKind> default_kinds(const config::Config& c) {

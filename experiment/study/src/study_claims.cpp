@@ -40,8 +40,6 @@ analysis::ClaimData slice_data(const Design& design, const StudyResults& results
   return data;
 }
 
-std::string number(const std::optional<double>& v) { return v ? format_fixed(*v, 6) : ""; }
-
 std::string chance_text(const ClaimResult& r) {
   if (!r.chance) return "-";
   return fmt::format("{}%", format_fixed(100 * *r.chance, 1));

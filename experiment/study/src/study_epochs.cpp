@@ -22,8 +22,6 @@ std::optional<double> epoch_mean(const std::vector<analysis::FpfnRow>& rows, dou
   return n ? std::optional<double>(sum / static_cast<double>(n)) : std::nullopt;
 }
 
-std::string epoch_field(const std::optional<double>& v) { return v ? format_fixed(*v, 6) : ""; }
-
 }  // namespace
 
 bool has_events(const Design& design) {
@@ -53,9 +51,9 @@ std::string epoch_rates_table(const Design& design, const StudyResults& results,
         out +=
             levels + fmt::format("{},{},{},{},{},{},{},{},{},{}\n", e, format_fixed(starts[e], 3),
                                  format_fixed(end_s, 3), fn ? "fn" : "fp", s.n, s.undefined,
-                                 epoch_field(s.mean), epoch_field(s.sd),
-                                 epoch_field(s.ci ? std::optional(s.ci->lower) : std::nullopt),
-                                 epoch_field(s.ci ? std::optional(s.ci->upper) : std::nullopt));
+                                 number(s.mean), number(s.sd),
+                                 number(s.ci ? std::optional(s.ci->lower) : std::nullopt),
+                                 number(s.ci ? std::optional(s.ci->upper) : std::nullopt));
       }
     }
   }

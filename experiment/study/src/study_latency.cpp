@@ -18,9 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string action_name(config::EventAction action) {
-  for (const auto& c : config::kEventActions)
-    if (c.value == action) return std::string(c.name);
-  return "?";
+  const std::string_view name = schema::choice_name(config::kEventActions, action);
+  return name.empty() ? "?" : std::string(name);
 }
 
 std::string seconds(const std::optional<double>& v) { return v ? format_fixed(*v, 3) : ""; }

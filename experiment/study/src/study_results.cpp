@@ -31,8 +31,6 @@ Rate time_averaged(const std::vector<analysis::FpfnRow>& rows, bool fn) {
   return n ? Rate(sum / static_cast<double>(n)) : std::nullopt;
 }
 
-std::string number(const std::optional<double>& v) { return v ? format_fixed(*v, 6) : ""; }
-
 std::string summary_table(const Design& design, const StudyResults& results, int source) {
   std::string out;
   for (const auto& f : design.factors) out += csv_field(f.key) + ",";
@@ -94,6 +92,8 @@ std::string comparisons_table(const std::vector<ComparisonRow>& rows) {
 }
 
 }  // namespace
+
+std::string number(const std::optional<double>& v) { return v ? format_fixed(*v, 6) : ""; }
 
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;

@@ -71,6 +71,9 @@ void collect_coverage(const std::filesystem::path& dir, const Design& design,
 /// coverage.csv: one row per complete run.
 std::string coverage_table(const Design& design, const StudyResults& results);
 
+/// A rate or a mean with 6 decimals, or empty when there is none.
+std::string number(const std::optional<double>& v);
+
 /// A CSV field: quoted when it holds a comma, a quote or a newline.
 std::string csv_field(const std::string& text);
 

@@ -112,6 +112,14 @@ struct Choice {
   E value;
 };
 
+/// The name `names` gives `value` (empty when it gives none).
+template <class E, std::size_t N>
+constexpr std::string_view choice_name(const Choice<E> (&names)[N], E value) {
+  for (const auto& c : names)
+    if (c.value == value) return c.name;
+  return {};
+}
+
 /// A rule a validating archive found broken: the key (relative to the
 /// section the rule was written in) and the reason.
 struct Problem {
