@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "dcabot/classify/mlp.hpp"
 #include "dcabot/common/error.hpp"
@@ -114,6 +115,16 @@ void check_network(const cv::FileNode& net, int history, const std::string& name
   finite_reals(net["input_scale"], name, "network.input_scale", 2U * static_cast<unsigned>(inputs));
   finite_reals(net["output_scale"], name, "network.output_scale", 2);
   finite_reals(net["inv_output_scale"], name, "network.inv_output_scale", 2);
+  // predict() returns a float: SIGMOID_SYM's output, at most |f_param2|, scaled
+  // and shifted by output_scale, must fit one (else the verdict is inf > 0).
+  const cv::FileNode out = net["output_scale"];
+  const double largest =
+      std::abs(static_cast<double>(net["f_param2"])) * std::abs(static_cast<double>(out[0])) +
+      std::abs(static_cast<double>(out[1]));
+  if (!(largest <= std::numeric_limits<float>::max()))
+    fail(name, "network.output_scale",
+         "the network's output would not fit a float (|f_param2| x |scale| + |shift| above "
+         "3.4e38)");
   const cv::FileNode weights = net["weights"];
   if (!weights.isSeq() || weights.size() != sizes.size() - 1)
     fail(name, "network.weights",

@@ -123,6 +123,17 @@ TEST(MlpFile, NonFiniteWeightsAndScalesAreRefused) {
                  "network.f_param2");
 }
 
+TEST(MlpFile, AnOutputScaleBeyondAFloatIsRefused) {
+  // The fuzzer's input: finite as a double, 1.7159 x 1.9e115 is inf as predict()'s float.
+  expect_refused(edited(model_text(), "output_scale: [ 1., 0. ]", "output_scale: [ 1.9e115, 0. ]"),
+                 "network.output_scale: the network's output would not fit a float");
+  expect_refused(edited(model_text(), "output_scale: [ 1., 0. ]", "output_scale: [ 1., -3.5e38 ]"),
+                 "network.output_scale: the network's output would not fit a float");
+  // 1.7159 x 1e38 = 1.7e38 fits.
+  EXPECT_EQ(refusal(edited(model_text(), "output_scale: [ 1., 0. ]", "output_scale: [ 1e38, 0. ]")),
+            "");
+}
+
 TEST(MlpFile, LayerSizesMustMatchTheHistoryAndTheWeights) {
   expect_refused(edited(model_text(), "history: 0", "history: 2"),
                  "network.layer_sizes[0]: 3 inputs, but history 2 gives 3 x (history + 1) = 9");
