@@ -104,6 +104,15 @@ int draw_lists(const Mesh& vertices, const DrawLists& lists, bool inside_enclosu
   return static_cast<int>((lists.objects.size() + floor.size()) / 3);
 }
 
+int draw_soup(const Mesh& soup) {
+  if (soup.vertex_count() == 0) return 0;
+  enable_arrays(soup);
+  glDepthFunc(GL_LESS);
+  glDrawArrays(GL_TRIANGLES, 0, soup.vertex_count());
+  disable_arrays();
+  return soup.vertex_count() / 3;
+}
+
 void draw_in_order(const IndexedMesh& mesh) {
   enable_arrays(mesh.vertices);
   glDepthFunc(GL_LESS);

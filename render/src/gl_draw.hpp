@@ -28,6 +28,9 @@ DrawLists split_mesh(const IndexedMesh& mesh, const Scene& scene);
 /// GL_LEQUAL: the pixels of draw_in_order. Returns the triangles drawn.
 int draw_lists(const Mesh& vertices, const DrawLists& lists, bool inside_enclosure);
 
+/// A triangle soup (glDrawArrays) with GL_LESS; returns the triangles drawn.
+int draw_soup(const Mesh& soup);
+
 /// Every triangle in mesh order (the floor first) with GL_LESS.
 void draw_in_order(const IndexedMesh& mesh);
 

@@ -18,6 +18,7 @@ struct Renderer::State {
   std::unique_ptr<GlContext> context;
   detail::IndexedMesh mesh;  ///< its vertices are drawn through `lists`
   detail::DrawLists lists;
+  detail::Mesh moving;  ///< set_moving_boxes: a triangle soup
   int triangles_drawn{0};
 };
 
@@ -53,6 +54,14 @@ void Renderer::set_scene(const Scene& scene) {
   state_->lists = detail::split_mesh(state_->mesh, scene);
 }
 
+void Renderer::set_moving_boxes(const std::vector<Box>& boxes) {
+  Scene only_boxes;  // no floor cells: an empty floor rectangle
+  only_boxes.floor_min_x_m = only_boxes.floor_max_x_m = 0;
+  only_boxes.floor_min_y_m = only_boxes.floor_max_y_m = 0;
+  only_boxes.boxes = boxes;
+  state_->moving = detail::build_mesh(only_boxes);
+}
+
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
@@ -77,6 +86,7 @@ void Renderer::render(const CameraPose& pose, std::span<std::uint8_t> rgb) {
   detail::begin_frame(s.scene, s.model, pose);
   const bool inside = s.scene.enclosure && detail::camera_inside(*s.scene.enclosure, s.model, pose);
   s.triangles_drawn = detail::draw_lists(s.mesh.vertices, s.lists, inside);
+  s.triangles_drawn += detail::draw_soup(s.moving);
   s.context->read_rgb(rgb);
 }
 

@@ -19,19 +19,20 @@ Eigen::Vector3d rotate_z(const Eigen::Vector3d& v, double yaw_rad) {
 
 }  // namespace
 
-robot::LaserScan scan_laser(const World& world, const config::LaserSpec& spec, double stamp_s,
-                            Rng* noise) {
+robot::LaserScan scan_laser(const World& world, std::size_t robot_index,
+                            const config::LaserSpec& spec, double stamp_s, Rng* noise) {
   robot::LaserScan scan;
   scan.stamp_s = stamp_s;
   scan.angle_min_rad = -spec.fov_deg / 2 * kRadPerDeg;
   scan.angle_increment_rad = spec.beams > 1 ? spec.fov_deg / (spec.beams - 1) * kRadPerDeg : 0;
   scan.range_max_m = spec.range_max_m;
-  const double heading_rad = world.pose().heading_deg * kRadPerDeg;
-  const Eigen::Vector3d origin = world.to_world({spec.mount_x_m, 0.0, spec.height_m});
+  const double heading_rad = world.pose(robot_index).heading_deg * kRadPerDeg;
+  const Eigen::Vector3d origin = world.to_world(robot_index, {spec.mount_x_m, 0.0, spec.height_m});
   scan.range_m.reserve(std::size_t(spec.beams));
   for (int i = 0; i < spec.beams; ++i) {
     const double a = heading_rad + scan.angle_min_rad + i * scan.angle_increment_rad;
-    const auto hit = world.cast_ray(origin, {std::cos(a), std::sin(a), 0.0}, spec.range_max_m);
+    const auto hit =
+        world.cast_ray(robot_index, origin, {std::cos(a), std::sin(a), 0.0}, spec.range_max_m);
     double range_m = hit.value_or(spec.range_max_m);
     if (hit && noise) {
       range_m = std::clamp(range_m + noise->normal(0.0, spec.noise_sigma_m), 0.0, spec.range_max_m);
@@ -54,13 +55,13 @@ SonarRing::SonarRing(const config::SonarSpec& spec) : spec_(spec) {
   }
 }
 
-double SonarRing::fire(const World& world, int index, Rng* noise) const {
+double SonarRing::fire(const World& world, std::size_t robot_index, int index, Rng* noise) const {
   const auto& t = spec_.transducers.at(std::size_t(index));
-  const Eigen::Vector3d origin = world.to_world({t.x_m, t.y_m, spec_.height_m});
-  const double yaw_rad = (world.pose().heading_deg + t.heading_deg) * kRadPerDeg;
+  const Eigen::Vector3d origin = world.to_world(robot_index, {t.x_m, t.y_m, spec_.height_m});
+  const double yaw_rad = (world.pose(robot_index).heading_deg + t.heading_deg) * kRadPerDeg;
   std::optional<double> nearest;
   for (const auto& ray : cone_) {
-    const auto hit = world.cast_ray(origin, rotate_z(ray, yaw_rad), spec_.range_max_m);
+    const auto hit = world.cast_ray(robot_index, origin, rotate_z(ray, yaw_rad), spec_.range_max_m);
     if (hit && (!nearest || *hit < *nearest)) nearest = hit;
   }
   if (!nearest) return spec_.range_max_m;

@@ -1,6 +1,8 @@
 // Building the world: static obstacles from the scenario and the robot body.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include "dcabot/common/units.hpp"
@@ -70,14 +72,6 @@ std::vector<btVector3> circle(double radius_m) {
 
 constexpr double kAwayZM = -1000;  ///< where an absent object waits
 
-/// The box a ray mesh is tested against, grown by kRayBoxMarginM.
-void update_ray_box(World::State::RayMesh& ray) {
-  ray.object->getCollisionShape()->getAabb(ray.object->getWorldTransform(), ray.box[0], ray.box[1]);
-  const btVector3 margin(kRayBoxMarginM, kRayBoxMarginM, kRayBoxMarginM);
-  ray.box[0] -= margin;
-  ray.box[1] += margin;
-}
-
 /// Registers an obstacle: its convex proxy for the robot and its mesh for rays.
 World::State::Placed add_obstacle(World::State& s, std::unique_ptr<btCollisionShape> convex,
                                   double height_m, const std::vector<btVector3>& base,
@@ -93,7 +87,7 @@ World::State::Placed add_obstacle(World::State& s, std::unique_ptr<btCollisionSh
   btCollisionObject* convex_object = s.statics.back().get();
   s.add_static(std::move(shape), floor_pose, index, kSensorGroup, kRayGroup);
   World::State::RayMesh ray{s.statics.back().get(), {}};
-  update_ray_box(ray);
+  World::State::update_ray_box(ray);
   s.ray_meshes.push_back(ray);
   return {convex_object, ray.object, s.ray_meshes.size() - 1, 0.0, height_m};
 }
@@ -140,11 +134,25 @@ void World::State::add_static(std::unique_ptr<btCollisionShape> shape, const btT
   statics.push_back(std::move(object));
 }
 
-void World::State::add_robot(const config::Pose2& start) {
+void World::State::update_ray_box(RayMesh& ray) {
+  ray.object->getCollisionShape()->getAabb(ray.object->getWorldTransform(), ray.box[0], ray.box[1]);
+  const btVector3 margin(kRayBoxMarginM, kRayBoxMarginM, kRayBoxMarginM);
+  ray.box[0] -= margin;
+  ray.box[1] += margin;
+}
+
+void World::State::add_robot(const RobotBody& robot, bool several) {
+  Body& b = bodies.emplace_back();
+  b.name = robot.name;
+  b.spec = robot.body;
+  b.name_index = static_cast<int>(names.size());
+  names.push_back(robot.name);
+  const config::BodySpec& body = robot.body;
+  const config::Pose2& start = robot.start;
   const double height_m = body.height_m - kGroundClearanceM;
   // A plain box (not a compound) so contacts with walls and boxes use the
   // analytic box-box detector; its centre sits behind or ahead of the axle.
-  centre_ahead_m = body.front_m - body.length_m / 2;
+  b.centre_ahead_m = body.front_m - body.length_m / 2;
   auto hull = box(body.length_m, body.width_m, height_m);
   btVector3 inertia;
   hull->calculateLocalInertia(btScalar(body.mass_kg), inertia);
@@ -152,18 +160,33 @@ void World::State::add_robot(const config::Pose2& start) {
                                                 inertia);
   const double yaw = start.heading_deg * kRadPerDeg;
   info.m_startWorldTransform =
-      at(start.x_m + centre_ahead_m * std::cos(yaw), start.y_m + centre_ahead_m * std::sin(yaw),
+      at(start.x_m + b.centre_ahead_m * std::cos(yaw), start.y_m + b.centre_ahead_m * std::sin(yaw),
          kGroundClearanceM + height_m / 2, yaw);
   info.m_friction = btScalar(0.3);
-  robot = std::make_unique<btRigidBody>(info);
+  b.rigid = std::make_unique<btRigidBody>(info);
   shapes.push_back(std::move(hull));
-  robot->setUserIndex(-1);
-  robot->setLinearFactor(btVector3(1, 1, 0));  // planar: x, y and yaw only
-  robot->setAngularFactor(btVector3(0, 0, 1));
-  robot->setActivationState(DISABLE_DEACTIVATION);
-  robot->setCcdMotionThreshold(btScalar(0.01));  // sweep fast steps: never tunnel
-  robot->setCcdSweptSphereRadius(btScalar(0.05));
-  world.addRigidBody(robot.get(), kRobotGroup, kObstacleGroup);
+  b.rigid->setUserIndex(b.name_index);
+  b.rigid->setLinearFactor(btVector3(1, 1, 0));  // planar: x, y and yaw only
+  b.rigid->setAngularFactor(btVector3(0, 0, 1));
+  b.rigid->setActivationState(DISABLE_DEACTIVATION);
+  b.rigid->setCcdMotionThreshold(btScalar(0.01));  // sweep fast steps: never tunnel
+  b.rigid->setCcdSweptSphereRadius(btScalar(0.05));
+  // Robots meet each other only when there are several (one robot: the old filter).
+  world.addRigidBody(b.rigid.get(), kRobotGroup,
+                     several ? kObstacleGroup | kRobotGroup : kObstacleGroup);
+  b.outline_bottom_m = kGroundClearanceM;
+  b.outline_top_m = std::max(body.height_m, robot.outline_top_m);
+  if (!several) return;
+  // The exact box for the other robots' rays, in the rigid body's own frame
+  // (its transform is the body's): the body's footprint up to the outline top.
+  std::vector<btVector3> base = rectangle(body.length_m, body.width_m);
+  for (btVector3& corner : base) corner.setZ(btScalar(-height_m / 2));
+  auto mesh = prism(base, b.outline_top_m - kGroundClearanceM);
+  auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
+  meshes.push_back(std::move(mesh));
+  add_static(std::move(shape), b.rigid->getWorldTransform(), b.name_index, kSensorGroup, kRayGroup);
+  b.ray = RayMesh{statics.back().get(), {}};
+  update_ray_box(*b.ray);
 }
 
 void World::place(const config::ObjectRef& object, bool present, double x_m, double y_m) {
@@ -174,22 +197,28 @@ void World::place(const config::ObjectRef& object, bool present, double x_m, dou
   centre.getOrigin().setZ(btScalar((present ? 0 : kAwayZM) + p.height_m / 2));
   p.convex->setWorldTransform(centre);
   p.mesh->setWorldTransform(floor_pose);
-  update_ray_box(s.ray_meshes.at(p.ray));
+  State::update_ray_box(s.ray_meshes.at(p.ray));
 }
 
 World::State::~State() {
-  if (robot) world.removeRigidBody(robot.get());
+  for (Body& b : bodies) world.removeRigidBody(b.rigid.get());
   for (auto& object : statics) world.removeCollisionObject(object.get());
 }
 
 World::World(const config::ScenarioSpec& scenario, const config::BodySpec& body,
              double physics_rate_hz, const config::Pose2& start)
+    : World(scenario, std::vector<RobotBody>{{"robot", body, start}}, physics_rate_hz) {}
+
+World::World(const config::ScenarioSpec& scenario, const std::vector<RobotBody>& robots,
+             double physics_rate_hz)
     : state_(std::make_unique<State>()) {
-  state_->body = body;
+  if (robots.empty()) throw std::invalid_argument("sim::World needs at least one robot");
   state_->step_s = 1.0 / physics_rate_hz;
   state_->world.setGravity(btVector3(0, 0, 0));  // planar body: gravity has nothing to do
   add_scenario(*state_, scenario);
-  state_->add_robot(start);
+  state_->bodies.reserve(robots.size());
+  for (const RobotBody& robot : robots) state_->add_robot(robot, robots.size() > 1);
+  state_->pair_contacts.assign(robots.size() * robots.size(), 0);
 }
 
 World::~World() = default;

@@ -3,6 +3,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -49,21 +50,35 @@ struct World::State {
   };
   std::vector<Placed> cylinders, boxes;  ///< as the scenario lists them
   std::vector<std::string> names;        ///< indexed by btCollisionObject::getUserIndex()
-  std::unique_ptr<btRigidBody> robot;    ///< origin at the box centre, not the axle
-  double centre_ahead_m{0};              ///< box centre ahead of the axle centre
+  /// One robot: its rigid box and, with several robots, the exact box mesh the
+  /// other robots' rays see (moved with it after every step).
+  struct Body {
+    std::string name;
+    config::BodySpec spec;
+    std::unique_ptr<btRigidBody> rigid;            ///< origin at the box centre, not the axle
+    double centre_ahead_m{0};                      ///< box centre ahead of the axle centre
+    double outline_bottom_m{0}, outline_top_m{0};  ///< what others' sensors see, above the floor
+    double left_mps{0}, right_mps{0};
+    std::set<int> touching;  ///< user indices of objects touched after the last step
+    std::vector<Contact> contacts;
+    int name_index{0};           ///< its user index (into names)
+    std::optional<RayMesh> ray;  ///< several robots only
+  };
+  std::vector<Body> bodies;
+  std::vector<int> pair_contacts;  ///< robots() x robots(), [a * n + b] with a < b
 
-  config::BodySpec body;
   double step_s{0.01};
   std::int64_t steps{0};
-  double left_mps{0}, right_mps{0};
-  std::set<int> touching;  ///< user indices of objects touched after the last step
-  std::vector<Contact> contacts;
 
   ~State();
   void add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& pose, int name_index,
                   int group, int mask);
-  void add_robot(const config::Pose2& start);
+  void add_robot(const RobotBody& robot, bool several);
   void record_contacts();
+  /// The box a ray mesh is tested against: its shape's, grown by a margin.
+  static void update_ray_box(RayMesh& ray);
+  /// The robot whose rigid body `object` is, or -1.
+  int robot_of(const btCollisionObject* object) const;
 };
 
 }  // namespace dcabot::sim

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "dcabot/render/scene.hpp"
 
@@ -47,6 +48,10 @@ class Renderer {
   void render(const CameraPose& pose, std::span<std::uint8_t> rgb);
   /// Draws `scene` from the next frame on (the same light and floor: objects moved).
   void set_scene(const Scene& scene);
+  /// Boxes drawn beside the scene from the next frame on, for things that move
+  /// every frame (other robots): a small mesh of their own, so the scene's is
+  /// not rebuilt. None by default; with none, frames are the scene's alone.
+  void set_moving_boxes(const std::vector<Box>& boxes);
   const CameraModel& model() const;
   /// Triangles the last frame sent to GL (fewer inside a scene's enclosure).
   int triangles_drawn() const;

@@ -26,6 +26,10 @@ class SimCamera {
   robot::CameraImage capture(const config::Pose2& pose, double stamp_s);
   /// The scene drawn from the next capture on (a scenario's objects moved).
   void set_scene(const render::Scene& scene) { renderer_.set_scene(scene); }
+  /// Boxes drawn beside the scene from the next capture on (the other robots).
+  void set_moving_boxes(const std::vector<render::Box>& boxes) {
+    renderer_.set_moving_boxes(boxes);
+  }
   const config::CameraSpec& spec() const { return spec_; }
 
  private:

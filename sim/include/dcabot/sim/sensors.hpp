@@ -2,6 +2,7 @@
 // Range sensors and wheel encoders on a World. A null or empty noise
 // generator means noise off: no draws at all, exact readings.
 #include <Eigen/Core>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -12,10 +13,15 @@
 
 namespace dcabot::sim {
 
-/// One SICK LMS200 scan from the robot's current pose (Bullet ray casts,
-/// closest hit, the robot's own body excluded).
-robot::LaserScan scan_laser(const World& world, const config::LaserSpec& spec, double stamp_s,
-                            Rng* noise);
+/// One SICK LMS200 scan from robot `robot_index`'s current pose (Bullet ray casts,
+/// closest hit, the robot's own body excluded; the other robots seen).
+robot::LaserScan scan_laser(const World& world, std::size_t robot_index,
+                            const config::LaserSpec& spec, double stamp_s, Rng* noise);
+/// Robot 0's scan.
+inline robot::LaserScan scan_laser(const World& world, const config::LaserSpec& spec,
+                                   double stamp_s, Rng* noise) {
+  return scan_laser(world, 0, spec, stamp_s, noise);
+}
 
 /// The sonar ring. Each transducer casts a cone of rays (centre + rings at
 /// fractions of the half-angle, spread in azimuth and elevation) and reports
@@ -24,8 +30,12 @@ robot::LaserScan scan_laser(const World& world, const config::LaserSpec& spec, d
 class SonarRing {
  public:
   explicit SonarRing(const config::SonarSpec& spec);
-  /// Range (m) heard by transducer `index` from the robot's current pose.
-  double fire(const World& world, int index, Rng* noise) const;
+  /// Range (m) heard by transducer `index` of robot `robot_index` from its current pose.
+  double fire(const World& world, std::size_t robot_index, int index, Rng* noise) const;
+  /// Robot 0's transducer.
+  double fire(const World& world, int index, Rng* noise) const {
+    return fire(world, 0, index, noise);
+  }
   /// Unit ray directions in the transducer frame (x along its axis, z up).
   const std::vector<Eigen::Vector3d>& cone() const { return cone_; }
   int count() const { return static_cast<int>(spec_.transducers.size()); }
