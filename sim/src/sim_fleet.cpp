@@ -6,9 +6,11 @@
 #include <deque>
 #include <numbers>
 #include <optional>
+#include <string>
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/rng.hpp"
+#include "dcabot/config/load.hpp"
 #include "dcabot/sim/camera.hpp"
 #include "dcabot/sim/sensors.hpp"
 
@@ -58,7 +60,57 @@ std::vector<RobotBody> bodies_of(const std::vector<Member>& members) {
   return bodies;
 }
 
+/// 0, 1, -1, 2, -2, ... up to +-n.
+std::vector<int> outward(int n) {
+  std::vector<int> out{0};
+  for (int k = 1; k <= n; ++k) out.insert(out.end(), {k, -k});
+  return out;
+}
+
+bool clear_of(const config::ScenarioSpec& scenario, const config::Pose2& pose, double radius_m,
+              const std::vector<config::Pose2>& placed, double spacing_m) {
+  for (const config::Pose2& q : placed) {
+    if (std::hypot(pose.x_m - q.x_m, pose.y_m - q.y_m) < spacing_m) return false;
+  }
+  try {
+    config::check_pose(scenario, pose, "spread_starts", "pose", radius_m);
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+std::vector<config::Pose2> spread_starts(const config::ScenarioSpec& scenario,
+                                         double robot_radius_m, std::size_t robots) {
+  constexpr int kReach = 10;  ///< spacings searched each way
+  const double spacing_m = 2 * robot_radius_m + 0.1;
+  const config::Pose2 start = scenario.start;
+  const double yaw = start.heading_deg * std::numbers::pi / 180.0;
+  const double fx = std::cos(yaw), fy = std::sin(yaw);  // ahead; left is (-fy, fx)
+  std::vector<config::Pose2> placed{start};
+  while (placed.size() < robots) {
+    bool found = false;
+    for (int row : outward(kReach)) {
+      for (int side : outward(kReach)) {
+        const config::Pose2 p{start.x_m + spacing_m * (row * fx - side * fy),
+                              start.y_m + spacing_m * (row * fy + side * fx), start.heading_deg};
+        if ((row == 0 && side == 0) || !clear_of(scenario, p, robot_radius_m, placed, spacing_m))
+          continue;
+        placed.push_back(p);
+        found = true;
+        break;
+      }
+      if (found) break;
+    }
+    if (!found) {
+      throw InputError("no clear start pose for robot " + std::to_string(placed.size()) + " of " +
+                       std::to_string(robots) + " in scenario " + scenario.name);
+    }
+  }
+  return placed;
+}
 
 struct SimFleet::Part {
   Part(SimFleet& fleet, std::size_t index, const Member& m, const config::ScenarioSpec& scenario,

@@ -231,5 +231,31 @@ TEST(Fleet, MembersNeedOneControllerRate) {
   EXPECT_THROW(SimFleet(c, std::vector<Member>{}, {.camera = false}), InputError);
 }
 
+TEST(Fleet, SpreadStartsGoSideBySideThenBehindAndRefuseWhenFull) {
+  config::ScenarioSpec s = test::oates_pen();  // start (1.5, 0.4) facing +y: left is -x
+  const std::vector<config::Pose2> p = spread_starts(s, 0.25, 4);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0].x_m, 1.5);
+  EXPECT_NEAR(p[1].x_m, 0.9, 1e-9);  // one spacing (0.6 m) to the left
+  EXPECT_NEAR(p[1].y_m, 0.4, 1e-9);
+  EXPECT_NEAR(p[2].x_m, 2.1, 1e-9);  // one to the right
+  EXPECT_NEAR(p[3].x_m, 0.3, 1e-9);  // two to the left: 0.05 m from the west wall's face
+  for (const auto& q : p) EXPECT_EQ(q.heading_deg, 90);
+  // A fifth: two to the right reaches x = 2.7, 0.05 m from the east wall, also clear.
+  EXPECT_NEAR(spread_starts(s, 0.25, 5)[4].x_m, 2.7, 1e-9);
+  // The sixth goes one row ahead (the row behind is outside the pen), at the start's x.
+  const auto six = spread_starts(s, 0.25, 6);
+  EXPECT_NEAR(six[5].x_m, 1.5, 1e-9);
+  EXPECT_NEAR(six[5].y_m, 1.0, 1e-9);
+  // Each is clear of every obstacle in the world too.
+  std::vector<RobotBody> bodies;
+  for (std::size_t i = 0; i < six.size(); ++i)
+    bodies.push_back({"r" + std::to_string(i), {}, six[i], 0});
+  World world(s, bodies, 100);
+  for (std::size_t i = 0; i < six.size(); ++i) EXPECT_TRUE(world.overlapping(i).empty()) << i;
+  // The pen's grid has 4 rows of 5 spots at most (y = 0.4 .. 2.2): 26 cannot fit.
+  EXPECT_THROW(spread_starts(s, 0.25, 26), InputError);
+}
+
 }  // namespace
 }  // namespace dcabot::sim
