@@ -94,8 +94,10 @@ std::vector<config::Pose2> spread_starts(const config::ScenarioSpec& scenario,
     bool found = false;
     for (int row : outward(kReach)) {
       for (int side : outward(kReach)) {
-        const config::Pose2 p{start.x_m + spacing_m * (row * fx - side * fy),
-                              start.y_m + spacing_m * (row * fy + side * fx), start.heading_deg};
+        const auto mm = [](double v_m) { return std::round(v_m * 1000.0) / 1000.0; };
+        const config::Pose2 p{mm(start.x_m + spacing_m * (row * fx - side * fy)),
+                              mm(start.y_m + spacing_m * (row * fy + side * fx)),
+                              start.heading_deg};
         if ((row == 0 && side == 0) || !clear_of(scenario, p, robot_radius_m, placed, spacing_m))
           continue;
         placed.push_back(p);

@@ -50,7 +50,8 @@ struct Member {
 /// scenario's start for robot 0, then each next robot at the first clear spot
 /// of a grid at spacing 2 radius + 0.1 m around the start, in the start's
 /// heading: the start's row first (1, -1, 2, -2, ... spacings to its left),
-/// then the rows behind and ahead (-1, 1, -2, 2, ...). A spot is clear when
+/// then the rows behind and ahead (-1, 1, -2, 2, ...), rounded to the
+/// millimetre. A spot is clear when
 /// config::check_pose accepts it and it lies at least a spacing from every
 /// robot placed before. Throws InputError when no spot within 10 spacings is clear.
 std::vector<config::Pose2> spread_starts(const config::ScenarioSpec& scenario,
