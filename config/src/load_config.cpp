@@ -6,6 +6,7 @@
 
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
+#include "fleet_read.hpp"
 #include "study_read.hpp"
 #include "yaml_read.hpp"
 #include "yaml_write.hpp"
@@ -15,7 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string emit(Config& c, const std::vector<std::string>& omit) {
+std::string emit(Config& c, std::vector<std::string> omit) {
+  // One robot with the patrol at its defaults: config.yaml as before fleets.
+  if (c.robots.empty() && c.patrol == PatrolSpec{}) omit.push_back("patrol");
   YAML::Emitter out;
   out.SetIndent(2);
   out << YAML::BeginMap;
@@ -46,10 +49,13 @@ Config read_config(YAML::Node& root, const std::string& name, const fs::path& ba
   detail::Context ctx{name, base_dir, detail::apply_overrides(root, overrides), locations.get(),
                       ""};
   const std::optional<detail::StudyNodes> study = detail::take_study(root, ctx);
+  const std::optional<YAML::Node> robots = detail::take_robots(root);
   Config c;
   detail::Reader reader(root, ctx, "");
   visit(reader, c);
   reader.finish();
+  c.locations = locations;
+  if (robots) c.robots = detail::read_robots(root, ctx, *robots, c);
   if (study) {
     detail::check_levels(root, ctx, *study);
     c.study = study->study;
@@ -71,6 +77,7 @@ std::string to_yaml(const Config& config, EmitKeys keys) {
   Config c = config;  // visit() takes a mutable struct
   std::string text = emit(
       c, keys == EmitKeys::stable ? schema::new_keys_at_default(c) : std::vector<std::string>{});
+  text += robots_yaml(config);
   if (config.study) text += study_yaml(*config.study);  // sweep layout: after the run's keys
   return text;
 }

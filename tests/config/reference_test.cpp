@@ -28,8 +28,10 @@ TEST(Reference, TheReadmeTableIsTheGeneratedOne) {
 // The keys a replay may vary, as messages and `dcabot replay --help` list them,
 // come from the levels in the schema (robot_spec.hpp, spec.hpp), not a text.
 TEST(Reference, ReplayableKeysFollowTheSchemasLevels) {
-  EXPECT_EQ(keys_at_level(schema::Replay::stream),
-            "robot.vision.pamp_scale, robot.antigen.*, dca.*, analysis.*, classifier.*");
+  EXPECT_EQ(
+      keys_at_level(schema::Replay::stream),
+      "robot.vision.pamp_scale, robot.antigen.*, dca.*, analysis.*, classifier.*, patrol.sharing, "
+      "patrol.mcav_period_s, patrol.radio.*");
   EXPECT_EQ(keys_at_level(schema::Replay::sensors),
             "robot.vision.*, robot.signals.*, robot.localisation.*, robot.pamp.*");
 }

@@ -16,6 +16,7 @@
 
 #include "dcabot/common/schema.hpp"
 #include "dcabot/config/classifier_spec.hpp"
+#include "dcabot/config/patrol_spec.hpp"
 #include "dcabot/config/robot_spec.hpp"
 #include "dcabot/config/scenario.hpp"
 #include "dcabot/config/sensors_spec.hpp"
@@ -174,6 +175,18 @@ void visit(Archive& a, P3dxSpec& p) {
      .help = "a sensor silent this long fails the run"});
 }
 
+/// One entry of `robots:` (patrol_spec.hpp), resolved: its sections are the
+/// file's with the entry's overrides applied (robot_config puts them in a Config).
+struct FleetRobot {
+  std::string name;
+  Pose2 start{};
+  DeviceKind device{DeviceKind::sim};
+  RobotSpec robot{};
+  SensorsSpec sensors{};
+  P3dxSpec p3dx{};
+  std::string yaml;  ///< the entry as written, one flow line (config.yaml's robots list)
+};
+
 struct KeyLocations;  // dcabot/config/locations.hpp
 
 struct Config {
@@ -190,6 +203,10 @@ struct Config {
   AnalysisSpec analysis{};
   ClassifierSpec classifier{};
   P3dxSpec p3dx{};
+  PatrolSpec patrol{};
+  /// The `robots:` list (outside the schema, read by config/src/fleet_read.cpp);
+  /// empty: one robot, the file's. A run's robots are fleet_robots(config).
+  std::vector<FleetRobot> robots;
   /// The design of a sweep (config/study.hpp); outside the schema, absent in a run's config.
   std::optional<StudySpec> study;
   /// Where each key was written (file:line:column), for errors found after
@@ -233,6 +250,8 @@ void visit(Archive& a, Config& c) {
      .since = 2,
      .help = "the classifier of the antigen: the DCA or another kind"});
   a(c.p3dx, "p3dx", {.help = "the real robot (device: p3dx)"});
+  a(c.patrol, "patrol",
+    {.since = 2, .help = "several robots (the robots: list): sharing, radio and route"});
   a.check(physics_steps_per_cycle(c.sim.physics_rate_hz, c.robot.controller.rate_hz).has_value(),
           "sim.physics_rate_hz",
           format_double(c.sim.physics_rate_hz) + " Hz must be a whole multiple of " +
