@@ -26,7 +26,7 @@ include(cmake/Testing.cmake)
 # One library per folder; the arrows point one way (the README draws the graph,
 # and the module_graph test fails on an include outside a module's dependencies).
 set(DCABOT_MODULES common media dca classify config robot/motion robot/io robot robot/devices/p3dx render sim draw serve
-                   analysis experiment/stream experiment/record experiment/run experiment/replay
+                   analysis experiment/stream experiment/record experiment/patrol experiment/run experiment/replay
                    experiment/pool experiment/study experiment/tools experiment/bag cluster cli)
 # tests/<name>/ folders for modules whose folder name differs, and end-to-end tests
 set(DCABOT_TEST_FOLDERS p3dx e2e hostile)

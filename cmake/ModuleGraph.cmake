@@ -22,6 +22,7 @@ set(DCABOT_MODULE_GRAPH
   "analysis|analysis|common,config,dca,robot_io|boost,fmt"
   "stream|experiment/stream|common,config,dca,media,robot,robot_io|fmt,opencv"
   "record|experiment/record|analysis,common,config,dca,robot,robot_io,stream|fmt"
+  "patrol|experiment/patrol|common,config,dca|"
   "run|experiment/run|analysis,classify,common,config,dca,media,p3dx,record,robot,robot_io,sim,stream|fmt,opencv"
   "replay|experiment/replay|analysis,classify,common,config,dca,record,robot,robot_io,run,stream,tools|fmt,opencv"
   "pool|experiment/pool|common|fmt"
