@@ -1,0 +1,2 @@
+file(GLOB DCABOT_PATROL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+dcabot_add_test(dcabot_patrol_tests SOURCES ${DCABOT_PATROL_TEST_SOURCES} LIBS dcabot::patrol)
