@@ -73,6 +73,8 @@ void remove_forced(const fs::path& path, std::ostream& log, const char* who) {
 }
 
 /// Refuses (or, forced, removes) every entry of `dir` that is not the run's.
+void check_entries(const fs::path& dir, bool force, std::ostream& log, const char* who);
+
 void check_entries(const fs::path& dir, bool force, std::ostream& log, const char* who) {
   std::vector<std::string> listed = listed_files(dir / kRunDoneFile);
   const std::vector<std::string> partial = listed_files(dir / kRunPartialFile);
@@ -81,6 +83,12 @@ void check_entries(const fs::path& dir, bool force, std::ostream& log, const cha
   std::string first_kind;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    std::error_code dir_ec;
+    if (is_robot_folder(entry.path().filename().string()) &&
+        fs::is_directory(entry.symlink_status(dir_ec))) {
+      check_entries(entry.path(), force, log, who);  // a fleet's robot: a run folder itself
+      continue;
+    }
     const std::string kind = foreign_kind(entry, listed);
     if (kind.empty()) continue;
     if (foreign.empty()) first_kind = kind;
@@ -104,11 +112,17 @@ const std::vector<std::string>& run_file_names() {
     std::vector<std::string> n{"config.yaml",     "fpfn.csv",   "fpfn_truepose.csv", "events.csv",
                                kLocalisationFile, kSensorsFile, kCameraFile,         kRunDoneFile,
                                kRunPartialFile,   kErrorFile,   "camera.part.avi",   kJpegFile,
-                               kJpegIndexFile};
+                               kJpegIndexFile,    "fpfn_merged.csv", "fleet_fpfn.csv",
+                               "fleet_coverage.csv", "radio.csv"};
     for (const char* f : kRecordedFiles) n.emplace_back(f);
     return n;
   }();
   return names;
+}
+
+bool is_robot_folder(const std::string& name) {
+  return name.size() > 5 && name.rfind("robot", 0) == 0 &&
+         name.find_first_not_of("0123456789", 5) == std::string::npos;
 }
 
 bool own_run_file(const std::string& name) {

@@ -28,15 +28,26 @@ constexpr const char* kAlwaysWritten[] = {"config.yaml",       "signals.csv", "t
                                           "presentations.csv", "mcav.csv",    "stream.bin",
                                           "fpfn.csv"};
 
+constexpr const char* kFleetWritten[] = {"config.yaml", "fleet_fpfn.csv", "fleet_coverage.csv",
+                                         "radio.csv"};
+
 std::string check_entries(const fs::path& dir, const schema::Entries<FileDigest>& entries,
-                          bool ground_truth) {
+                          bool ground_truth, const std::optional<DoneFleet>& fleet) {
   auto listed = [&](const std::string& name) {
     return std::any_of(entries.begin(), entries.end(),
                        [&](const auto& e) { return e.first == name; });
   };
+  if (fleet) {  // the fleet's files and every robot's folder (its files are listed too)
+    for (const char* name : kFleetWritten)
+      if (!listed(name)) return fmt::format("{}: run.done does not list {}", kRunDoneFile, name);
+    for (std::uint64_t i = 0; i < fleet->head.robots; ++i)
+      if (const std::string robot = fmt::format("robot{}/{}", i, kRunDoneFile); !listed(robot))
+        return fmt::format("{}: run.done does not list {}", kRunDoneFile, robot);
+  }
   for (const char* name : kAlwaysWritten)
-    if (!listed(name)) return fmt::format("{}: run.done does not list {}", kRunDoneFile, name);
-  if (ground_truth && !listed("fpfn_truepose.csv"))
+    if (!fleet && !listed(name))
+      return fmt::format("{}: run.done does not list {}", kRunDoneFile, name);
+  if (!fleet && ground_truth && !listed("fpfn_truepose.csv"))
     return fmt::format("{}: run.done does not list fpfn_truepose.csv", kRunDoneFile);
   for (const auto& [name, digest] : entries) {
     std::error_code ec;
@@ -83,6 +94,16 @@ void clear_run_folder(const fs::path& dir) {
     fs::remove(dir / name);
     fs::remove(part_path(dir / name));
     fs::remove(dir / (name + ".tmp"));
+  }
+  std::error_code ec;
+  std::vector<fs::path> robots;  // a fleet's robot folders: run folders themselves
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (is_robot_folder(entry.path().filename().string()) &&
+        fs::is_directory(entry.symlink_status(ec)))
+      robots.push_back(entry.path());
+  for (const fs::path& robot : robots) {
+    clear_run_folder(robot);
+    fs::remove(robot, ec);  // only when empty: nothing but the run's was there
   }
 }
 
@@ -182,7 +203,7 @@ RunCheck verify_run(const fs::path& dir) {
   }
   try {
     const RunDone marker = parse_run_done(text, kRunDoneFile);
-    return {check_entries(dir, marker.files, marker.ground_truth)};
+    return {check_entries(dir, marker.files, marker.ground_truth, marker.fleet)};
   } catch (const NoManifest& e) {
     return {e.what()};
   } catch (const InputError& e) {

@@ -8,8 +8,16 @@
 namespace dcabot::experiment {
 
 std::string manifest_name_problem(const std::string& name) {
-  if (name.find('/') != std::string::npos || name == "." || name == "..")
-    return "not a file of this folder (a plain name: no '/', not . or ..)";
+  std::string_view file = name;
+  // A fleet's robot folders: robot<digits>/NAME, one level down.
+  if (const auto slash = file.find('/'); slash != std::string_view::npos) {
+    const std::string_view folder = file.substr(0, slash);
+    const bool robot = folder.size() > 5 && folder.substr(0, 5) == "robot" &&
+                       folder.find_first_not_of("0123456789", 5) == std::string_view::npos;
+    if (robot) file = file.substr(slash + 1);
+  }
+  if (file.find('/') != std::string_view::npos || file.empty() || file == "." || file == "..")
+    return "not a file of this folder (a plain name: no '/', not . or ..; or robotN/NAME)";
   return {};
 }
 

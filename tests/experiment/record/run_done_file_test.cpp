@@ -141,6 +141,43 @@ TEST(RunDoneFile, ARealRobotsPartialMclRunReadsToItsValues) {
   EXPECT_EQ(run_done_text(d), kRobotPartial);
 }
 
+// A fleet run's (fleet_run.hpp): the fleet and radio lines, robot folders in the manifest.
+const std::string kFleet =
+    "cycles: 100\n"
+    "presentations: 812\n"
+    "antigen_types: 40\n"
+    "collisions: 1\n"
+    "ground_truth: true\n"
+    "final_fp_rate: 0.125000\n"
+    "final_fn_rate: undefined\n"
+    "seeds: {world: 1, behaviour: 2, dca: 3}\n"
+    "fleet: {robots: 2, sharing: mcav, route: wander}\n"
+    "radio: {sent: 20, lost: 3, out_of_range: 4, delivered: 12, bytes: 4321}\n"
+    "anomalous_90_s: 7.000\n"
+    "files:\n"
+    "  config.yaml: {bytes: 0, fnv1a64: cbf29ce484222325}\n"
+    "  robot1/fpfn.csv: {bytes: 0, fnv1a64: cbf29ce484222325}\n";
+
+TEST(RunDoneFile, AFleetRunReadsToItsValues) {
+  const RunDone d = parse_run_done(kFleet, "run.done");
+  ASSERT_TRUE(d.fleet);
+  EXPECT_EQ(d.fleet->head, (DoneFleetHead{2, "mcav", "wander"}));
+  EXPECT_EQ(d.fleet->radio, (DoneRadio{20, 3, 4, 12, 4321}));
+  EXPECT_EQ(d.fleet->anomalous_90_s, 7.0);
+  EXPECT_FALSE(d.coverage);
+  ASSERT_EQ(d.files.size(), 2U);
+  EXPECT_EQ(d.files[1].first, "robot1/fpfn.csv");
+  EXPECT_EQ(run_done_text(d), kFleet);
+  std::string more = kFleet;
+  more.replace(more.find("delivered: 12"), 13, "delivered: 14");
+  EXPECT_EQ(refusal(more), "r/run.done:10:8: radio: more messages ended than sent");
+  std::string deep = kFleet;
+  deep.replace(deep.find("robot1/fpfn"), 11, "robotx/fpfn");
+  EXPECT_EQ(refusal(deep),
+            "r/run.done:14:3: files: 'robotx/fpfn.csv': not a file of this folder (a plain name: "
+            "no '/', not . or ..; or robotN/NAME)");
+}
+
 TEST(RunDoneFile, ReadsBackWhatItWrites) {
   RunDone d;
   d.partial = DonePartial{true, 18446744073709551615ULL, 12345.125};
@@ -199,10 +236,10 @@ TEST(RunDoneFile, EachDamageIsRefusedAtItsLineAndColumn) {
             "r/run.done:11:64: coverage_area.cell_m: expected a number above 0 m, got 0");
   EXPECT_EQ(refusal(edited("  config.yaml:", "  a/b:")),
             "r/run.done:14:3: files: 'a/b': not a file of this folder (a plain name: no '/', not "
-            ". or ..)");
+            ". or ..; or robotN/NAME)");
   EXPECT_EQ(refusal(edited("  config.yaml:", "  ..:")),
             "r/run.done:14:3: files: '..': not a file of this folder (a plain name: no '/', not "
-            ". or ..)");
+            ". or ..; or robotN/NAME)");
   EXPECT_EQ(refusal(edited("fnv1a64: 64043b6615dc4bd2", "fnv1a64: 64043b6615dc4bdz")),
             "r/run.done:14:39: files: config.yaml: fnv1a64: expected a hexadecimal integer, got "
             "'64043b6615dc4bdz'");

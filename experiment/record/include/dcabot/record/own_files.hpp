@@ -20,6 +20,10 @@ const std::vector<std::string>& run_file_names();
 /// Whether `name`, an entry of a run folder, is one of those (or its .part, .tmp).
 bool own_run_file(const std::string& name);
 
+/// Whether `name`, an entry of a run folder, is a fleet robot's folder (robot0, robot1, ...),
+/// itself a run folder.
+bool is_robot_folder(const std::string& name);
+
 /// Refuses (InputError) a symbolic link at `root / relative` or at any folder
 /// between it and `root` (`root` itself, the user's --out, may be one).
 void refuse_links(const std::filesystem::path& root, const std::filesystem::path& relative);

@@ -188,6 +188,60 @@ void visit(A& a, DoneDevice& d) {
           "expected SYNC2 or p3dx.model");
 }
 
+/// The radio's messages (patrol.sharing), per recipient: sent = lost +
+/// out_of_range + delivered (+ in flight when the run ended).
+struct DoneRadio {
+  std::uint64_t sent{0};
+  std::uint64_t lost{0};
+  std::uint64_t out_of_range{0};
+  std::uint64_t delivered{0};
+  std::uint64_t bytes{0};
+  bool operator==(const DoneRadio&) const = default;
+};
+
+template <class A>
+void visit(A& a, DoneRadio& r) {
+  a(r.sent, "sent", {});
+  a(r.lost, "lost", {});
+  a(r.out_of_range, "out_of_range", {});
+  a(r.delivered, "delivered", {});
+  a(r.bytes, "bytes", {});
+  a.check(r.lost + r.out_of_range + r.delivered <= r.sent, "", "more messages ended than sent");
+}
+
+/// The fleet line: how many robots, how they shared and chose their way.
+struct DoneFleetHead {
+  std::uint64_t robots{0};
+  std::string sharing;
+  std::string route;
+  bool operator==(const DoneFleetHead&) const = default;
+};
+
+template <class A>
+void visit(A& a, DoneFleetHead& f) {
+  a(f.robots, "robots", {});
+  a(f.sharing, "sharing", {});
+  a(f.route, "route", {});
+  a.check(f.robots >= 1 && f.robots <= 64, "robots", "expected 1 to 64 robots");
+}
+
+/// A fleet run's (run/fleet_run.hpp): its robots' folders robot0/ ... are in the manifest.
+struct DoneFleet {
+  DoneFleetHead head;
+  DoneRadio radio;
+  /// When 90% of the model's anomalous types had been presented by some robot.
+  std::optional<double> anomalous_90_s;
+  bool operator==(const DoneFleet&) const = default;
+};
+
+template <class A>
+void visit(A& a, DoneFleet& f) {
+  a(f.head, "fleet", {.flow = true});
+  a(f.radio, "radio", {.flow = true});
+  a(f.anomalous_90_s, "anomalous_90_s",
+    {.unit = "s", .range = {0, schema::kUnbounded}, .decimals = 3});
+}
+
 struct FileDigest {
   std::uint64_t bytes{0};
   std::uint64_t fnv1a64{0};
@@ -215,6 +269,7 @@ struct RunDone {
   std::optional<DoneLocalisation>
       localisation;                   ///< robot.localisation.method other than dead reckoning
   std::optional<DoneDevice> device;   ///< a real robot
+  std::optional<DoneFleet> fleet;     ///< several robots
   schema::Entries<FileDigest> files;  ///< every other file of the run, in writing order
   bool operator==(const RunDone&) const = default;
 };
@@ -233,6 +288,7 @@ void visit(A& a, RunDone& d) {
   a(d.coverage, "coverage", {.if_set = true});
   a(d.localisation, "localisation", {.if_set = true});
   a(d.device, "device", {.if_set = true});
+  a(d.fleet, "fleet", {.if_set = true});
   a.entries(d.files, "files", {}, manifest_name_problem);
 }
 
