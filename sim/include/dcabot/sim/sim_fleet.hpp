@@ -13,7 +13,9 @@
 // to 5 cm above its highest sensor (laser or camera, on the top plate): the
 // laser's scan plane (0.33 m) lies above the body (0.237 m) and would
 // otherwise pass over another robot.
-// A one-member fleet is SimDevice, bit for bit.
+// A one-member fleet is SimDevice, bit for bit. Not thread-safe: one thread
+// calls every member. A member that stops reading while the others go on
+// keeps its frames queued (camera images too): read every member every cycle.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
