@@ -23,7 +23,7 @@ set(DCABOT_MODULE_GRAPH
   "stream|experiment/stream|common,config,dca,media,robot,robot_io|fmt,opencv"
   "record|experiment/record|analysis,common,config,dca,robot,robot_io,stream|fmt"
   "patrol|experiment/patrol|common,config,dca|"
-  "run|experiment/run|analysis,classify,common,config,dca,media,p3dx,record,robot,robot_io,sim,stream|fmt,opencv"
+  "run|experiment/run|analysis,classify,common,config,dca,media,p3dx,patrol,record,robot,robot_io,sim,stream|fmt,opencv"
   "replay|experiment/replay|analysis,classify,common,config,dca,record,robot,robot_io,run,stream,tools|fmt,opencv"
   "pool|experiment/pool|common|fmt"
   "study|experiment/study|analysis,common,config,dca,pool,record,replay,run,stream,tools|fmt"

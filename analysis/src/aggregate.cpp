@@ -118,7 +118,10 @@ std::vector<MedianSeries> load_sweep_series(const std::filesystem::path& sweep_d
                                             std::string_view fpfn_file) {
   std::vector<MedianSeries> out;
   for (const auto& folder : find_run_folders(sweep_dir)) {
-    const auto file = folder.dir / fpfn_file;
+    auto file = folder.dir / fpfn_file;
+    // A fleet run's curve is its fleet's: the union of every robot's presentations.
+    if (fpfn_file == "fpfn.csv" && !std::filesystem::is_regular_file(file))
+      file = folder.dir / "fleet_fpfn.csv";
     if (!std::filesystem::is_regular_file(file)) continue;
     if (out.empty() || out.back().median != folder.median) out.push_back({folder.median, {}});
     out.back().runs.push_back({folder.run, read_fpfn(file)});

@@ -29,6 +29,15 @@ config::Config sweep_config(const fs::path& dir, const std::vector<RunFolder>& r
   throw InputError(dir.string() + ": no config.yaml in the sweep folder or its run folders");
 }
 
+/// A fleet run's robot folders robot0, robot1, ... in order (none for one robot).
+std::vector<fs::path> fleet_robot_folders(const fs::path& run_dir) {
+  std::vector<fs::path> out;
+  for (int i = 0; fs::is_regular_file(run_dir / ("robot" + std::to_string(i)) / "trajectory.csv");
+       ++i)
+    out.push_back(run_dir / ("robot" + std::to_string(i)));
+  return out;
+}
+
 }  // namespace
 
 void plot_sweep_maps(const fs::path& sweep_dir, const std::vector<RunFolder>& runs,
@@ -50,8 +59,10 @@ void plot_sweep_maps(const fs::path& sweep_dir, const std::vector<RunFolder>& ru
   plot_truth(sweep_dir, config.scenario, config.robot.antigen, theory, gnuplot);
   int last_median = -1;
   for (const auto& run : runs) {  // the lowest-numbered complete run of each median
-    if (run.median == last_median || !fs::is_regular_file(run.dir / "trajectory.csv") ||
-        !fs::is_regular_file(run.dir / "presentations.csv")) {
+    const std::vector<fs::path> robots = fleet_robot_folders(run.dir);
+    if (run.median == last_median ||
+        (robots.empty() && (!fs::is_regular_file(run.dir / "trajectory.csv") ||
+                            !fs::is_regular_file(run.dir / "presentations.csv")))) {
       continue;
     }
     last_median = run.median;
@@ -62,7 +73,15 @@ void plot_sweep_maps(const fs::path& sweep_dir, const std::vector<RunFolder>& ru
     input.theory = &theory;
     input.mcav_threshold = config.analysis.mcav_threshold;
     input.trajectory_csv = fs::relative(run.dir / "trajectory.csv", sweep_dir);
-    input.presentations = read_presentations(run.dir / "presentations.csv");
+    if (robots.empty()) {
+      input.presentations = read_presentations(run.dir / "presentations.csv");
+    } else {  // the fleet's view: every robot's presentations, each robot's path
+      for (const fs::path& robot : robots) {
+        input.fleet_trajectories.push_back(fs::relative(robot / "trajectory.csv", sweep_dir));
+        for (const PresentationRecord& p : read_presentations(robot / "presentations.csv"))
+          input.presentations.push_back(p);
+      }
+    }
     plot_map(sweep_dir, input, gnuplot);
   }
 }

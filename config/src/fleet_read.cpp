@@ -141,6 +141,14 @@ std::vector<FleetRobot> read_robots(const YAML::Node& root, Context& ctx, const 
     const FleetRobot& r = robots.back();
     if (!names.insert(r.name).second)
       fail_at(ctx, list[i]["name"], key + ".name", "'" + r.name + "' names two robots");
+    // One antigen grid: the robots' presentations meet in one MCAV table.
+    if (r.robot.antigen.square_mm != base.robot.antigen.square_mm ||
+        r.robot.antigen.segment_deg != base.robot.antigen.segment_deg)
+      fail_at(ctx, list[i]["robot"], key + ".robot.antigen",
+              "the antigen grid is the fleet's: set robot.antigen for every robot, not one");
+    if (r.device != robots.front().device)
+      fail_at(ctx, list[i]["device"], key + ".device",
+              "every robot of a fleet is simulated in one world, or every one is real");
     for (std::size_t j = 0; j < i; ++j) {
       const FleetRobot& o = robots[j];
       const double apart_m = std::hypot(r.start.x_m - o.start.x_m, r.start.y_m - o.start.y_m);

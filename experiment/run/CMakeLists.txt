@@ -6,5 +6,5 @@ add_library(dcabot::run ALIAS dcabot_run)
 target_include_directories(dcabot_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dcabot_run PUBLIC dcabot::record dcabot::stream dcabot::analysis dcabot::classify dcabot::robot dcabot::config
-                                 PRIVATE dcabot_sim dcabot_p3dx dcabot_media fmt::fmt opencv_core)
+                                 PRIVATE dcabot_sim dcabot_p3dx dcabot_media dcabot::patrol fmt::fmt opencv_core)
 dcabot_set_warnings(dcabot_run)

@@ -16,6 +16,7 @@
 #include "dcabot/record/run_done.hpp"
 #include "dcabot/robot/controller.hpp"
 #include "dcabot/run/device.hpp"
+#include "dcabot/run/fleet_run.hpp"
 #include "dcabot/run/model.hpp"
 #include "dcabot/run/run_loop.hpp"
 #include "dcabot/sim/sim_device.hpp"
@@ -138,6 +139,7 @@ RunSummary run_one(const RunModel& model, const config::Config& c, const RunKey&
   clear_run_folder(dir);
   write_file_atomic(dir / "config.yaml", config::to_yaml(c));  // first: a cut run keeps it
   try {
+    if (is_fleet(c)) return run_fleet(model, c, key, dir, options, hooks);
     return record(model, c, key, dir, options, hooks);
   } catch (const std::exception& e) {
     if (!fs::exists(dir / kErrorFile)) write_error(dir, e.what(), {}, run_cycles(c));

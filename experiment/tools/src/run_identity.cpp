@@ -9,7 +9,9 @@
 
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
+#include "dcabot/config/fleet.hpp"
 #include "dcabot/record/run_done_file.hpp"
+#include "dcabot/run/fleet_run.hpp"
 #include "dcabot/tools/train.hpp"
 
 namespace dcabot::experiment {
@@ -37,11 +39,18 @@ void check_seeds(const StreamHeader& h, const config::Config& c, const std::stri
   const auto is = [&](const RunSeeds& s) {
     return h.seeds.world == s.world && h.seeds.behaviour == s.behaviour;
   };
+  // A fleet's robot (fleet_run.hpp) has its own seeds, derived from the run's.
+  const auto is_run_or_robot = [&](const RunSeeds& s) {
+    if (is(s)) return true;
+    for (std::size_t robot = 0; robot < kMaxFleetRobots; ++robot)
+      if (is(robot_seeds(s, robot))) return true;
+    return false;
+  };
   const RunSeeds run = run_seeds(c, h.key);
-  if (is(run) || is(training_seeds(c, h.key.run))) return;
+  if (is_run_or_robot(run) || is(training_seeds(c, h.key.run))) return;
   if (c.sweep.pairing == config::Pairing::independent)
     for (int median = 0; median <= 99999; ++median)
-      if (is(run_seeds(c, {median, h.key.run}))) return;
+      if (is_run_or_robot(run_seeds(c, {median, h.key.run}))) return;
   contradicts(file, "run",
               fmt::format("{} (median {}), but seed_world {} and seed_behaviour {} are not that "
                           "run's (experiment.seed {} gives {} and {})",
@@ -78,7 +87,8 @@ void check_stream_header(const StreamHeader& h, const config::Config& c, const s
 
 namespace {
 
-std::string identity_problem(const fs::path& dir, const config::Config& c, const RunKey& key) {
+std::string identity_problem(const fs::path& dir, const config::Config& c, const RunKey& key,
+                             const RunSeeds& want) {
   const fs::path stream = dir / kStreamFile;
   const StreamHeader h = CycleStreamReader(stream).header();
   check_stream_header(h, c, stream.string());
@@ -88,7 +98,6 @@ std::string identity_problem(const fs::path& dir, const config::Config& c, const
         "{}: stream header: run: {}, but this folder ({}) is run {}: a copy of "
         "another run?",
         stream.string(), h.key.run, folder, key.run);
-  const RunSeeds want = run_seeds(c, key);
   if (h.seeds.world != want.world || h.seeds.behaviour != want.behaviour || h.seeds.dca != want.dca)
     return fmt::format(
         "{}: stream header: seed_world, seed_behaviour, seed_dca: {}, {}, {}, but run {} of "
@@ -115,7 +124,15 @@ std::string identity_problem(const fs::path& dir, const config::Config& c, const
 
 std::string run_identity_problem(const fs::path& dir, const config::Config& c, const RunKey& key) {
   try {
-    return identity_problem(dir, c, key);
+    if (!is_fleet(c)) return identity_problem(dir, c, key, run_seeds(c, key));
+    const std::vector<config::FleetRobot> robots = config::fleet_robots(c);
+    for (std::size_t i = 0; i < robots.size(); ++i)
+      if (std::string problem =
+              identity_problem(dir / robot_folder(i), config::robot_config(c, robots[i]), key,
+                               robot_seeds(run_seeds(c, key), i));
+          !problem.empty())
+        return problem;
+    return {};
   } catch (const std::exception& e) {
     return e.what();
   }

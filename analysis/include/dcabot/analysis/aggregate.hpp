@@ -42,7 +42,8 @@ std::string median_folder(int median);
 /// Every <sweep>/M<digits>/run<digits>/ folder, sorted by median then run.
 std::vector<RunFolder> find_run_folders(const std::filesystem::path& sweep_dir);
 
-/// Each run's `fpfn_file` ("fpfn.csv" or "fpfn_truepose.csv"); runs without it are left out.
+/// Each run's `fpfn_file` ("fpfn.csv" or "fpfn_truepose.csv"; a fleet run's fpfn.csv is its
+/// fleet_fpfn.csv); runs without it are left out.
 std::vector<MedianSeries> load_sweep_series(const std::filesystem::path& sweep_dir,
                                             std::string_view fpfn_file);
 

@@ -88,6 +88,10 @@ struct MapInput {
   double mcav_threshold{0.6};
   std::filesystem::path trajectory_csv;  ///< relative to the sweep folder
   std::vector<PresentationRecord> presentations;
+  /// A fleet run: each robot's trajectory.csv (relative to the sweep folder),
+  /// drawn in its own colour, instead of trajectory_csv; `presentations` are
+  /// then every robot's.
+  std::vector<std::filesystem::path> fleet_trajectories;
 };
 
 /// sweep_dir/map_MXXX.png (+ .gp, map_MXXX_sectors.dat, map_MXXX_obstacles.dat).
