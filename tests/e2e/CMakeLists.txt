@@ -16,7 +16,8 @@ if(TARGET dcabot)
                                       $<TARGET_FILE:dcabot>)
   set_tests_properties(p3dx_stop_e2e PROPERTIES LABELS e2e TIMEOUT 180 RUN_SERIAL TRUE)
   # `dcabot serve --robots 2`: refused overlapping ports, a port and a camera
-  # per robot, a p3dx run driving robot 1 alone; about 10 s.
+  # per robot, a p3dx run driving robot 1 alone, a fleet of two device: p3dx
+  # robots driving both; about 20 s.
   add_test(NAME serve_fleet_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_fleet_e2e.sh
                                         $<TARGET_FILE:dcabot>)
   set_tests_properties(serve_fleet_e2e PROPERTIES LABELS e2e TIMEOUT 120 RUN_SERIAL TRUE)

@@ -6,8 +6,11 @@
 #  3. each robot's camera stream delivers a JPEG frame;
 #  4. `dcabot run` with device: p3dx for 5 s of wall time drives robot 1 only:
 #     in the log (a robot column) robot 1 moved and robot 0 stood still;
-#  5. SIGTERM: exit status 0 and a counter line per robot, the session on robot 1's.
-# About 15 s of wall time.
+#  5. SIGTERM: exit status 0 and a counter line per robot, the session on robot 1's;
+#  6. a fleet of two device: p3dx robots (a robots: list, robot 1 with its own
+#     p3dx.port) against a second `serve --robots 2`: both served robots
+#     move, each had one session, and the run folder holds robot0/ and robot1/.
+# About 20 s of wall time.
 set -euo pipefail
 
 dcabot=$(realpath "${1:?usage: serve_fleet_e2e.sh PATH/TO/dcabot}")
@@ -59,9 +62,9 @@ p3dx_yaml "$work/e2e.yaml" 5 "$port1"
   >"$work/run.out" 2>"$work/run.err" || fail "dcabot run against robot 1 failed"
 sleep 1.2  # one more log line once the run has gone
 # The robot's first and last logged position: moved (m) from its first line.
-moved() {
+moved() {  # moved ROBOT [LOG]
   awk -F, -v r="$1" 'NR > 1 && $1 == r { if (!seen) { x0 = $3; y0 = $4; seen = 1 } x = $3; y = $4 }
-    END { printf "%.3f\n", sqrt((x - x0) ^ 2 + (y - y0) ^ 2) }' "$work/serve_log.csv"
+    END { printf "%.3f\n", sqrt((x - x0) ^ 2 + (y - y0) ^ 2) }' "${2:-$work/serve_log.csv}"
 }
 moved0=$(moved 0)
 moved1=$(moved 1)
@@ -79,4 +82,37 @@ set -e
 [ "$status" -eq 0 ] || fail "dcabot serve exited with $status after SIGTERM"
 grep -q "^served robot 0: sessions 0 " "$work/serve.out" || fail "robot 0 had a session"
 grep -q "^served robot 1: sessions 1 " "$work/serve.out" || fail "robot 1 had no session"
+server_pids=""
+
+# --- 6. a p3dx fleet of two ------------------------------------------------
+start_serve fleet --robots 2 --camera-port -1 --log "$work/fleet_log.csv"
+fleet_pid=$serve_pid
+p3dx_yaml "$work/fleet.yaml" 5 "$arcos_port"
+cat >>"$work/fleet.yaml" <<EOF
+robots:
+  - {name: scout, start: {x_m: 1.5, y_m: 0.4, heading_deg: 90}}
+  - {name: guard, start: {x_m: 0.9, y_m: 0.4, heading_deg: 90},
+     p3dx: {port: "tcp://127.0.0.1:$((arcos_port + 1))"}}
+EOF
+"$dcabot" run "$work/fleet.yaml" --median 30 --run 0 --out "$work/fleet_run" \
+  >"$work/fleet_run.out" 2>"$work/fleet_run.err" || fail "the p3dx fleet run failed"
+sleep 1.2  # one more log line once the run has gone
+for robot in 0 1; do
+  m=$(moved $robot "$work/fleet_log.csv")
+  awk -v m="$m" 'BEGIN { exit !(m > 0.2) }' || fail "fleet: served robot $robot moved only $m m"
+  [ -s "$work/fleet_run/robot$robot/trajectory.csv" ] || fail "fleet: no robot$robot/trajectory.csv"
+done
+[ -f "$work/fleet_run/run.done" ] || fail "fleet: the run is not marked complete"
+kill -TERM "$fleet_pid"
+set +e
+timeout 10 tail --pid="$fleet_pid" -f /dev/null
+wait "$fleet_pid"
+status=$?
+set -e
+[ "$status" -eq 0 ] || fail "the fleet's dcabot serve exited with $status after SIGTERM"
+for robot in 0 1; do
+  grep -q "^served robot $robot: sessions 1 " "$work/fleet.out" ||
+    fail "fleet: served robot $robot had not one session"
+done
+step "p3dx fleet: the served robots moved $(moved 0 "$work/fleet_log.csv") and $(moved 1 "$work/fleet_log.csv") m"
 step "ok"
