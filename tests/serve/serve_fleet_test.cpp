@@ -56,8 +56,8 @@ TEST(ServeFleet, TwoClientsOnConsecutivePortsEachDriveTheirOwnRobot) {
   client_options.motion_refresh_s = 1e9;  // the test's commands alone
   std::unique_ptr<p3dx::ArcosClient> clients[2];
   for (int i : {0, 1}) {
-    clients[i] = std::make_unique<p3dx::ArcosClient>(
-        p3dx::connect_tcp("127.0.0.1", ports[i], 1.0), client_options);
+    clients[i] = std::make_unique<p3dx::ArcosClient>(p3dx::connect_tcp("127.0.0.1", ports[i], 1.0),
+                                                     client_options);
     clients[i]->connect();
     clients[i]->enable_motors();
     clients[i]->service(0.1);
