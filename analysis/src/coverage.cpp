@@ -126,6 +126,12 @@ AreaTracker::AreaTracker(AreaTracker&&) noexcept = default;
 AreaTracker& AreaTracker::operator=(AreaTracker&&) noexcept = default;
 
 void AreaTracker::add(double x_m, double y_m, double heading_deg) {
+  add_path(0, x_m, y_m, heading_deg);
+}
+
+void AreaTracker::add_path(std::size_t path, double x_m, double y_m, double heading_deg) {
+  if (path >= paths_.size()) paths_.resize(path + 1);
+  std::optional<TrajectoryRecord>& last = paths_[path];
   if (!std::isfinite(x_m) || !std::isfinite(y_m) || !std::isfinite(heading_deg)) return;
   auto mark = [&](const Pose& p) {
     if (whole_body_) {
@@ -134,20 +140,20 @@ void AreaTracker::add(double x_m, double y_m, double heading_deg) {
       raster_->mark_centre(p);
     }
   };
-  if (!last_) {
+  if (!last) {
     mark({x_m, y_m, heading_deg * kRadPerDeg});
   } else {
-    const double dx = x_m - last_->true_x_m, dy = y_m - last_->true_y_m;
-    const double dh_rad = std::remainder(heading_deg - last_->true_heading_deg, 360.0) * kRadPerDeg;
+    const double dx = x_m - last->true_x_m, dy = y_m - last->true_y_m;
+    const double dh_rad = std::remainder(heading_deg - last->true_heading_deg, 360.0) * kRadPerDeg;
     const double moved_m = std::hypot(dx, dy) + std::abs(dh_rad) * reach_m_;
     const double steps = std::max(1.0, std::ceil(moved_m / (0.5 * raster_->cell_m())));
     for (double k = 1; k <= steps; ++k) {
       const double f = k / steps;
-      mark({last_->true_x_m + f * dx, last_->true_y_m + f * dy,
-            last_->true_heading_deg * kRadPerDeg + f * dh_rad});
+      mark({last->true_x_m + f * dx, last->true_y_m + f * dy,
+            last->true_heading_deg * kRadPerDeg + f * dh_rad});
     }
   }
-  last_ = TrajectoryRecord{0, x_m, y_m, heading_deg, 0, 0, 0};
+  last = TrajectoryRecord{0, x_m, y_m, heading_deg, 0, 0, 0};
 }
 
 AreaCoverage AreaTracker::result() const { return raster_->result(); }

@@ -109,11 +109,12 @@ void check_entries(const fs::path& dir, bool force, std::ostream& log, const cha
 
 const std::vector<std::string>& run_file_names() {
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> n{"config.yaml",     "fpfn.csv",   "fpfn_truepose.csv", "events.csv",
-                               kLocalisationFile, kSensorsFile, kCameraFile,         kRunDoneFile,
-                               kRunPartialFile,   kErrorFile,   "camera.part.avi",   kJpegFile,
-                               kJpegIndexFile,    "fpfn_merged.csv", "fleet_fpfn.csv",
-                               "fleet_coverage.csv", "radio.csv"};
+    std::vector<std::string> n{
+        "config.yaml",     "fpfn.csv",        "fpfn_truepose.csv", "events.csv",
+        kLocalisationFile, kSensorsFile,      kCameraFile,         kRunDoneFile,
+        kRunPartialFile,   kErrorFile,        "camera.part.avi",   kJpegFile,
+        kJpegIndexFile,    "fpfn_merged.csv", "fleet_fpfn.csv",    "fleet_coverage.csv",
+        "radio.csv",       "own_fpfn.csv",    "merged_fpfn.csv"};
     for (const char* f : kRecordedFiles) n.emplace_back(f);
     return n;
   }();

@@ -28,8 +28,8 @@ constexpr const char* kAlwaysWritten[] = {"config.yaml",       "signals.csv", "t
                                           "presentations.csv", "mcav.csv",    "stream.bin",
                                           "fpfn.csv"};
 
-constexpr const char* kFleetWritten[] = {"config.yaml", "fleet_fpfn.csv", "fleet_coverage.csv",
-                                         "radio.csv"};
+constexpr const char* kFleetWritten[] = {"config.yaml",     "fleet_fpfn.csv",     "own_fpfn.csv",
+                                         "merged_fpfn.csv", "fleet_coverage.csv", "radio.csv"};
 
 std::string check_entries(const fs::path& dir, const schema::Entries<FileDigest>& entries,
                           bool ground_truth, const std::optional<DoneFleet>& fleet) {

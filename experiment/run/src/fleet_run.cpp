@@ -8,17 +8,22 @@
 #include <memory>
 #include <vector>
 
+#include "dcabot/analysis/coverage.hpp"
+#include "dcabot/analysis/geometry.hpp"
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/files.hpp"
 #include "dcabot/common/rng.hpp"
 #include "dcabot/config/fleet.hpp"
 #include "dcabot/config/load.hpp"
+#include "dcabot/p3dx/p3dx_device.hpp"
 #include "dcabot/patrol/exchange.hpp"
+#include "dcabot/record/run_coverage.hpp"
+#include "dcabot/robot/controller.hpp"
 #include "dcabot/run/device.hpp"
+#include "dcabot/run/fleet_member.hpp"
+#include "dcabot/run/fleet_score.hpp"
 #include "dcabot/run/model.hpp"
 #include "dcabot/sim/sim_fleet.hpp"
-#include "fleet_member.hpp"
-#include "fleet_score.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -39,6 +44,8 @@ namespace {
 
 constexpr const char* kFleetFpfn = "fleet_fpfn.csv";
 constexpr const char* kFleetCoverage = "fleet_coverage.csv";
+constexpr const char* kOwnFpfn = "own_fpfn.csv";        ///< the robots' own views pooled
+constexpr const char* kMergedFpfn = "merged_fpfn.csv";  ///< their merged views pooled
 constexpr const char* kRadio = "radio.csv";
 
 /// The robots' devices: one simulated world for all, or one real robot each.
@@ -64,6 +71,53 @@ struct FleetDevices {
   int collisions(std::size_t i) const { return sim ? sim->collision_count(i) : 0; }
 };
 
+/// A simulated or real robot's parts besides its recorder.
+struct RobotParts {
+  std::shared_ptr<FleetDevices> devices;
+  std::optional<classify::ClassifierModels> own_models;  ///< when the RunModel has not its files
+  std::unique_ptr<robot::Controller> controller;
+};
+
+std::vector<std::unique_ptr<FleetMember>> robot_members(const RunModel& model,
+                                                        const config::Config& c, const RunKey& key,
+                                                        const fs::path& dir,
+                                                        const RunSeeds& seeds) {
+  const std::vector<config::FleetRobot> fleet = config::fleet_robots(c);
+  std::vector<std::unique_ptr<FleetMember>> members;
+  std::vector<std::shared_ptr<RobotParts>> parts;
+  for (std::size_t i = 0; i < fleet.size(); ++i) {
+    config::Config rc = config::robot_config(c, fleet[i]);
+    const RunSeeds rs = robot_seeds(seeds, i);
+    const bool sim = rc.device == config::DeviceKind::sim;
+    if (!sim) p3dx::check_p3dx_config(rc);
+    auto p = std::make_shared<RobotParts>();
+    const classify::ClassifierModels* models = model.classifier_models(rc);
+    if (!models) models = &p->own_models.emplace(classify::ClassifierModels::load(rc));
+    check_not_trained_on(rc, *models, rs);
+    const StreamHeader header = stream_header(rc, key, rs, sim);
+    auto m = std::make_unique<FleetMember>(model, std::move(rc), rs, dir / robot_folder(i), header);
+    m->name = fleet[i].name;
+    // Its own vision: an entry may set robot.vision.* for its robot alone.
+    p->controller = std::make_unique<robot::Controller>(
+        m->config, robot::Vision::from_config(m->config), rs.behaviour, rs.dca, models,
+        model.localisation_map(), rs.localisation);
+    members.push_back(std::move(m));
+    parts.push_back(std::move(p));
+  }
+  const auto devices = std::make_shared<FleetDevices>(c, members);
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    FleetMember& m = *members[i];
+    robot::Controller* controller = parts[i]->controller.get();
+    parts[i]->devices = devices;
+    m.device = devices->devices[i];
+    m.step = controller_step(*controller);
+    m.finish = [controller](double end_s) { return controller->finish(end_s); };
+    m.collisions = [d = devices.get(), i] { return d->collisions(i); };
+    m.parts = parts[i];
+  }
+  return members;
+}
+
 /// Every device activated, and deactivated however the run ends.
 struct ActiveFleet {
   std::vector<robot::Device*>& devices;
@@ -81,36 +135,34 @@ struct ActiveFleet {
 struct FleetFiles {
   ScoreFile fleet;
   CoverageFile coverage;
+  /// The floor any robot's true body passed over (run.done's coverage_area).
+  analysis::AreaTracker area;
   FleetFiles(const RunModel& model, const config::Config& c, const fs::path& dir)
       : fleet(c, model.theory(c), model.truth_epochs(c), dir / kFleetFpfn),
-        coverage(model.theory(c), dir / kFleetCoverage) {}
+        coverage(model.theory(c), dir / kFleetCoverage),
+        area(analysis::make_world(c.scenario), c.robot.body,
+             {.cell_m = c.analysis.truth_grid_mm / 1000.0}) {}
 };
 
 class FleetLoop {
  public:
-  FleetLoop(const RunModel& model, const config::Config& c, const RunKey& key, const fs::path& dir,
-            const RunSeeds& seeds)
-      : c_(c), dir_(dir), files_(model, c, dir), exchange_(c.patrol, robots(c), radio_seed(seeds)) {
-    const std::vector<config::FleetRobot> fleet = config::fleet_robots(c);
-    for (std::size_t i = 0; i < fleet.size(); ++i) {
-      config::Config rc = config::robot_config(c, fleet[i]);
-      const bool sim = rc.device == config::DeviceKind::sim;
-      members_.push_back(std::make_unique<FleetMember>(model, std::move(rc), key,
-                                                       robot_seeds(seeds, i), dir / robot_folder(i),
-                                                       sim));
-      members_.back()->name = fleet[i].name;
-    }
-    devices_ = std::make_unique<FleetDevices>(c, members_);
-  }
+  FleetLoop(const RunModel& model, const config::Config& c, const fs::path& dir,
+            const RunSeeds& seeds, std::vector<std::unique_ptr<FleetMember>> members)
+      : c_(c),
+        dir_(dir),
+        files_(model, c, dir),
+        exchange_(c.patrol, members.size(), radio_seed(seeds)),
+        members_(std::move(members)) {}
 
-  void run(const RunHooks& hooks);
+  void run(std::uint64_t cycles, const RunHooks& hooks);
   RunSummary finish(const RunSeeds& seeds, const RunModel& model);
   void abandon(const std::string& what) noexcept;
 
  private:
-  static std::size_t robots(const config::Config& c) { return config::fleet_robots(c).size(); }
   void cycle(std::uint64_t k, double& t_s);
   void lose(std::size_t i, const std::string& what) noexcept;
+  /// dir/name: the robots' robot_file (fpfn.csv, fpfn_merged.csv) pooled.
+  void write_pooled(const char* name, const char* robot_file) const;
   void score(double t_s, std::size_t i, const std::vector<dca::Presentation>& made);
 
   const config::Config& c_;
@@ -118,7 +170,6 @@ class FleetLoop {
   FleetFiles files_;
   patrol::Exchange exchange_;
   std::vector<std::unique_ptr<FleetMember>> members_;
-  std::unique_ptr<FleetDevices> devices_;
   std::vector<std::vector<dca::Presentation>> made_;
   std::vector<patrol::Position> positions_;
   double next_flush_s_{1.0};
@@ -142,10 +193,13 @@ void FleetLoop::cycle(std::uint64_t k, double& t_s) {
     FleetMember& m = *members_[i];
     if (m.lost) continue;
     try {
-      const robot::SensorFrame frame = devices_->devices[i]->read();
-      const robot::CycleRecord record = m.controller->step(frame);
+      const robot::SensorFrame frame = m.device->read();
+      const robot::CycleRecord record = m.step(frame);
       m.recorder->cycle(frame, record);
       t_s = std::max(t_s, frame.stamp_s);
+      if (frame.true_pose)
+        files_.area.add_path(i, frame.true_pose->x_m, frame.true_pose->y_m,
+                             frame.true_pose->heading_deg);
       const config::Pose2 at =
           frame.true_pose.value_or(config::Pose2{record.est_x_m, record.est_y_m, 0});
       positions_[i] = {at.x_m, at.y_m};
@@ -168,7 +222,7 @@ void FleetLoop::cycle(std::uint64_t k, double& t_s) {
   for (std::size_t i = 0; i < n; ++i) {
     if (members_[i]->lost) continue;
     try {
-      devices_->devices[i]->write(commands[i]);
+      members_[i]->device->write(commands[i]);
     } catch (const std::exception& e) {
       lose(i, e.what());
     }
@@ -183,15 +237,16 @@ void FleetLoop::cycle(std::uint64_t k, double& t_s) {
 
 void FleetLoop::lose(std::size_t i, const std::string& what) noexcept {
   FleetMember& m = *members_[i];
-  devices_->devices[i]->deactivate();  // the stop sequence, before anything else
+  m.device->deactivate();  // the stop sequence, before anything else
   m.lost = what;
   m.recorder->abandon();
   write_error(m.dir, what, m.recorder->recording(), run_cycles(m.config));
 }
 
-void FleetLoop::run(const RunHooks& hooks) {
-  ActiveFleet active(devices_->devices);
-  const std::uint64_t cycles = run_cycles(c_);
+void FleetLoop::run(std::uint64_t cycles, const RunHooks& hooks) {
+  std::vector<robot::Device*> devices;
+  for (const auto& m : members_) devices.push_back(m->device);
+  ActiveFleet active(devices);
   double t_s = 0, next_second_s = 1.0;
   for (std::uint64_t k = 0; k < cycles; ++k) {
     if (hooks.stop_requested && hooks.stop_requested())
@@ -219,14 +274,15 @@ std::vector<std::string> robot_files(std::size_t i, const fs::path& dir) {
 RunSummary FleetLoop::finish(const RunSeeds& seeds, const RunModel& model) {
   const double end_s = c_.experiment.duration_s;
   RunSummary summary;
-  std::vector<std::string> files{"config.yaml", kFleetFpfn, kFleetCoverage, kRadio};
+  std::vector<std::string> files{"config.yaml", kFleetFpfn,     kOwnFpfn,
+                                 kMergedFpfn,   kFleetCoverage, kRadio};
   for (std::size_t i = 0; i < members_.size(); ++i) {
     FleetMember& m = *members_[i];
     if (m.lost) continue;
-    const std::vector<dca::Presentation> last = m.controller->finish(end_s);
+    const std::vector<dca::Presentation> last = m.finish(end_s);
     m.recorder->final_presentations(last);
     score(end_s, i, last);
-    const int collisions = devices_->collisions(i);
+    const int collisions = m.collisions();
     Recording recording = m.recorder->finish(collisions);
     const RunSummary own = mark_run(m.dir, model.theory(m.config), m.config, recording, collisions,
                                     m.seeds, m.ground_truth, false);
@@ -237,6 +293,8 @@ RunSummary FleetLoop::finish(const RunSeeds& seeds, const RunModel& model) {
   }
   files_.fleet.commit(end_s);
   files_.coverage.commit(end_s);
+  write_pooled(kOwnFpfn, "fpfn.csv");
+  write_pooled(kMergedFpfn, "fpfn_merged.csv");
   patrol::write_radio_csv(dir_ / kRadio, exchange_.rows());
   std::string lost;
   for (const auto& m : members_)
@@ -260,16 +318,28 @@ RunSummary FleetLoop::finish(const RunSeeds& seeds, const RunModel& model) {
   done.final_fp_rate = summary.final_fp_rate;
   done.final_fn_rate = summary.final_fn_rate;
   done.seeds = {seeds.world, seeds.behaviour, seeds.dca};
+  std::vector<std::uint64_t> presented;
+  for (const auto& [antigen, entry] : files_.fleet.mcav().entries()) presented.push_back(antigen);
+  done.coverage =
+      done_coverage({done.ground_truth ? std::optional(files_.area.result()) : std::nullopt,
+                     analysis::antigen_coverage(presented, model.theory(c_))});
   const patrol::RadioCounts& r = exchange_.totals();
-  done.fleet = DoneFleet{{members_.size(), std::string(schema::choice_name(config::kSharings,
-                                                                           c_.patrol.sharing)),
-                          std::string(schema::choice_name(config::kRoutes, c_.patrol.route))},
-                         {r.sent, r.lost, r.out_of_range, r.delivered, r.bytes},
-                         files_.coverage.time_to_90_s()};
+  done.fleet = DoneFleet{
+      {members_.size(), std::string(schema::choice_name(config::kSharings, c_.patrol.sharing)),
+       std::string(schema::choice_name(config::kRoutes, c_.patrol.route))},
+      {r.sent, r.lost, r.out_of_range, r.delivered, r.bytes},
+      files_.coverage.time_to_90_s()};
   write_run_marker(dir_, kRunDoneFile,
                    "# a complete fleet run: every file below, its robots' folders included\n",
                    std::move(done), files);
   return summary;
+}
+
+void FleetLoop::write_pooled(const char* name, const char* robot_file) const {
+  std::vector<std::vector<analysis::FpfnRow>> rows;
+  for (const auto& m : members_)
+    if (!m->lost) rows.push_back(analysis::read_fpfn(m->dir / robot_file));
+  write_file_atomic(dir_ / name, analysis::fpfn_csv(pooled_rows(rows)));
 }
 
 void FleetLoop::abandon(const std::string& what) noexcept {
@@ -285,14 +355,13 @@ void FleetLoop::abandon(const std::string& what) noexcept {
 
 }  // namespace
 
-RunSummary run_fleet(const RunModel& model, const config::Config& c, const RunKey& key,
-                     const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
-  if (options.record_sensors || options.record_camera)
-    throw InputError("--record-sensors and --record-camera are for one robot, not a fleet");
-  const RunSeeds seeds = options.seeds ? *options.seeds : run_seeds(c, key);
-  FleetLoop loop(model, c, key, dir, seeds);
+RunSummary run_fleet_members(const RunModel& model, const config::Config& c, const fs::path& dir,
+                             const RunSeeds& seeds,
+                             std::vector<std::unique_ptr<FleetMember>> members,
+                             std::uint64_t cycles, const RunHooks& hooks) {
+  FleetLoop loop(model, c, dir, seeds, std::move(members));
   try {
-    loop.run(hooks);
+    loop.run(cycles, hooks);
   } catch (const std::exception& e) {
     loop.abandon(e.what());
     if (hooks.on_loop_end) hooks.on_loop_end();
@@ -300,6 +369,15 @@ RunSummary run_fleet(const RunModel& model, const config::Config& c, const RunKe
   }
   if (hooks.on_loop_end) hooks.on_loop_end();
   return loop.finish(seeds, model);
+}
+
+RunSummary run_fleet(const RunModel& model, const config::Config& c, const RunKey& key,
+                     const fs::path& dir, const RunOptions& options, const RunHooks& hooks) {
+  if (options.record_sensors || options.record_camera)
+    throw InputError("--record-sensors and --record-camera are for one robot, not a fleet");
+  const RunSeeds seeds = options.seeds ? *options.seeds : run_seeds(c, key);
+  return run_fleet_members(model, c, dir, seeds, robot_members(model, c, key, dir, seeds),
+                           run_cycles(c), hooks);
 }
 
 }  // namespace dcabot::experiment

@@ -1,6 +1,9 @@
-#include "fleet_score.hpp"
+#include "dcabot/run/fleet_score.hpp"
 
 #include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
 
 #include "dcabot/common/files.hpp"
 
@@ -33,6 +36,30 @@ void ScoreFile::add(double t_s, std::uint64_t antigen, std::uint64_t mature, std
 void ScoreFile::commit(double end_s) {
   scorer_.finish(end_s);
   file_.commit();
+}
+
+std::vector<analysis::FpfnRow> pooled_rows(
+    const std::vector<std::vector<analysis::FpfnRow>>& robots) {
+  std::vector<analysis::FpfnRow> out;
+  if (robots.empty()) return out;
+  for (std::size_t k = 0; k < robots.front().size(); ++k) {
+    analysis::FpfnRow sum;
+    sum.t_s = robots.front()[k].t_s;
+    for (const auto& rows : robots) {
+      if (rows.size() != robots.front().size() || std::abs(rows[k].t_s - sum.t_s) > 1e-9)
+        throw std::invalid_argument("pooled_rows: the robots' report times differ");
+      sum.tp += rows[k].tp;
+      sum.fp += rows[k].fp;
+      sum.tn += rows[k].tn;
+      sum.fn += rows[k].fn;
+      sum.types_seen += rows[k].types_seen;
+      sum.presentations += rows[k].presentations;
+    }
+    if (sum.fp + sum.tn > 0) sum.fp_rate = double(sum.fp) / double(sum.fp + sum.tn);
+    if (sum.fn + sum.tp > 0) sum.fn_rate = double(sum.fn) / double(sum.fn + sum.tp);
+    out.push_back(sum);
+  }
+  return out;
 }
 
 CoverageFile::CoverageFile(const analysis::TheoreticalModel& theory,

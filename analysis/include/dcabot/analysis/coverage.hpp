@@ -23,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/analysis/geometry.hpp"
@@ -63,6 +64,9 @@ class AreaTracker {
   AreaTracker& operator=(AreaTracker&&) noexcept;
   /// The next pose of the path (m, m, degrees); one with a non-finite coordinate is skipped.
   void add(double x_m, double y_m, double heading_deg);
+  /// The next pose of path `path` (several robots' paths over one floor: the
+  /// cells any of them passed over); add() is path 0's.
+  void add_path(std::size_t path, double x_m, double y_m, double heading_deg);
   AreaCoverage result() const;
 
  private:
@@ -70,7 +74,7 @@ class AreaTracker {
   std::unique_ptr<Raster> raster_;
   double rear_m_, front_m_, half_w_m_, reach_m_;
   bool whole_body_;
-  std::optional<TrajectoryRecord> last_;  ///< the last finite pose added
+  std::vector<std::optional<TrajectoryRecord>> paths_;  ///< each path's last finite pose
 };
 
 /// The cells of `world` the true trajectory's footprint passed over. Poses

@@ -58,6 +58,18 @@ RunSummary replay_stream(const RunModel& model, const config::Config& config,
                          const std::filesystem::path& out, bool partial = false,
                          const classify::ClassifierModels* models = nullptr);
 
+/// The stream replay of a fleet run folder (run/fleet_run.hpp): each robot's
+/// recorded stream (run_dir/robotN/stream.bin) through its own classifier,
+/// then the radio, the merged and fleet scores again, writing the same files
+/// as the run into `out`. `config` is the fleet's (robots: list); `seeds` the
+/// run's: robot i's DCA seed is robot_seeds(seeds, i)'s, its world and path
+/// the recording's. InputError for a stream another configuration or run
+/// recorded, and for other sharing keys when the routes followed them
+/// (patrol.route coverage).
+RunSummary replay_fleet_stream(const RunModel& model, const config::Config& config,
+                               const std::filesystem::path& run_dir, const RunSeeds& seeds,
+                               const std::filesystem::path& out);
+
 /// The sensors replay: the recorded frames of `run_dir` through a Controller
 /// (vision, signals, dead reckoning, DCA), writing the same files into `out`.
 RunSummary replay_sensors(const RunModel& model, const config::Config& config,

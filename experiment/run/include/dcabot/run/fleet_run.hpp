@@ -16,10 +16,14 @@
 // recorded as lost (error.txt in its folder); the others go on, and the run
 // ends without run.done.
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <vector>
 
 #include "dcabot/config/spec.hpp"
 #include "dcabot/record/run_done.hpp"
+#include "dcabot/run/fleet_member.hpp"
 #include "dcabot/run/run.hpp"
 
 namespace dcabot::experiment {
@@ -48,5 +52,14 @@ std::filesystem::path robot_folder(std::size_t robot);
 RunSummary run_fleet(const RunModel& model, const config::Config& c, const RunKey& key,
                      const std::filesystem::path& dir, const RunOptions& options,
                      const RunHooks& hooks);
+
+/// The fleet loop over `members` (built by a run, or a stream replay, in
+/// dir/robotN): `cycles` cycles, each member's last presentations and
+/// run.done, then the fleet's files and run.done in `dir`, with the run's
+/// `seeds` (the radio's derived from them). `c` is the fleet's configuration.
+RunSummary run_fleet_members(const RunModel& model, const config::Config& c,
+                             const std::filesystem::path& dir, const RunSeeds& seeds,
+                             std::vector<std::unique_ptr<FleetMember>> members,
+                             std::uint64_t cycles, const RunHooks& hooks = {});
 
 }  // namespace dcabot::experiment

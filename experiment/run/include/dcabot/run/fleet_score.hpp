@@ -1,5 +1,5 @@
 #pragma once
-// Internal to fleet_run.cpp: the FP/FN score of a set of presentations
+// A fleet run's scores (fleet_run.hpp): the FP/FN score of a set of presentations
 // written as it goes (a robot's merged view, the fleet's union), and the
 // fleet's coverage of the theoretical model's antigen types over time.
 #include <cstdint>
@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "dcabot/analysis/fpfn.hpp"
 #include "dcabot/analysis/theory.hpp"
@@ -37,6 +38,14 @@ class ScoreFile {
   std::optional<analysis::FpfnRow> last_;
   analysis::FpfnScorer scorer_;
 };
+
+/// The robots' scores pooled: at each report time the sum of every robot's
+/// confusion counts (each robot's classification of each type it has seen
+/// counts once), the rates from those sums. The runs of one fleet share one
+/// report clock, so row k of each is the same time (std::invalid_argument
+/// otherwise).
+std::vector<analysis::FpfnRow> pooled_rows(
+    const std::vector<std::vector<analysis::FpfnRow>>& robots);
 
 inline constexpr const char* kFleetCoverageHeader =
     "t_s,types_presented,types_share,anomalous_presented,anomalous_share";
