@@ -119,9 +119,10 @@ std::vector<MedianSeries> load_sweep_series(const std::filesystem::path& sweep_d
   std::vector<MedianSeries> out;
   for (const auto& folder : find_run_folders(sweep_dir)) {
     auto file = folder.dir / fpfn_file;
-    // A fleet run's curve is its fleet's: the union of every robot's presentations.
-    if (fpfn_file == "fpfn.csv" && !std::filesystem::is_regular_file(file))
-      file = folder.dir / "fleet_fpfn.csv";
+    // A fleet run's curves: its robots' merged views pooled, and its union (the true pose's place).
+    if (!std::filesystem::is_regular_file(file) &&
+        std::filesystem::is_regular_file(folder.dir / "fleet_fpfn.csv"))
+      file = folder.dir / (fpfn_file == "fpfn.csv" ? "merged_fpfn.csv" : "fleet_fpfn.csv");
     if (!std::filesystem::is_regular_file(file)) continue;
     if (out.empty() || out.back().median != folder.median) out.push_back({folder.median, {}});
     out.back().runs.push_back({folder.run, read_fpfn(file)});
@@ -178,9 +179,16 @@ std::string summary_csv(std::span<const MedianSeries> medians) {
   return out;
 }
 
+bool fleet_sweep(const std::filesystem::path& sweep_dir) {
+  const auto folders = find_run_folders(sweep_dir);
+  return !folders.empty() &&
+         std::filesystem::is_regular_file(folders.front().dir / "fleet_fpfn.csv");
+}
+
 void write_aggregates(const std::filesystem::path& sweep_dir) {
+  const char* other = fleet_sweep(sweep_dir) ? "_fleet" : "_truepose";
   for (const auto& [input, suffix] :
-       {std::pair{"fpfn.csv", ""}, std::pair{"fpfn_truepose.csv", "_truepose"}}) {
+       {std::pair{"fpfn.csv", ""}, std::pair{"fpfn_truepose.csv", other}}) {
     const auto series = load_sweep_series(sweep_dir, input);
     write_file_atomic(sweep_dir / ("fpfn_by_median" + std::string(suffix) + ".csv"),
                       fpfn_by_median_csv(series));

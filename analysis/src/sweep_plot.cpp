@@ -12,8 +12,9 @@ namespace {
 namespace fs = std::filesystem;
 
 bool aggregates_present(const fs::path& dir) {
-  for (const char* file : {"fpfn_by_median.csv", "summary.csv", "fpfn_by_median_truepose.csv",
-                           "summary_truepose.csv"}) {
+  const std::string other = fleet_sweep(dir) ? "_fleet" : "_truepose";
+  for (const std::string& file : {std::string("fpfn_by_median.csv"), std::string("summary.csv"),
+                                  "fpfn_by_median" + other + ".csv", "summary" + other + ".csv"}) {
     if (!fs::is_regular_file(dir / file)) return false;
   }
   return true;

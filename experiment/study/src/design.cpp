@@ -11,8 +11,10 @@
 #include "dcabot/common/error.hpp"
 #include "dcabot/common/hash.hpp"
 #include "dcabot/common/rng.hpp"
+#include "dcabot/config/fleet.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/config/locations.hpp"
+#include "dcabot/run/fleet_run.hpp"
 
 namespace dcabot::experiment {
 namespace fs = std::filesystem;
@@ -72,7 +74,13 @@ std::string model_text(const config::Config& c) {
 /// localisation, the vision, the signals: nothing that steers) drive the same
 /// paths with the same seeds.
 std::string physical_text(const config::Config& c) {
-  return config::replay_text(c, schema::Replay::sensors);
+  std::string text = config::replay_text(c, schema::Replay::sensors) + config::robots_yaml(c);
+  // A coverage route goes where what the robots shared leads it: sharing steers.
+  if (c.patrol.route == config::Route::coverage)
+    text += fmt::format("sharing: {} {} {} {} {}\n", static_cast<int>(c.patrol.sharing),
+                        c.patrol.mcav_period_s, c.patrol.radio.range_m, c.patrol.radio.loss,
+                        c.patrol.radio.latency_s);
+  return text;
 }
 
 /// Each factor's levels must give distinct folder names that fit a file
@@ -268,6 +276,15 @@ std::vector<Job> job_list(const Design& design) {
   for (std::size_t c = 0; c < design.cells.size(); ++c)
     for (int r = 0; r < design.runs; ++r) jobs.push_back({c, r});
   return jobs;
+}
+
+SourceNames source_names(const Design& design, int source) {
+  const bool fleet = !design.cells.empty() && is_fleet(design.cells.front().config);
+  if (fleet)
+    return source == 0 ? SourceNames{"merged_fpfn.csv", "", ""}
+                       : SourceNames{"fleet_fpfn.csv", "_fleet", "fleet"};
+  return source == 0 ? SourceNames{"fpfn.csv", "", ""}
+                     : SourceNames{"fpfn_truepose.csv", "_truepose", "true pose"};
 }
 
 }  // namespace dcabot::experiment

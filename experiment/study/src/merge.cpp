@@ -154,7 +154,7 @@ MergeResult merge(const fs::path& dir, bool figures, std::ostream& log, const De
   const StudyResults results = collect_results(dir, d, complete);
   if (d.medians_only()) {
     for (const int source : {0, 1})
-      write_file_atomic(dir / fmt::format("fpfn_by_median{}.csv", source ? "_truepose" : ""),
+      write_file_atomic(dir / fmt::format("fpfn_by_median{}.csv", source_names(d, source).suffix),
                         analysis::fpfn_by_median_csv(series_of(d, results, source)));
   }
   if (const std::size_t n = results.coverage_from_files.size(); n > 0)

@@ -18,7 +18,9 @@
 #include "dcabot/config/load.hpp"
 #include "dcabot/pool/process_pool.hpp"
 #include "dcabot/pool/progress.hpp"
+#include "dcabot/record/run_done_file.hpp"
 #include "dcabot/replay/replay.hpp"
+#include "dcabot/run/fleet_run.hpp"
 #include "dcabot/stream/cycle_stream.hpp"
 #include "dcabot/tools/run_identity.hpp"
 
@@ -88,13 +90,20 @@ void write_error_note(const fs::path& run_dir, const std::string& what) {
   }
 }
 
-RunSummary replay_task(const Cell& cell, const RunModel& model, const Task& task,
-                       const fs::path& run_dir) {
+RunSummary replay_task(const Design& design, const Cell& cell, const RunModel& model,
+                       const Task& task, const fs::path& run_dir) {
   if (!fs::exists(task.source / kRunDoneFile))
     throw std::runtime_error(
         fmt::format("{}: this world's run {} was not simulated (its "
                     "simulation failed)",
                     task.source.string(), task.job.run));
+  if (is_fleet(cell.config)) {  // the world and paths as the source run recorded them
+    RunSeeds seeds = run_seeds(cell.config, job_key(design, task.job));
+    const DoneSeeds recorded = read_run_done(task.source / kRunDoneFile).seeds;
+    seeds.world = recorded.world;
+    seeds.behaviour = recorded.behaviour;
+    return replay_fleet_stream(model, cell.config, task.source, seeds, run_dir);
+  }
   const fs::path stream = task.source / kStreamFile;
   const StreamHeader header = CycleStreamReader(stream).header();
   return replay_stream(model, cell.config, stream, replay_seeds(cell.config, header, std::nullopt),
@@ -119,7 +128,7 @@ void perform(const Design& design, const Task& task, const fs::path& dir, TaskRe
     };
     const RunSummary s =
         task.simulate ? run_one(model, cell.config, job_key(design, task.job), run_dir, {}, hooks)
-                      : replay_task(cell, model, task, run_dir);
+                      : replay_task(design, cell, model, task, run_dir);
     report.add_sim_seconds(duration_s - sim_s);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

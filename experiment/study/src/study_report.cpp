@@ -85,12 +85,13 @@ void plot_bands_of(const fs::path& dir, const Design& design, const CellBands& b
   }
   const bool one_level = f != kEveryCell;
   analysis::BandFigure figure;
-  figure.name = (one_level ? level_figure_name(design, f, level) : std::string("figure4")) +
-                (source == 0 ? "" : "_truepose");
+  const SourceNames names = source_names(design, source);
+  figure.name =
+      (one_level ? level_figure_name(design, f, level) : std::string("figure4")) + names.suffix;
   figure.title = fmt::format(
       "FP and FN rate, mean and 95% interval over {} runs{}{}", design.runs,
       one_level ? ", " + design.factors[f].key + "=" + design.factors[f].levels[level] : "",
-      source == 0 ? "" : " (true pose)");
+      source == 0 ? "" : fmt::format(" ({})", names.words));
   analysis::plot_bands(dir, figure, series);
 }
 
@@ -172,12 +173,15 @@ std::string design_section(const Design& design) {
 }
 
 std::string summary_section(const Design& design, const StudyResults& results) {
-  std::string out =
+  const SourceNames other = source_names(design, 1);
+  std::string out = fmt::format(
       "## Summary\n\nMean over the runs and Student-t 95% confidence interval "
-      "(`summary.csv`; `summary_truepose.csv` against the true pose).\n\n| cell | runs | final FP "
-      "| "
-      "final FN | time-avg FP | time-avg FN | final FP, true pose | final FN, true pose |\n"
-      "|---|---|---|---|---|---|---|---|\n";
+      "(`summary.csv`; `summary{0}.csv` {1}).\n\n| cell | runs | final FP | final FN | "
+      "time-avg FP | time-avg FN | final FP, {2} | final FN, {2} |\n"
+      "|---|---|---|---|---|---|---|---|\n",
+      other.suffix,
+      std::string(other.suffix) == "_fleet" ? "for the fleet" : "against the true pose",
+      other.words);
   for (std::size_t c = 0; c < design.cells.size(); ++c) {
     const CellResults& r = results.cells[c];
     out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", design.cells[c].label,
@@ -254,19 +258,23 @@ std::string comparisons_section(const std::vector<ComparisonRow>& rows) {
 }
 
 std::string figures_section(const Design& design, const StudyResults& results) {
-  std::string out =
+  const SourceNames other = source_names(design, 1);
+  const bool fleet = std::string(other.suffix) == "_fleet";
+  std::string out = fmt::format(
       "## Figures\n\nFP rate (left) and FN rate (right) over time, mean and shaded 95% interval "
-      "per cell:\n\n![Figure 4 with 95% bands](figure4.png)\n\nAgainst the true pose:\n\n"
-      "![Figure 4, true pose](figure4_truepose.png)\n\n";
+      "per cell{0}:\n\n![Figure 4 with 95% bands](figure4.png)\n\n{1}:\n\n"
+      "![Figure 4, {2}](figure4{3}.png)\n\n",
+      fleet ? " (the robots' merged views, pooled)" : "",
+      fleet ? "The fleet (every robot's presentations)" : "Against the true pose", other.words,
+      other.suffix);
   for (const std::size_t f : level_figure_factors(design)) {
     const config::Factor& factor = design.factors[f];
-    out +=
-        fmt::format("One Figure 4 per level of `{}` (and against the true pose):\n\n", factor.key);
+    out += fmt::format("One Figure 4 per level of `{}` (and {}):\n\n", factor.key,
+                       fleet ? "the fleet's" : "against the true pose");
     for (std::size_t level = 0; level < factor.levels.size(); ++level) {
       const std::string name = level_figure_name(design, f, level);
-      out += fmt::format(
-          "![Figure 4, {0}={1}]({2}.png) ![Figure 4, {0}={1}, true pose]({2}_truepose.png)\n\n",
-          factor.key, factor.levels[level], name);
+      out += fmt::format("![Figure 4, {0}={1}]({2}.png) ![Figure 4, {0}={1}, {3}]({2}{4}.png)\n\n",
+                         factor.key, factor.levels[level], name, other.words, other.suffix);
     }
   }
   for (const auto& f : design.factors)

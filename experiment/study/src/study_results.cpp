@@ -121,8 +121,7 @@ StudyResults collect_results(const fs::path& dir, const Design& design,
     const auto r = static_cast<std::size_t>(job.run);
     cell.complete[r] = true;
     for (int source = 0; source < 2; ++source) {
-      const fs::path file =
-          dir / job_folder(design, job) / (source == 0 ? "fpfn.csv" : "fpfn_truepose.csv");
+      const fs::path file = dir / job_folder(design, job) / source_names(design, source).fpfn_file;
       if (!fs::is_regular_file(file)) continue;
       analysis::RunSeries series{job.run, analysis::read_fpfn(file)};
       auto& v = cell.values[source];
@@ -142,13 +141,14 @@ StudyResults collect_results(const fs::path& dir, const Design& design,
 
 void write_study_tables(const fs::path& dir, const Design& design, const StudyResults& results) {
   write_file_atomic(dir / "summary.csv", summary_table(design, results, 0));
-  write_file_atomic(dir / "summary_truepose.csv", summary_table(design, results, 1));
+  const std::string other = source_names(design, 1).suffix;
+  write_file_atomic(dir / ("summary" + other + ".csv"), summary_table(design, results, 1));
   write_file_atomic(dir / "comparisons.csv", comparisons_table(compare_levels(design, results)));
   write_file_atomic(dir / "coverage.csv", coverage_table(design, results));
   write_file_atomic(dir / "claims.csv", claims_table(study_claims(design, results)));
   if (has_events(design)) {
     write_file_atomic(dir / "epochs.csv", epoch_rates_table(design, results, 0));
-    write_file_atomic(dir / "epochs_truepose.csv", epoch_rates_table(design, results, 1));
+    write_file_atomic(dir / ("epochs" + other + ".csv"), epoch_rates_table(design, results, 1));
     write_file_atomic(dir / "latency.csv", latency_table(design, results));
   }
 }

@@ -42,10 +42,13 @@ std::string median_folder(int median);
 /// Every <sweep>/M<digits>/run<digits>/ folder, sorted by median then run.
 std::vector<RunFolder> find_run_folders(const std::filesystem::path& sweep_dir);
 
-/// Each run's `fpfn_file` ("fpfn.csv" or "fpfn_truepose.csv"; a fleet run's fpfn.csv is its
-/// fleet_fpfn.csv); runs without it are left out.
+/// Each run's `fpfn_file` ("fpfn.csv" or "fpfn_truepose.csv"; a fleet run's are its
+/// merged_fpfn.csv and fleet_fpfn.csv); runs without it are left out.
 std::vector<MedianSeries> load_sweep_series(const std::filesystem::path& sweep_dir,
                                             std::string_view fpfn_file);
+
+/// Whether the sweep's runs are fleet runs (their second source is the fleet's: "_fleet").
+bool fleet_sweep(const std::filesystem::path& sweep_dir);
 
 std::string fpfn_by_median_csv(std::span<const MedianSeries> medians);
 std::string summary_csv(std::span<const MedianSeries> medians);

@@ -44,6 +44,16 @@ struct Design {
   bool medians_only() const { return factors.size() == 1 && factors[0].key == config::kMedianKey; }
 };
 
+/// A results source (CellResults::values): 0 the robot's antigen, 1 the
+/// true pose's; in a fleet study (robots:) 0 the robots' merged views pooled
+/// and 1 the fleet's union of every robot's presentations (run/fleet_run.hpp).
+struct SourceNames {
+  const char* fpfn_file;  ///< a run folder's FP/FN file
+  const char* suffix;     ///< of the sweep's files and figures: "", "_truepose", "_fleet"
+  const char* words;      ///< in titles and tables: "", "true pose", "fleet"
+};
+SourceNames source_names(const Design& design, int source);
+
 /// One run of the design.
 struct Job {
   std::size_t cell{0};
