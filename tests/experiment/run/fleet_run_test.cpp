@@ -15,6 +15,7 @@
 #include "dcabot/common/files.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/record/run_done.hpp"
+#include "dcabot/replay/replay.hpp"
 #include "dcabot/run/fleet_run.hpp"
 #include "dcabot/run/model.hpp"
 #include "dcabot/run/run.hpp"
@@ -116,6 +117,28 @@ TEST(FleetRun, SharedPresentationsReachTheOtherRobotFromTheNextCycleOn) {
   const RunDone done = read_run_done(run.dir / kRunDoneFile);
   EXPECT_EQ(done.fleet->radio.lost + done.fleet->radio.out_of_range, 0U);
   EXPECT_EQ(done.fleet->radio.bytes, done.fleet->radio.sent * 24);
+}
+
+// patrol.sharing is a stream-level key: a run without sharing, replayed with
+// MCAV tables over a lossy radio, gives the bytes of a run made with them.
+TEST(FleetRun, ASharingModeReplaysOnTheSameStreams) {
+  const std::vector<std::string> mcav{"patrol.sharing=mcav", "patrol.radio.loss=0.3",
+                                      "patrol.radio.latency_s=0.25"};
+  const FleetRun none("replay_none", {"patrol.sharing=none"});
+  const FleetRun direct("replay_direct", mcav);
+  std::vector<std::string> overrides = mcav;
+  overrides.push_back("experiment.duration_s=4");
+  const RunModel model(config::load_config(kRoot / "patrol.yaml", overrides));
+  const fs::path out = testing::temp_dir("fleet", "replayed");
+  const RunSeeds seeds = run_seeds(model.config(), {30, 0});
+  replay_fleet_stream(model, run_config(model.config(), 30), none.dir, seeds, out);
+  for (const char* file : {"fleet_fpfn.csv", "merged_fpfn.csv", "own_fpfn.csv", "radio.csv",
+                           "robot0/fpfn_merged.csv", "robot1/fpfn_merged.csv", "robot1/mcav.csv",
+                           "robot1/stream.bin", "fleet_coverage.csv"})
+    EXPECT_EQ(read_file(out / file), direct.file(file)) << file;
+  EXPECT_NE(direct.file("robot0/fpfn_merged.csv"), none.file("robot0/fpfn_merged.csv"));
+  EXPECT_TRUE(verify_run(out)) << verify_run(out).problem;
+  fs::remove_all(out);
 }
 
 }  // namespace
