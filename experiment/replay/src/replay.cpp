@@ -19,6 +19,7 @@
 #include "dcabot/run/run_loop.hpp"
 #include "dcabot/stream/part_file.hpp"
 #include "dcabot/stream/stream_sensors.hpp"
+#include "dcabot/run/fleet_run.hpp"
 #include "dcabot/tools/run_identity.hpp"
 #include "replay_parts.hpp"
 
@@ -118,6 +119,32 @@ RunSummary replay_sensors(const RunModel& model, const config::Config& config,
                   info.header.ground_truth, false);
 }
 
+namespace {
+
+/// `dcabot replay` of a fleet run folder: its robots' streams (fleet_run.hpp).
+RunSummary replay_fleet_run(const fs::path& run_dir, const fs::path& out,
+                            const ReplayOptions& options, const config::Config& config) {
+  if (options.partial || options.source == ReplaySource::sensors)
+    throw InputError(run_dir.string() +
+                     ": a fleet run replays from its robots' streams only (no --partial, no "
+                     "--from sensors)");
+  check_override_levels(options.overrides, ReplayLevel::stream);
+  const StreamHeader header = CycleStreamReader(run_dir / robot_folder(0) / kStreamFile).header();
+  RunSeeds seeds = run_seeds(config, replay_key(config, header));
+  if (options.dca_seed) seeds.dca = *options.dca_seed;
+  const DoneSeeds recorded = read_run_done(run_dir / kRunDoneFile).seeds;
+  seeds.world = recorded.world;  // the world and paths as recorded
+  seeds.behaviour = recorded.behaviour;
+  const RunModel model(config, {.vision = false, .localisation = false});
+  check_out_folder(out, config::to_yaml(model.config()), options.force,
+                   options.log ? *options.log : std::cerr, "replay");
+  fs::create_directories(out);
+  const FolderLock lock(out, "replay");
+  return replay_fleet_stream(model, model.config(), run_dir, seeds, out);
+}
+
+}  // namespace
+
 RunSummary replay_run(const fs::path& run_dir, const fs::path& out, const ReplayOptions& options) {
   std::error_code ec;
   if (fs::equivalent(run_dir, out, ec))
@@ -135,6 +162,7 @@ RunSummary replay_run(const fs::path& run_dir, const fs::path& out, const Replay
   if (!fs::is_regular_file(run_dir / "config.yaml"))
     throw InputError((run_dir / "config.yaml").string() + ": missing: not a run folder");
   const config::Config config = config::load_config(run_dir / "config.yaml", options.overrides);
+  if (is_fleet(config)) return replay_fleet_run(run_dir, out, options, config);
   const fs::path stream_file = recorded_stream(run_dir);
   const StreamHeader header = CycleStreamReader(stream_file, options.partial).header();
   // The header against the folder's own config.yaml (without the replay's --set).
