@@ -21,6 +21,11 @@ if(TARGET dcabot)
   add_test(NAME serve_fleet_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_fleet_e2e.sh
                                         $<TARGET_FILE:dcabot>)
   set_tests_properties(serve_fleet_e2e PROPERTIES LABELS e2e TIMEOUT 120 RUN_SERIAL TRUE)
+  # A fleet of two device: p3dx robots, one lost (a silent laser): it is stopped,
+  # the other goes on to the end, the run is not marked complete; about 10 s.
+  add_test(NAME fleet_lost_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fleet_lost_e2e.sh
+                                       $<TARGET_FILE:dcabot>)
+  set_tests_properties(fleet_lost_e2e PROPERTIES LABELS e2e TIMEOUT 120 RUN_SERIAL TRUE)
   # A sim run stopped by SIGTERM (and one killed by SIGKILL) keeps its recording;
   # `dcabot replay --partial` reads it and refuses a damaged block by its offset
   # (simulated time: no pacing to disturb, so not serial).
