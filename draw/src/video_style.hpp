@@ -49,6 +49,8 @@ inline cv::Scalar behaviour_colour(int id) {
       return {44, 160, 44};
     case robot::BehaviourId::bumpers:
       return {0, 0, 128};
+    case robot::BehaviourId::route:
+      return {180, 119, 31};
     case robot::BehaviourId::none:
       break;
   }

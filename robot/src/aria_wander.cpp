@@ -277,7 +277,7 @@ AriaWander::AriaWander(const config::ControllerSpec& spec, double radius_m)
       near_(spec.aria_wander.avoid_front_near, radius_m * 1000.0),
       far_(spec.aria_wander.avoid_front_far, radius_m * 1000.0) {}
 
-Decision AriaWander::decide(const AriaInputs& in) {
+Decision AriaWander::decide(const AriaInputs& in, const std::optional<DriveCommand>& route) {
   AriaDesire resolved;
   BehaviourId winner = BehaviourId::none;
   // Each action sees what the higher priorities resolved so far (ArPriorityResolver).
@@ -295,9 +295,14 @@ Decision AriaWander::decide(const AriaInputs& in) {
   take(near_.fire(in, resolved), BehaviourId::stop);
   take(far_.fire(in, resolved), BehaviourId::avoid);
   AriaDesire cruise;
-  cruise.vel.set(spec_.constant_velocity.velocity_mmps);
-  cruise.delta_heading.set(0);
-  take(cruise, BehaviourId::wander);
+  if (route) {
+    cruise.vel.set(route->v_mps * 1000.0);
+    cruise.rot_vel.set(route->omega_radps * 180.0 / std::numbers::pi);
+  } else {
+    cruise.vel.set(spec_.constant_velocity.velocity_mmps);
+    cruise.delta_heading.set(0);
+  }
+  take(cruise, route ? BehaviourId::route : BehaviourId::wander);
   resolved_ = resolved;
 
   const AriaCommand c = aria_command(resolved, config::kMaxSpeedMps * 1000.0);

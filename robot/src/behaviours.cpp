@@ -66,6 +66,8 @@ std::string_view behaviour_name(BehaviourId id) {
       return "wander";
     case BehaviourId::bumpers:
       return "bumpers";
+    case BehaviourId::route:
+      return "route";
     case BehaviourId::none:
       break;
   }
@@ -149,13 +151,13 @@ Behaviours::Behaviours(const config::ControllerSpec& spec, std::uint64_t seed,
       avoid_(spec, latch_),
       wander_(spec, seed) {}
 
-Decision Behaviours::decide(const Perception& p) {
+Decision Behaviours::decide(const Perception& p, const std::optional<DriveCommand>& route) {
   // Every layer runs each cycle so latches and timers follow time; the first wins.
-  const std::optional<DriveCommand> proposals[] = {spec_.teleop ? teleop_.propose(p) : std::nullopt,
-                                                   recovery_.propose(p), stop_.propose(p),
-                                                   avoid_.propose(p), wander_.propose(p)};
+  const std::optional<DriveCommand> proposals[] = {
+      spec_.teleop ? teleop_.propose(p) : std::nullopt, recovery_.propose(p), stop_.propose(p),
+      avoid_.propose(p), route ? route : wander_.propose(p)};
   const BehaviourId ids[] = {BehaviourId::teleop, BehaviourId::recovery, BehaviourId::stop,
-                             BehaviourId::avoid, BehaviourId::wander};
+                             BehaviourId::avoid, route ? BehaviourId::route : BehaviourId::wander};
   for (std::size_t i = 0; i < std::size(ids); ++i) {
     if (!proposals[i]) continue;
     const double omega_max = deg_to_rad(spec_.omega_max_dps);

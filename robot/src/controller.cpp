@@ -33,6 +33,7 @@ Controller::Controller(const config::Config& config, Vision vision, std::uint64_
   }
   if (config.robot.controller.behaviour == config::Behaviour::aria_wander)
     aria_.emplace(config.robot.controller, config.robot.body.radius_m);
+  if (config.patrol.route == config::Route::coverage) coverage_.emplace(config);
 }
 
 Perception Controller::perception(const SensorFrame& frame) const {
@@ -46,8 +47,10 @@ Perception Controller::perception(const SensorFrame& frame) const {
   return p;
 }
 
-Decision Controller::decide(const SensorFrame& frame) {
-  if (!aria_) return behaviours_.decide(perception(frame));
+Decision Controller::decide(const SensorFrame& frame, const config::Pose2& believed) {
+  std::optional<DriveCommand> route;
+  if (coverage_) route = coverage_->propose(frame.stamp_s, believed, view_ ? *view_ : own_);
+  if (!aria_) return behaviours_.decide(perception(frame), route);
   AriaInputs in;
   in.t_s = frame.stamp_s;
   in.points = obstacle_points(signals_.laser(), sensors_.laser.mount_x_m, signals_.sonar_ranges_m(),
@@ -57,7 +60,7 @@ Decision Controller::decide(const SensorFrame& frame) {
   in.left_stalled = in.right_stalled = frame.stalled;
   in.front_bumpers = frame.front_bumpers;
   in.rear_bumpers = frame.rear_bumpers;
-  return aria_->decide(in);
+  return aria_->decide(in, route);
 }
 
 CycleRecord Controller::step(const SensorFrame& frame) {
@@ -88,7 +91,8 @@ CycleRecord Controller::step(const SensorFrame& frame) {
   // Classify (never steers), then decide.
   classifier_->cycle({r.t_s, {r.pamp, r.danger, r.safe}, r.antigen, r.copies, r.cycle},
                      r.presentations);
-  const Decision decision = decide(frame);
+  for (const dca::Presentation& p : r.presentations) own_.add(p);
+  const Decision decision = decide(frame, pose);
   r.command = decision.command;
   r.behaviour = decision.winner;
   previous_ = decision.command;
@@ -99,6 +103,7 @@ CycleRecord Controller::step(const SensorFrame& frame) {
 std::vector<dca::Presentation> Controller::finish(double t_s) {
   std::vector<dca::Presentation> presented;
   classifier_->finish(t_s, presented);
+  for (const dca::Presentation& p : presented) own_.add(p);
   return presented;
 }
 

@@ -110,7 +110,9 @@ struct AriaCommand {
 class AriaWander {
  public:
   AriaWander(const config::ControllerSpec& spec, double radius_m);
-  Decision decide(const AriaInputs& in);
+  /// `route` (patrol.route coverage's command): in ConstantVelocity's place,
+  /// as a velocity and a rotational velocity desire; it wins as BehaviourId::route.
+  Decision decide(const AriaInputs& in, const std::optional<DriveCommand>& route = std::nullopt);
   /// The last cycle's resolved desire and its command (tests).
   const AriaDesire& resolved() const { return resolved_; }
 

@@ -56,8 +56,10 @@ struct RecoveryTuning {
   double moving_fraction{0.1};  ///< measured speed below this x cruise counts as still
 };
 
-/// Stored in stream.bin as its number: append new ids last (bumpers is the last).
-enum class BehaviourId { none, teleop, recovery, stop, avoid, wander, bumpers };
+/// Stored in stream.bin as its number: append new ids last (route is the last).
+/// route: patrol.route coverage's layer in wander's place (coverage.hpp).
+enum class BehaviourId { none, teleop, recovery, stop, avoid, wander, bumpers, route };
+inline constexpr BehaviourId kLastBehaviour = BehaviourId::route;
 std::string_view behaviour_name(BehaviourId id);
 
 /// Turn direction shared by stop and avoid, latched until clear to avoid
@@ -138,7 +140,10 @@ class Behaviours {
 
   /// Tele-operation (only when ControllerSpec.teleop): `command` until until_s.
   void set_teleop(const DriveCommand& command, double until_s) { teleop_.set(command, until_s); }
-  Decision decide(const Perception& p);
+  Decision decide(const Perception& p) { return decide(p, std::nullopt); }
+  /// With `route` (patrol.route coverage's command of this cycle) in wander's
+  /// place: the same layers above it, and it wins as BehaviourId::route.
+  Decision decide(const Perception& p, const std::optional<DriveCommand>& route);
 
  private:
   config::ControllerSpec spec_;

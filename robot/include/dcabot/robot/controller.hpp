@@ -9,8 +9,10 @@
 
 #include "dcabot/classify/make.hpp"
 #include "dcabot/config/spec.hpp"
+#include "dcabot/dca/mcav.hpp"
 #include "dcabot/robot/aria_wander.hpp"
 #include "dcabot/robot/behaviours.hpp"
+#include "dcabot/robot/coverage.hpp"
 #include "dcabot/robot/cycle_record.hpp"
 #include "dcabot/robot/localiser.hpp"
 #include "dcabot/robot/odometry.hpp"
@@ -54,9 +56,18 @@ class Controller {
   /// The localiser (its filter, with method mcl).
   const Localiser& localiser() const { return localiser_; }
 
+  /// patrol.route coverage chooses its goals by `merged` (e.g. the fleet's
+  /// table: its own presentations and what others sent), which must outlive
+  /// its use; null: by own_view(). Without route coverage nothing reads it.
+  void set_view(const dca::McavTable* merged) { view_ = merged; }
+  /// Every presentation this controller's classifier made so far, per type.
+  const dca::McavTable& own_view() const { return own_; }
+  /// patrol.route coverage's layer (its goal, path and map), or null.
+  const Coverage* coverage() const { return coverage_ ? &*coverage_ : nullptr; }
+
  private:
   Perception perception(const SensorFrame& frame) const;
-  Decision decide(const SensorFrame& frame);
+  Decision decide(const SensorFrame& frame, const config::Pose2& believed);
 
   const config::RobotSpec& robot_;
   const config::SensorsSpec& sensors_;
@@ -65,7 +76,10 @@ class Controller {
   DeadReckoning odometry_;
   Localiser localiser_;
   Behaviours behaviours_;
-  std::optional<AriaWander> aria_;  ///< robot.controller.behaviour aria_wander
+  std::optional<AriaWander> aria_;       ///< robot.controller.behaviour aria_wander
+  std::optional<Coverage> coverage_;     ///< patrol.route coverage: in wander's place
+  dca::McavTable own_;                   ///< this controller's presentations
+  const dca::McavTable* view_{nullptr};  ///< set_view(); null: own_
   std::shared_ptr<const classify::ClassifierModels> own_models_;  ///< when loaded here
   std::unique_ptr<classify::Classifier> classifier_;              ///< config.classifier.kind
   const classify::NormalModel* normal_{
