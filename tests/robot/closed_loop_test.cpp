@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "dcabot/robot/controller.hpp"
+#include "dcabot/robot_io/antigen.hpp"
+#include "pen_world.hpp"
 #include "vision_fixture.hpp"
 
 namespace dcabot::robot {
@@ -125,6 +127,39 @@ TEST_P(ClosedLoop, WandersTheKinematicPenWithoutTouchingAnything) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BehaviourSeeds, ClosedLoop, ::testing::Values(3U, 5U, 9U));
+
+TEST(ClosedLoopCoverage, ReachesItsGoalsInTheKinematicPenWithoutTouchingAnything) {
+  config::Config config;
+  config.scenario = test::default_pen();  // the map: the kinematic world's pen and cylinders
+  config.patrol.route = config::Route::coverage;
+  Controller controller(config, Vision(config.robot.vision, test::pink_training_bgr()), 3, 4);
+  World world;
+  double closest_m = 1e9;
+  std::set<BehaviourId> winners;
+  std::set<std::pair<int, int>> goals, reached;
+  for (int k = 0; k < 600; ++k) {  // 60 s at 10 Hz
+    const CycleRecord r = controller.step(world.sense(0.1 * k, config));
+    winners.insert(r.behaviour);
+    world.drive(r.command, 0.1, config.robot.body.wheel_base_m);
+    closest_m = std::min({closest_m, world.x, world.y, kPen_m - world.x, kPen_m - world.y,
+                          std::hypot(world.x - kShortA.x_m, world.y - kShortA.y_m) - kShortA.r_m,
+                          std::hypot(world.x - kTallB.x_m, world.y - kTallB.y_m) - kTallB.r_m});
+    const auto& goal = controller.coverage()->goal();
+    if (!goal) continue;
+    goals.insert({goal->square_x, goal->square_y});
+    // Truly in the goal's square and near its point (odometry is exact here but for ticks).
+    const AntigenCell here = antigen_cell(config.robot.antigen, world.x, world.y, 0);
+    if (here.square_x == goal->square_x && here.square_y == goal->square_y &&
+        std::hypot(world.x - goal->point.x_m, world.y - goal->point.y_m) < 0.16)
+      reached.insert({goal->square_x, goal->square_y});
+  }
+  EXPECT_TRUE(winners.count(BehaviourId::route));
+  EXPECT_FALSE(winners.count(BehaviourId::wander));
+  EXPECT_GE(controller.coverage()->goals_reached(), 5);
+  EXPECT_GE(reached.size(), 5U);
+  EXPECT_GE(goals.size(), reached.size());
+  EXPECT_GT(closest_m, swept_radius_m(config.robot.body) - 0.05);
+}
 
 }  // namespace
 }  // namespace dcabot::robot
