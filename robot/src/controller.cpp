@@ -49,7 +49,12 @@ Perception Controller::perception(const SensorFrame& frame) const {
 
 Decision Controller::decide(const SensorFrame& frame, const config::Pose2& believed) {
   std::optional<DriveCommand> route;
-  if (coverage_) route = coverage_->propose(frame.stamp_s, believed, view_ ? *view_ : own_);
+  if (coverage_) {
+    const bool overruled =
+        previous_winner_ == BehaviourId::stop || previous_winner_ == BehaviourId::avoid ||
+        previous_winner_ == BehaviourId::recovery || previous_winner_ == BehaviourId::bumpers;
+    route = coverage_->propose(frame.stamp_s, believed, view_ ? *view_ : own_, overruled);
+  }
   if (!aria_) return behaviours_.decide(perception(frame), route);
   AriaInputs in;
   in.t_s = frame.stamp_s;
@@ -96,6 +101,7 @@ CycleRecord Controller::step(const SensorFrame& frame) {
   r.command = decision.command;
   r.behaviour = decision.winner;
   previous_ = decision.command;
+  previous_winner_ = decision.winner;
   ++cycle_;
   return r;
 }

@@ -181,7 +181,7 @@ std::optional<DriveCommand> Coverage::follow(const config::Pose2& believed, bool
 }
 
 DriveCommand Coverage::propose(double t_s, const config::Pose2& believed,
-                               const dca::McavTable& view) {
+                               const dca::McavTable& view, bool overruled) {
   const auto remember = [&] {
     recent_.push_back({goal_->square_x, goal_->square_y});
     if (static_cast<int>(recent_.size()) > tuning_.recent_goals) recent_.erase(recent_.begin());
@@ -192,6 +192,10 @@ DriveCommand Coverage::propose(double t_s, const config::Pose2& believed,
                                    (phase_ == Phase::turn && t_s - turn_since_s_ >= turn_limit_s));
   if (timed_out) remember();  // not reached in time: let the others go first
   if ((!goal_ || timed_out) && !new_goal(t_s, believed, view)) return {};
+  // Driving, after stop, avoid or recovery turned it away: on straight ahead a
+  // while (as wander would) rather than turn straight back into what it avoided.
+  if (overruled && phase_ == Phase::drive) escape_until_s_ = t_s + tuning_.escape_s;
+  if (phase_ == Phase::drive && t_s < escape_until_s_) return {controller_.cruise_speed_mps, 0.0};
   for (int attempt = 0; attempt < 2; ++attempt) {
     const Point2 at{believed.x_m, believed.y_m};
     if (phase_ == Phase::drive) {

@@ -86,6 +86,7 @@ class Controller {
       nullptr};              ///< robot.pamp.source normal_model (in the models)
   VisionResult seen_{};      ///< the latest image's, held between camera frames
   DriveCommand previous_{};  ///< last cycle's command (recovery compares with it)
+  BehaviourId previous_winner_{BehaviourId::none};  ///< last cycle's layer (coverage yields)
   std::uint64_t cycle_{0};
 };
 

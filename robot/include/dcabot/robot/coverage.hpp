@@ -31,6 +31,7 @@ struct CoverageTuning {
   double dwell_s{1.0};           ///< still at the goal heading before the next goal
   double off_path_m{0.3};        ///< pushed farther than this off the path: plan it again
   int recent_goals{3};           ///< squares just reached are not chosen again meanwhile
+  double escape_s{1.0};          ///< straight on this long after a layer above won, driving
 };
 
 /// One antigen square as a goal.
@@ -70,8 +71,10 @@ class Coverage {
   /// events, inflated by swept_radius_m(robot.body) + margin_m.
   explicit Coverage(const config::Config& config, const CoverageTuning& tuning = {});
 
-  /// This cycle's command at the believed pose, with `view` (presentations per type).
-  DriveCommand propose(double t_s, const config::Pose2& believed, const dca::McavTable& view);
+  /// This cycle's command at the believed pose, with `view` (presentations per
+  /// type); `overruled`: a layer above it (stop, avoid, recovery) won the last cycle.
+  DriveCommand propose(double t_s, const config::Pose2& believed, const dca::McavTable& view,
+                       bool overruled = false);
 
   const std::optional<CoverageGoal>& goal() const { return goal_; }
   const std::vector<Point2>& path() const { return path_; }
@@ -97,6 +100,7 @@ class Coverage {
   std::size_t progress_{0};  ///< the path segment the robot was last nearest
   Phase phase_{Phase::drive};
   double chosen_s_{0}, turn_since_s_{0}, dwell_until_s_{0};
+  double escape_until_s_{-1};
   std::vector<std::pair<int, int>> recent_;
   int reached_{0};
 };
