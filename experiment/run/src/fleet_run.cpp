@@ -113,6 +113,7 @@ std::vector<std::unique_ptr<FleetMember>> robot_members(const RunModel& model,
     m.step = controller_step(*controller);
     m.finish = [controller](double end_s) { return controller->finish(end_s); };
     m.collisions = [d = devices.get(), i] { return d->collisions(i); };
+    m.set_view = [controller](const dca::McavTable* view) { controller->set_view(view); };
     m.parts = parts[i];
   }
   return members;
@@ -152,7 +153,12 @@ class FleetLoop {
         dir_(dir),
         files_(model, c, dir),
         exchange_(c.patrol, members.size(), radio_seed(seeds)),
-        members_(std::move(members)) {}
+        members_(std::move(members)) {
+    // Each controller goes where its merged view (its own and what it learnt,
+    // as of the cycle before) knows least (route coverage).
+    for (std::size_t i = 0; i < members_.size(); ++i)
+      if (members_[i]->set_view) members_[i]->set_view(&exchange_.merged(i));
+  }
 
   void run(std::uint64_t cycles, const RunHooks& hooks);
   RunSummary finish(const RunSeeds& seeds, const RunModel& model);

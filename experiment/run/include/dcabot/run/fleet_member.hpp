@@ -13,6 +13,7 @@
 
 #include "dcabot/config/spec.hpp"
 #include "dcabot/dca/dca.hpp"
+#include "dcabot/dca/mcav.hpp"
 #include "dcabot/record/recorder.hpp"
 #include "dcabot/run/fleet_score.hpp"
 #include "dcabot/run/run_loop.hpp"
@@ -44,6 +45,9 @@ struct FleetMember {
   /// The classifier's last presentations at the end of the run (flush_at_end).
   std::function<std::vector<dca::Presentation>(double end_s)> finish;
   std::function<int()> collisions;  ///< its collisions so far
+  /// Where the controller reads what the fleet knows (patrol.route coverage:
+  /// its merged view); null for a stream replay, whose path is recorded.
+  std::function<void(const dca::McavTable*)> set_view;
   std::shared_ptr<void> parts;      ///< what device, step and finish use (kept alive here)
 
   std::optional<std::string> lost;  ///< why its link failed (a real robot), if it did
