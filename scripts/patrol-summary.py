@@ -8,29 +8,16 @@ Student-t 95% interval; the time until 90% of the model's anomalous types
 were presented (run.done's anomalous_90_s: mean and interval over the runs
 that reached it, and how many did); and the radio's messages and kilobytes
 per run (run.done's radio line)."""
-import csv
 import math
 import os
 import re
 import sys
 
+from study_tables import interval, rows
+
 # Two-sided 95% Student-t critical values by degrees of freedom.
 T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
        2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086]
-
-
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def interval(mean, low, high, digits):
-    if mean == "":
-        return "-"
-    text = f"{float(mean):.{digits}f}"
-    if low != "":
-        text += f" [{float(low):.{digits}f}, {float(high):.{digits}f}]"
-    return text
 
 
 def mean_ci(values, digits):

@@ -5,22 +5,9 @@ Usage: scripts/security-summary.py OUT/intruder [EVENT]  (EVENT: the events.csv
 row to tabulate, default 0). Prints, per cell, the event's detection latency
 (latency.csv), the final FP and FN (summary.csv) and, per epoch, FP and FN
 (epochs.csv), each with its 95% interval, as Markdown."""
-import csv
 import sys
 
-
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def interval(mean, low, high, digits):
-    if mean == "":
-        return "-"
-    text = f"{float(mean):.{digits}f}"
-    if low != "":
-        text += f" [{float(low):.{digits}f}, {float(high):.{digits}f}]"
-    return text
+from study_tables import interval, rows
 
 
 def cell_of(row, factors):
