@@ -109,7 +109,9 @@ const Registrar reg{
           "config.yaml, signals.csv, trajectory.csv, presentations.csv, mcav.csv,\n"
           "stream.bin, then fpfn.csv, fpfn_truepose.csv and run.done. SIGINT or SIGTERM\n"
           "stops the run and keeps what it recorded (error.txt, no run.done; see `dcabot\n"
-          "replay --partial`).");
+          "replay --partial`). With a robots: list (several robots in one world), robot0/,\n"
+          "robot1/ ... hold each robot's files and the run folder the fleet's\n"
+          "(fleet_fpfn.csv, radio.csv; README \"Several robots\").");
       add_experiment_options(sub, opts->experiment);
       opts->median_option =
           sub->add_option("--median", opts->median,
