@@ -114,7 +114,7 @@ const std::vector<std::string>& run_file_names() {
         kLocalisationFile, kSensorsFile,      kCameraFile,         kRunDoneFile,
         kRunPartialFile,   kErrorFile,        "camera.part.avi",   kJpegFile,
         kJpegIndexFile,    "fpfn_merged.csv", "fleet_fpfn.csv",    "fleet_coverage.csv",
-        "radio.csv",       "own_fpfn.csv",    "merged_fpfn.csv"};
+        "radio.csv",       "own_fpfn.csv",    "merged_fpfn.csv",   "contacts.csv"};
     for (const char* f : kRecordedFiles) n.emplace_back(f);
     return n;
   }();

@@ -29,7 +29,8 @@ constexpr const char* kAlwaysWritten[] = {"config.yaml",       "signals.csv", "t
                                           "fpfn.csv"};
 
 constexpr const char* kFleetWritten[] = {"config.yaml",     "fleet_fpfn.csv",     "own_fpfn.csv",
-                                         "merged_fpfn.csv", "fleet_coverage.csv", "radio.csv"};
+                                         "merged_fpfn.csv", "fleet_coverage.csv", "contacts.csv",
+                                         "radio.csv"};
 
 std::string check_entries(const fs::path& dir, const schema::Entries<FileDigest>& entries,
                           bool ground_truth, const std::optional<DoneFleet>& fleet) {

@@ -2,11 +2,16 @@
 // classifier, then the fleet loop (the radio, the merged and fleet scores).
 #include <fmt/format.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <optional>
+#include <sstream>
+#include <tuple>
 
 #include "dcabot/classify/make.hpp"
 #include "dcabot/common/error.hpp"
+#include "dcabot/common/files.hpp"
 #include "dcabot/config/fleet.hpp"
 #include "dcabot/config/load.hpp"
 #include "dcabot/record/run_done.hpp"
@@ -37,6 +42,12 @@ struct StreamParts {
   std::uint64_t cycle{0};
 };
 
+bool parse_time(const std::string& text, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(out);
+}
+
 /// With route coverage the routes followed what the robots shared: a replay
 /// cannot share otherwise.
 void check_sharing_fixed(const config::Config& replay, const fs::path& run_dir) {
@@ -49,6 +60,25 @@ void check_sharing_fixed(const config::Config& replay, const fs::path& run_dir) 
         "patrol.sharing, patrol.radio and patrol.mcav_period_s: with patrol.route coverage the "
         "robots drove where what they shared led them; a replay cannot share otherwise: run it "
         "again");
+}
+
+using ContactRows = std::vector<std::tuple<double, std::string, std::string>>;
+
+/// contacts.csv of the recorded fleet run: (t_s, robot, object) rows.
+std::shared_ptr<const ContactRows> read_contacts(const fs::path& file) {
+  auto rows = std::make_shared<ContactRows>();
+  std::istringstream in(read_file(file));
+  std::string line;
+  std::getline(in, line);
+  if (line != kContactsHeader) throw InputError(file.string() + ":1: expected " + kContactsHeader);
+  for (int n = 2; std::getline(in, line); ++n) {
+    const auto a = line.find(','), b = line.find(',', a + 1);
+    double t_s = 0;
+    if (a == std::string::npos || b == std::string::npos || !parse_time(line.substr(0, a), t_s))
+      throw InputError(fmt::format("{}:{}: expected t_s,robot,object", file.string(), n));
+    rows->emplace_back(t_s, line.substr(a + 1, b - a - 1), line.substr(b + 1));
+  }
+  return rows;
 }
 
 }  // namespace
@@ -72,6 +102,7 @@ RunSummary replay_fleet_stream(const RunModel& model, const config::Config& conf
           fmt::format("{}: recorded with seed_world {}, but robot {} of this run has {}",
                       file.string(), infos.back().header.seeds.world, i, rs.world));
   }
+  const auto recorded = read_contacts(run_dir / "contacts.csv");
   fs::create_directories(out);
   clear_run_folder(out);
   write_file_atomic(out / "config.yaml", config::to_yaml(config));
@@ -107,6 +138,12 @@ RunSummary replay_fleet_stream(const RunModel& model, const config::Config& conf
       return last;
     };
     m->collisions = [n = infos[i].header.collisions] { return n; };
+    m->contacts = [recorded, name = fleet[i].name] {
+      std::vector<FleetContact> mine;  // the world as recorded: its contacts.csv
+      for (const auto& [t_s, who, object] : *recorded)
+        if (who == name) mine.push_back({t_s, object});
+      return mine;
+    };
     m->parts = p;
     members.push_back(std::move(m));
   }

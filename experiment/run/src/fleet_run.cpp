@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 #include "dcabot/analysis/coverage.hpp"
@@ -47,6 +48,7 @@ constexpr const char* kFleetCoverage = "fleet_coverage.csv";
 constexpr const char* kOwnFpfn = "own_fpfn.csv";        ///< the robots' own views pooled
 constexpr const char* kMergedFpfn = "merged_fpfn.csv";  ///< their merged views pooled
 constexpr const char* kRadio = "radio.csv";
+constexpr const char* kContacts = "contacts.csv";
 
 /// The robots' devices: one simulated world for all, or one real robot each.
 struct FleetDevices {
@@ -113,6 +115,13 @@ std::vector<std::unique_ptr<FleetMember>> robot_members(const RunModel& model,
     m.step = controller_step(*controller);
     m.finish = [controller](double end_s) { return controller->finish(end_s); };
     m.collisions = [d = devices.get(), i] { return d->collisions(i); };
+    m.contacts = [d = devices.get(), i] {
+      std::vector<FleetContact> out;
+      if (d->sim)
+        for (const sim::Contact& contact : d->sim->collisions(i))
+          out.push_back({contact.stamp_s, contact.object});
+      return out;
+    };
     m.set_view = [controller](const dca::McavTable* view) { controller->set_view(view); };
     m.parts = parts[i];
   }
@@ -167,6 +176,8 @@ class FleetLoop {
  private:
   void cycle(std::uint64_t k, double& t_s);
   void lose(std::size_t i, const std::string& what) noexcept;
+  /// contacts.csv: every robot's contacts, in time order (a pair's appears under both).
+  std::string contacts_csv() const;
   /// dir/name: the robots' robot_file (fpfn.csv, fpfn_merged.csv) pooled.
   void write_pooled(const char* name, const char* robot_file) const;
   void score(double t_s, std::size_t i, const std::vector<dca::Presentation>& made);
@@ -280,8 +291,8 @@ std::vector<std::string> robot_files(std::size_t i, const fs::path& dir) {
 RunSummary FleetLoop::finish(const RunSeeds& seeds, const RunModel& model) {
   const double end_s = c_.experiment.duration_s;
   RunSummary summary;
-  std::vector<std::string> files{"config.yaml", kFleetFpfn,     kOwnFpfn,
-                                 kMergedFpfn,   kFleetCoverage, kRadio};
+  std::vector<std::string> files{"config.yaml",  kFleetFpfn, kOwnFpfn, kMergedFpfn,
+                                 kFleetCoverage, kContacts,  kRadio};
   for (std::size_t i = 0; i < members_.size(); ++i) {
     FleetMember& m = *members_[i];
     if (m.lost) continue;
@@ -301,6 +312,7 @@ RunSummary FleetLoop::finish(const RunSeeds& seeds, const RunModel& model) {
   files_.coverage.commit(end_s);
   write_pooled(kOwnFpfn, "fpfn.csv");
   write_pooled(kMergedFpfn, "fpfn_merged.csv");
+  write_file_atomic(dir_ / kContacts, contacts_csv());
   patrol::write_radio_csv(dir_ / kRadio, exchange_.rows());
   std::string lost;
   for (const auto& m : members_)
@@ -339,6 +351,26 @@ RunSummary FleetLoop::finish(const RunSeeds& seeds, const RunModel& model) {
                    "# a complete fleet run: every file below, its robots' folders included\n",
                    std::move(done), files);
   return summary;
+}
+
+std::string FleetLoop::contacts_csv() const {
+  struct Row {
+    double t_s;
+    std::size_t robot;
+    std::string object;
+  };
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < members_.size(); ++i)
+    if (members_[i]->contacts)
+      for (FleetContact& c : members_[i]->contacts())
+        rows.push_back({c.t_s, i, std::move(c.object)});
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    return std::tie(a.t_s, a.robot, a.object) < std::tie(b.t_s, b.robot, b.object);
+  });
+  std::string out = std::string(kContactsHeader) + "\n";
+  for (const Row& r : rows)
+    out += format_fixed(r.t_s, 3) + "," + members_[r.robot]->name + "," + r.object + "\n";
+  return out;
 }
 
 void FleetLoop::write_pooled(const char* name, const char* robot_file) const {

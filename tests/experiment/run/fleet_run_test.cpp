@@ -26,11 +26,12 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kRoot = DCABOT_SOURCE_DIR;
 
-/// A 4 s run of patrol.yaml with `overrides`, in its own folder.
+/// A 4 s run of `file` (patrol.yaml's two robots by default) with `overrides`, in its own folder.
 struct FleetRun {
-  explicit FleetRun(const std::string& name, std::vector<std::string> overrides) {
+  explicit FleetRun(const std::string& name, std::vector<std::string> overrides,
+                    const fs::path& file = kRoot / "patrol.yaml") {
     overrides.push_back("experiment.duration_s=4");
-    model = std::make_unique<RunModel>(config::load_config(kRoot / "patrol.yaml", overrides));
+    model = std::make_unique<RunModel>(config::load_config(file, overrides));
     dir = testing::temp_dir("fleet", name);
     summary = run_one(*model, {30, 0}, dir);
   }
@@ -63,6 +64,23 @@ TEST(FleetRun, WritesEachRobotsRunAndTheFleetsFilesListedInOneRunDone) {
   EXPECT_FALSE(verify_run(run.dir));
 }
 
+// The worked study's fleets: 4 robots, and a fleet of one (patrol.robots 1).
+TEST(FleetRun, FleetsOfFourAndOfOneRobot) {
+  const fs::path study = kRoot / "studies" / "patrol_pen.yaml";
+  const FleetRun four("four", {"patrol.sharing=mcav"}, study);
+  EXPECT_TRUE(verify_run(four.dir)) << verify_run(four.dir).problem;
+  EXPECT_TRUE(fs::is_directory(four.dir / "robot3"));
+  const RunDone done = read_run_done(four.dir / kRunDoneFile);
+  EXPECT_EQ(done.fleet->head.robots, 4U);
+  EXPECT_EQ(done.fleet->radio.sent, 4U * 3U * 4U);  // 4 tables a robot, to each of 3 others
+  const FleetRun one("one", {"patrol.robots=1", "patrol.sharing=presentations"}, study);
+  EXPECT_TRUE(verify_run(one.dir)) << verify_run(one.dir).problem;
+  EXPECT_FALSE(fs::exists(one.dir / "robot1"));
+  EXPECT_EQ(read_run_done(one.dir / kRunDoneFile).fleet->radio.sent, 0U);  // nobody to tell
+  EXPECT_EQ(one.file("robot0/fpfn_merged.csv"), one.file("robot0/fpfn.csv"));
+  EXPECT_EQ(one.file("merged_fpfn.csv"), one.file("robot0/fpfn.csv"));
+}
+
 TEST(FleetRun, TheFleetScoreIsTheUnionOfBothRobotsPresentationsCountedByHand) {
   const FleetRun run("union", {"patrol.sharing=none"});
   std::map<std::uint64_t, std::pair<int, int>> table;  // type: mature, all
@@ -93,10 +111,11 @@ TEST(FleetRun, LossOneAndARadioOutOfRangeEqualNoSharing) {
   for (const FleetRun* run : {&lost, &far})
     for (const char* robot : {"robot0", "robot1"}) {
       const std::string own = run->file(std::string(robot) + "/fpfn.csv");
-      EXPECT_EQ(own, none.file(std::string(robot) + "/fpfn.csv"));  // the same world
+      EXPECT_EQ(own, none.file(std::string(robot) + "/fpfn.csv"));         // the same world
       EXPECT_EQ(run->file(std::string(robot) + "/fpfn_merged.csv"), own);  // nothing learnt
     }
-  const RunDone l = read_run_done(lost.dir / kRunDoneFile), f = read_run_done(far.dir / kRunDoneFile);
+  const RunDone l = read_run_done(lost.dir / kRunDoneFile),
+                f = read_run_done(far.dir / kRunDoneFile);
   EXPECT_GT(l.fleet->radio.sent, 0U);
   EXPECT_EQ(l.fleet->radio.lost, l.fleet->radio.sent);
   EXPECT_EQ(f.fleet->radio.sent, 8U);  // a table a second, each robot to the other
@@ -134,7 +153,7 @@ TEST(FleetRun, ASharingModeReplaysOnTheSameStreams) {
   replay_fleet_stream(model, run_config(model.config(), 30), none.dir, seeds, out);
   for (const char* file : {"fleet_fpfn.csv", "merged_fpfn.csv", "own_fpfn.csv", "radio.csv",
                            "robot0/fpfn_merged.csv", "robot1/fpfn_merged.csv", "robot1/mcav.csv",
-                           "robot1/stream.bin", "fleet_coverage.csv"})
+                           "robot1/stream.bin", "fleet_coverage.csv", "contacts.csv"})
     EXPECT_EQ(read_file(out / file), direct.file(file)) << file;
   EXPECT_NE(direct.file("robot0/fpfn_merged.csv"), none.file("robot0/fpfn_merged.csv"));
   EXPECT_TRUE(verify_run(out)) << verify_run(out).problem;

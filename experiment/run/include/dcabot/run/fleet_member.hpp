@@ -23,6 +23,12 @@ namespace dcabot::experiment {
 
 class RunModel;
 
+/// The start of a contact between a robot and an obstacle or another robot.
+struct FleetContact {
+  double t_s{0};
+  std::string object;  ///< the scenario object's name, or the other robot's
+};
+
 struct FleetMember {
   /// Makes `dir` an empty run folder holding `config`'s config.yaml and opens
   /// the recorder (stream header `header`) and fpfn_merged.csv there.
@@ -45,10 +51,12 @@ struct FleetMember {
   /// The classifier's last presentations at the end of the run (flush_at_end).
   std::function<std::vector<dca::Presentation>(double end_s)> finish;
   std::function<int()> collisions;  ///< its collisions so far
+  /// Its contacts so far (a real robot's: none known), for contacts.csv.
+  std::function<std::vector<FleetContact>()> contacts;
   /// Where the controller reads what the fleet knows (patrol.route coverage:
   /// its merged view); null for a stream replay, whose path is recorded.
   std::function<void(const dca::McavTable*)> set_view;
-  std::shared_ptr<void> parts;      ///< what device, step and finish use (kept alive here)
+  std::shared_ptr<void> parts;  ///< what device, step and finish use (kept alive here)
 
   std::optional<std::string> lost;  ///< why its link failed (a real robot), if it did
 };

@@ -30,6 +30,10 @@ namespace dcabot::experiment {
 
 class RunModel;
 
+/// contacts.csv: one row per contact start of a robot (a robot-robot contact
+/// appears under each of the two robots, naming the other).
+inline constexpr const char* kContactsHeader = "t_s,robot,object";
+
 /// The most robots a fleet has (config's robots: list).
 inline constexpr std::size_t kMaxFleetRobots = 64;
 
