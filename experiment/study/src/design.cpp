@@ -69,18 +69,24 @@ std::string model_text(const config::Config& c) {
   return config::to_yaml(k);
 }
 
-/// The text a cell's simulated world depends on: what no replay may vary.
-/// Cells that differ only in keys a replay of the raw sensors may vary (the
-/// localisation, the vision, the signals: nothing that steers) drive the same
-/// paths with the same seeds.
-std::string physical_text(const config::Config& c) {
-  std::string text = config::replay_text(c, schema::Replay::sensors) + config::robots_yaml(c);
-  // A coverage route goes where what the robots shared leads it: sharing steers.
+/// What a stream replay cannot vary (the cells of one such text replay one
+/// simulation): the configuration, stream keys reset, and the robots; with a
+/// coverage route also the sharing, which steered the robots.
+std::string stream_text(const config::Config& c) {
+  std::string text = config::replay_text(c, schema::Replay::stream) + config::robots_yaml(c);
   if (c.patrol.route == config::Route::coverage)
     text += fmt::format("sharing: {} {} {} {} {}\n", static_cast<int>(c.patrol.sharing),
                         c.patrol.mcav_period_s, c.patrol.radio.range_m, c.patrol.radio.loss,
                         c.patrol.radio.latency_s);
   return text;
+}
+
+/// The text a cell's simulated world depends on: what no replay may vary.
+/// Cells that differ only in keys a replay of the raw sensors may vary (the
+/// localisation, the vision, the signals: nothing that steers) drive the same
+/// paths with the same seeds.
+std::string physical_text(const config::Config& c) {
+  return config::replay_text(c, schema::Replay::sensors) + config::robots_yaml(c);
 }
 
 /// Each factor's levels must give distinct folder names that fit a file
@@ -204,13 +210,24 @@ void assign_seeds(const config::Config& base, const std::vector<config::Factor>&
         cells[c].config.experiment.seed = derive_seed(seed, "world", {fnv1a64(worlds[c])});
   }
   // What a stream replay cannot vary: the factors of other levels, and under
-  // independent pairing every factor (each cell has a seed of its own).
+  // independent pairing every factor (each cell has a seed of its own); and
+  // where a coverage route steers by what was shared, the sharing's factors.
   const bool independent = base.sweep.pairing == config::Pairing::independent;
-  std::vector<std::string> texts = cell_texts(
-      cells,
-      factors_where(
-          factors, [&](const auto& k) { return independent || k.level != schema::Replay::stream; }),
-      [](const config::Config& c) { return config::replay_text(c, schema::Replay::stream); });
+  std::vector<bool> depends = factors_where(
+      factors, [&](const auto& k) { return independent || k.level != schema::Replay::stream; });
+  std::vector<bool> sharing =
+      factors_where(factors, [](const auto& k) { return k.path.rfind("patrol.", 0) == 0; });
+  std::vector<std::string> texts;
+  std::map<std::string, std::string> memo;
+  for (const Cell& cell : cells) {
+    const bool steers = cell.config.patrol.route == config::Route::coverage;
+    std::string levels;
+    for (std::size_t f = 0; f < depends.size(); ++f)
+      if (depends[f] || (steers && sharing[f])) levels += cell.levels[f] + '\x1f';
+    auto it = memo.find(levels);
+    if (it == memo.end()) it = memo.emplace(levels, stream_text(cell.config)).first;
+    texts.push_back(it->second);
+  }
   for (std::size_t c = 0; c < cells.size(); ++c) cells[c].world = std::move(texts[c]);
 }
 

@@ -91,6 +91,26 @@ TEST(Plan, AutoReplaysAStreamFactorAndEqualsSeparateRuns) {
   fs::remove_all(planned), fs::remove_all(separate);
 }
 
+// A fleet's sharing modes replay one simulation when the robots wander, and
+// are simulated each when a coverage route steers by what was shared.
+TEST(Plan, FleetSharingReplaysUnlessTheRouteFollowsIt) {
+  const Design design = make_design(config::load_config(
+      kRoot / "patrol.yaml",
+      {"experiment.duration_s=2", "experiment.medians=[30]", "sweep.pairing=auto", "study.runs=1",
+       "study.factors.patrol.sharing=[none, mcav]",
+       "study.factors.patrol.route=[wander, coverage]"}));
+  ASSERT_EQ(design.cells.size(), 4u);
+  const fs::path planned = temp_dir("fleet_sharing");
+  const PlanResult result = plan(design, job_list(design), planned, 2);
+  EXPECT_TRUE(result.failures.empty());
+  EXPECT_EQ(result.simulated, 3);  // wander once; coverage with none and with mcav
+  EXPECT_EQ(result.replayed, 1);   // wander with mcav
+  const auto p = tree(planned);
+  EXPECT_EQ(p.at("M030/patrol.sharing=none/patrol.route=wander/run0/robot1/signals.csv"),
+            p.at("M030/patrol.sharing=mcav/patrol.route=wander/run0/robot1/signals.csv"));
+  fs::remove_all(planned);
+}
+
 TEST(Plan, AWorldFactorGivesEachWorldItsOwnSeedAndSimulation) {
   const Design design =
       make_design(base({"experiment.medians=[30]", "experiment.runs_per_median=1",
