@@ -2,7 +2,7 @@
 # The patrol's worked study (README "Several robots: a patrol that shares what
 # it learns"): studies/patrol_pen.yaml (the paper's pen) and
 # studies/patrol_large.yaml (a 5 m x 4 m pen), each 1, 2 and 4 robots x
-# sharing x route, 5 runs of 600 s, into OUT/pen and OUT/large, then the
+# sharing x route, 3 runs of 600 s, into OUT/pen and OUT/large, then the
 # tables of scripts/patrol-summary.py into OUT/summary.md.
 # Usage: scripts/run-patrol.sh [OUT] [extra dcabot sweep args, e.g. -j 2]
 set -euo pipefail

@@ -1,7 +1,7 @@
 # The patrol's worked study (README "Several robots: a patrol that shares
 # what it learns"), in the paper's 3 m pen: 1, 2 and 4 robots (the first N of the
 # robots: list) x sharing none / presentations / mcav x route wander /
-# coverage, at M30, 5 runs of 600 s each. patrol.sharing is a stream-level
+# coverage, at M30, 3 runs of 600 s each. patrol.sharing is a stream-level
 # key: with sweep.pairing auto the wander cells of a run index and fleet size
 # replay one simulation; a coverage route steers by what was shared, so its
 # cells are simulated each. Run with scripts/run-patrol.sh; the tables come
@@ -45,7 +45,7 @@ robots:
   - {name: r3, start: {x_m: 2.6, y_m: 1.5, heading_deg: 180}}
 
 study:
-  runs: 5
+  runs: 3
   factors:
     patrol.robots: [1, 2, 4]
     patrol.sharing: [none, presentations, mcav]
