@@ -4,7 +4,9 @@
 Usage: scripts/patrol-summary.py OUT/pen. Prints, per cell (robots, sharing,
 route), as Markdown: the final FP and FN of the robots' merged views pooled
 (summary.csv) and of the fleet's union (summary_fleet.csv), each with its
-Student-t 95% interval; the time until 90% of the model's anomalous types
+Student-t 95% interval; the antigen types a robot knows at the end (its merged
+view's, merged_fpfn.csv's types_seen per robot); the share of the model's
+anomalous types some robot presented (run.done's coverage_types); the time until 90% of them
 were presented (run.done's anomalous_90_s: mean and interval over the runs
 that reached it, and how many did); and the radio's messages and kilobytes
 per run (run.done's radio line)."""
@@ -38,6 +40,11 @@ def run_done(path):
             if line.startswith("radio:"):
                 out["sent"] = int(re.search(r"sent: (\d+)", line).group(1))
                 out["bytes"] = int(re.search(r"bytes: (\d+)", line).group(1))
+            elif line.startswith("coverage_types:"):
+                got = re.search(r"anomalous_presented: (\d+), anomalous: (\d+)", line)
+                out["anomalous_share"] = int(got.group(1)) / int(got.group(2))
+            elif line.startswith("fleet:"):
+                out["robots"] = int(re.search(r"robots: (\d+)", line).group(1))
             elif line.startswith("anomalous_90_s:"):
                 value = line.split(":", 1)[1].strip()
                 out["t90"] = None if value == "undefined" else float(value)
@@ -52,7 +59,11 @@ def cell_runs(top, factors, key):
             continue
         parts = dict(p.split("=", 1) for p in root.split(os.sep) if "=" in p)
         if all(parts.get(f) == k for f, k in zip(factors, key)):
-            found.append(run_done(os.path.join(root, "run.done")))
+            run = run_done(os.path.join(root, "run.done"))
+            with open(os.path.join(root, "merged_fpfn.csv")) as f:
+                last = f.read().strip().split("\n")[-1].split(",")
+            run["known"] = int(last[7]) / run["robots"]  # types_seen pooled, per robot
+            found.append(run)
     return found
 
 
@@ -63,8 +74,9 @@ def main():
              for r in rows(f"{top}/summary_fleet.csv")}
     factors = [k for k in merged[0] if k.startswith("patrol.")]
     print("| robots | sharing | route | final FP (robots) | final FN (robots) | final FP (fleet) "
-          "| final FN (fleet) | 90% anomalous presented (s) | messages / run | kB / run |")
-    print("|" + "---|" * 10)
+          "| final FN (fleet) | types a robot knows | anomalous presented | 90% anomalous (s) "
+          "| messages / run | kB / run |")
+    print("|" + "---|" * 12)
     for s in merged:
         key = tuple(s[f] for f in factors)
         f = fleet[key]
@@ -79,6 +91,8 @@ def main():
               + interval(f["final_fp_mean"], f["final_fp_ci_low"], f["final_fp_ci_high"], 3)
               + " | "
               + interval(f["final_fn_mean"], f["final_fn_ci_low"], f["final_fn_ci_high"], 3)
+              + f" | {mean_ci([r['known'] for r in runs], 0)}"
+              + f" | {mean_ci([r['anomalous_share'] for r in runs], 2)}"
               + f" | {t90} | {mean_ci([r['sent'] for r in runs], 0)} | "
               + f"{mean_ci([r['bytes'] / 1000 for r in runs], 1)} |")
 
