@@ -8,7 +8,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 binary=${DCABOT:-$root/build/cli/dcabot}
-out=${1:-results/patrol}
+out=${1:-results/patrol_study}
 shift || true
 cd "$root"
 mkdir -p "$out"

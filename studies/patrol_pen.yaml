@@ -11,7 +11,7 @@ experiment:
   medians: [30]
   duration_s: 600
   seed: 2007
-  output: results/patrol/pen
+  output: results/patrol_study/pen
 
 sweep:
   pairing: auto
