@@ -32,6 +32,12 @@ std::optional<Rng> noise_stream(const config::SensorsSpec& s, std::uint64_t seed
   return Rng(derive_seed(seed, purpose));
 }
 
+}  // namespace
+
+// Not in the anonymous namespace: SimFleet::Part holds one (a unity batch
+// would give Part a member of internal linkage).
+namespace fleet_detail {
+
 /// Member i as a robot::Device.
 class MemberDevice : public robot::Device {
  public:
@@ -44,6 +50,10 @@ class MemberDevice : public robot::Device {
   SimFleet& fleet_;
   std::size_t index_;
 };
+
+}  // namespace fleet_detail
+
+namespace {
 
 /// A robot's sensors stand on its top plate: the others see it up to this far above
 /// its highest sensor (laser or camera), so their scan planes and cameras meet it.
@@ -150,7 +160,7 @@ struct SimFleet::Part {
   std::int64_t reads{0};
   robot::SensorFrame pending;             ///< the period being advanced
   std::deque<robot::SensorFrame> frames;  ///< advanced, not yet read
-  MemberDevice device;
+  fleet_detail::MemberDevice device;
 };
 
 SimFleet::SimFleet(const config::Config& world_config, std::vector<Member> members,
