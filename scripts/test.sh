@@ -14,8 +14,10 @@ stage "installing packages"
 
 stage "building (Release, -Werror, unity batches as the main job builds)"
 # The libraries in unity batches (cmake/Unity.cmake), as scripts/run-paper.sh
-# builds them, so the suite tests what users run; the sanitizer build below
-# stays file by file, so both ways are compiled with -Werror.
+# builds them, so the suite tests what users run. The sanitizer build below
+# batches its libraries too: file by file it took 573 s of a 1465 s run with
+# fleets (issue 25), too near the 25-minute budget; the tests are compiled
+# file by file in both, and a developer's scripts/build.sh is file by file.
 "$root/scripts/build.sh" "$root/build-ci" -DDCABOT_WERROR=ON -DDCABOT_BUILD_BENCH=ON -DDCABOT_UNITY=ON
 
 stage "running the test suite"
@@ -24,7 +26,7 @@ ctest --test-dir "$root/build-ci" --output-on-failure -j 2 --timeout 600
 stage "building the unit tests with ASan + UBSan"
 # Only the unit-test executables: -O1 keeps compile and run times short.
 cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
-  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DDCABOT_SANITIZE=ON -DDCABOT_WERROR=ON \
+  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DDCABOT_SANITIZE=ON -DDCABOT_WERROR=ON -DDCABOT_UNITY=ON \
   -DDCABOT_BUILD_BENCH=OFF >"$root/build-asan.configure.log"
 # Not sim's and render's own tests: those modules wrap Bullet and OSMesa, and
 # their code still runs under the sanitizers in every run the experiment tests
