@@ -15,6 +15,8 @@
 namespace dcabot::config {
 namespace {
 
+using detail::fail_at;
+
 /// The sections an entry may override for its robot alone.
 constexpr const char* kOverridable[] = {"device", "robot", "sensors", "p3dx"};
 
@@ -29,13 +31,6 @@ void visit(Archive& a, EntryHead& h) {
   a(h.name, "name", {.size = {1, 64}, .required = true, .help = "the robot's name"});
   a.check(plain_name(h.name), "name", kPlainNameRule);
   a(h.start, "start", {.required = true, .flow = true, .help = "its start pose"});
-}
-
-[[noreturn]] void fail_at(const detail::Context& ctx, const YAML::Node& at, const std::string& key,
-                          const std::string& what) {
-  const YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
-  if (mark.is_null()) throw InputError(located(ctx.file, 0, 0, key, what));
-  throw InputError(located(ctx.file, mark.line + 1, mark.column + 1, key, what));
 }
 
 /// `over` merged into `into`: mappings key by key, anything else replaced.

@@ -16,14 +16,6 @@ namespace dcabot::config {
 namespace detail {
 namespace {
 
-[[noreturn]] void fail_at(const Context& ctx, const YAML::Node& at, const std::string& key,
-                          const std::string& what) {
-  const bool set = ctx.overridden.count(key) > 0;  // --set study.runs=0
-  const YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
-  if (set || mark.is_null()) throw InputError(located(set ? "--set" : ctx.file, 0, 0, key, what));
-  throw InputError(located(ctx.file, mark.line + 1, mark.column + 1, key, what));
-}
-
 std::string flow_text(const YAML::Node& node) {
   YAML::Emitter out;
   out << YAML::Flow << node;

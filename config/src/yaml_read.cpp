@@ -14,6 +14,14 @@
 namespace dcabot::config::detail {
 namespace fs = std::filesystem;
 
+[[noreturn]] void fail_at(const Context& ctx, const YAML::Node& at, const std::string& key,
+                          const std::string& what) {
+  const bool set = ctx.overridden.count(key) > 0;  // --set study.runs=0
+  const YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
+  if (set || mark.is_null()) throw InputError(located(set ? "--set" : ctx.file, 0, 0, key, what));
+  throw InputError(located(ctx.file, mark.line + 1, mark.column + 1, key, what));
+}
+
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
   if (node.IsSequence()) return "a list";

@@ -34,6 +34,11 @@ struct Context {
 Config read_config(YAML::Node& root, const std::string& name, const std::filesystem::path& base_dir,
                    const std::vector<std::string>& overrides);
 
+/// InputError `file:line:column: key: what` at the node (`--set: key: what`
+/// when --set gave the key), for the sections read outside a Reader
+/// (study, robots).
+[[noreturn]] void fail_at(const Context& ctx, const YAML::Node& at, const std::string& key,
+                          const std::string& what);
 /// Text of a node as it appeared, for "got ..." in messages.
 std::string describe(const YAML::Node& node);
 /// `value` made absolute against `base` (lexically normal).
