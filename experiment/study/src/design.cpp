@@ -167,23 +167,31 @@ std::vector<bool> factors_where(const std::vector<config::Factor>& factors, Keep
 }
 
 /// A text of each cell's configuration that depends only on the factors
-/// `depends` marks, computed once per combination of their levels (a design
-/// of many cells emitted the same world text for every one).
-template <class Text>
-std::vector<std::string> cell_texts(const std::vector<Cell>& cells,
-                                    const std::vector<bool>& depends, Text text) {
+/// `depends(cell)` marks, computed once per combination of their levels (a
+/// design of many cells emitted the same world text for every one).
+template <class Depends, class Text>
+std::vector<std::string> cell_texts_by(const std::vector<Cell>& cells, Depends depends, Text text) {
   std::map<std::string, std::string> memo;
   std::vector<std::string> out;
   out.reserve(cells.size());
   for (const Cell& cell : cells) {
+    const std::vector<bool>& marked = depends(cell);
     std::string levels;
-    for (std::size_t f = 0; f < depends.size(); ++f)
-      if (depends[f]) levels += cell.levels[f] + '\x1f';
+    for (std::size_t f = 0; f < marked.size(); ++f)  // the mask itself too: one memo for two
+      levels += marked[f] ? cell.levels[f] + '\x1f' : std::string("\x1e");
     auto it = memo.find(levels);
     if (it == memo.end()) it = memo.emplace(levels, text(cell.config)).first;
     out.push_back(it->second);
   }
   return out;
+}
+
+/// The same with one set of factors for every cell.
+template <class Text>
+std::vector<std::string> cell_texts(const std::vector<Cell>& cells,
+                                    const std::vector<bool>& depends, Text text) {
+  return cell_texts_by(
+      cells, [&](const Cell&) -> const std::vector<bool>& { return depends; }, text);
 }
 
 /// Seeds (see design.hpp): experiment.seed per world (shared) or per cell (independent).
@@ -213,21 +221,17 @@ void assign_seeds(const config::Config& base, const std::vector<config::Factor>&
   // independent pairing every factor (each cell has a seed of its own); and
   // where a coverage route steers by what was shared, the sharing's factors.
   const bool independent = base.sweep.pairing == config::Pairing::independent;
-  std::vector<bool> depends = factors_where(
+  const std::vector<bool> depends = factors_where(
       factors, [&](const auto& k) { return independent || k.level != schema::Replay::stream; });
-  std::vector<bool> sharing =
+  std::vector<bool> steering =
       factors_where(factors, [](const auto& k) { return k.path.rfind("patrol.", 0) == 0; });
-  std::vector<std::string> texts;
-  std::map<std::string, std::string> memo;
-  for (const Cell& cell : cells) {
-    const bool steers = cell.config.patrol.route == config::Route::coverage;
-    std::string levels;
-    for (std::size_t f = 0; f < depends.size(); ++f)
-      if (depends[f] || (steers && sharing[f])) levels += cell.levels[f] + '\x1f';
-    auto it = memo.find(levels);
-    if (it == memo.end()) it = memo.emplace(levels, stream_text(cell.config)).first;
-    texts.push_back(it->second);
-  }
+  for (std::size_t f = 0; f < steering.size(); ++f) steering[f] = steering[f] || depends[f];
+  std::vector<std::string> texts = cell_texts_by(
+      cells,
+      [&](const Cell& cell) -> const std::vector<bool>& {
+        return cell.config.patrol.route == config::Route::coverage ? steering : depends;
+      },
+      stream_text);
   for (std::size_t c = 0; c < cells.size(); ++c) cells[c].world = std::move(texts[c]);
 }
 
