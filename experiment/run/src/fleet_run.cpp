@@ -174,7 +174,7 @@ class FleetLoop {
   void abandon(const std::string& what) noexcept;
 
  private:
-  void cycle(std::uint64_t k, double& t_s);
+  void cycle(double& t_s);
   void lose(std::size_t i, const std::string& what) noexcept;
   /// contacts.csv: every robot's contacts, in time order (a pair's appears under both).
   std::string contacts_csv() const;
@@ -201,7 +201,7 @@ void FleetLoop::score(double t_s, std::size_t i, const std::vector<dca::Presenta
   }
 }
 
-void FleetLoop::cycle(std::uint64_t k, double& t_s) {
+void FleetLoop::cycle(double& t_s) {
   const std::size_t n = members_.size();
   made_.assign(n, {});
   positions_.assign(n, {});
@@ -226,7 +226,6 @@ void FleetLoop::cycle(std::uint64_t k, double& t_s) {
       lose(i, e.what());
     }
   }
-  (void)k;
   files_.fleet.advance(t_s);
   for (std::size_t i = 0; i < n; ++i) {
     members_[i]->merged->advance(t_s);
@@ -269,7 +268,7 @@ void FleetLoop::run(std::uint64_t cycles, const RunHooks& hooks) {
     if (hooks.stop_requested && hooks.stop_requested())
       throw RunStopped(
           fmt::format("stopped by a signal at {:.1f} s, after {} of {} cycles", t_s, k, cycles));
-    cycle(k, t_s);
+    cycle(t_s);
     if (std::all_of(members_.begin(), members_.end(), [](const auto& m) { return m->lost; }))
       throw std::runtime_error("every robot of the fleet was lost");
     if (hooks.on_second && t_s + 1e-9 >= next_second_s) {
